@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(yardmesh VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(YARD_WITH_CYCLONEDDS "Build the Eclipse Cyclone DDS transport backend" ON)
+option(YARD_WITH_FASTDDS "Build the eProsima Fast DDS transport backend" ON)
+option(YARD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(YARD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(YARD_BUILD_TESTS "Build the Catch2 tests" ON)
+option(YARD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Every project target gets the same warnings; vendor code generated later gets none.
+add_library(yard_warnings INTERFACE)
+target_compile_options(yard_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(YARD_WARNINGS_AS_ERRORS)
+  target_compile_options(yard_warnings INTERFACE -Werror)
+endif()
+if(YARD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(common/core)
+add_subdirectory(common/config)
+add_subdirectory(common/transport)
+add_subdirectory(station)
+add_subdirectory(agent)
+add_subdirectory(yardsim)
+
+if(YARD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

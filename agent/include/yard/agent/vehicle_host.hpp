@@ -1,0 +1,74 @@
+#pragma once
+/// Vehicle agents. A VehicleAgent is one vehicle: it broadcasts its state and path, runs the
+/// same deterministic decision as every other vehicle and moves itself. A VehicleHost runs
+/// the agents of a range of vehicle ids over one Bus (one DDS participant per process).
+/// Not thread-safe; drive a host from one thread.
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "yard/core/isolated.hpp"
+#include "yard/core/orchestrated.hpp"
+#include "yard/transport/lockstep.hpp"
+
+namespace yard::agent {
+
+struct PolicyOptions {
+  core::PolicyKind policy = core::PolicyKind::orchestrated;
+  core::OrchestratedConfig orchestrated;
+};
+
+class VehicleAgent {
+ public:
+  explicit VehicleAgent(core::VehicleId id) : id_(id) {}
+  [[nodiscard]] core::VehicleId id() const { return id_; }
+
+  /// Decides this vehicle's state at snapshot.tick. `shared_plan` / `shared_view`, when
+  /// given, must have been computed from this very snapshot (agents of one process share
+  /// them); otherwise the agent computes the whole decision itself.
+  core::VehicleState decide(const core::Yard& yard, const core::Snapshot& snapshot, const PolicyOptions& options,
+                            const core::TickPlan* shared_plan, const core::IsolatedView* shared_view);
+  [[nodiscard]] const std::optional<core::VehicleState>& state() const { return state_; }
+  [[nodiscard]] bool exited() const { return state_ && state_->status == core::VehicleStatus::exited; }
+
+ private:
+  core::VehicleId id_;
+  std::optional<core::VehicleState> state_;
+};
+
+struct VehicleHostConfig {
+  core::VehicleId first = 0;  ///< lowest id served
+  core::VehicleId last = std::numeric_limits<core::VehicleId>::max() - 1;  ///< highest id served
+  PolicyOptions policy;
+  /// Agents of this host share one evaluation of the plan per snapshot (memoized by the
+  /// snapshot's hash). Off: every agent computes it itself; the result must be identical.
+  bool share_plans = true;
+};
+
+class VehicleHost {
+ public:
+  VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHostConfig config);
+  /// Decides and publishes tick k for every active agent if Tick k and its events are here.
+  bool step(core::Tick k);
+  [[nodiscard]] bool finished() const { return finished_; }
+  [[nodiscard]] std::size_t active_agents() const { return agents_.size(); }
+  /// Plan evaluations so far (one per tick when shared, one per agent and tick otherwise).
+  [[nodiscard]] std::uint64_t plan_evaluations() const { return plan_evaluations_; }
+  [[nodiscard]] std::uint64_t replans() const { return replans_; }
+
+ private:
+  [[nodiscard]] bool serves(core::VehicleId id) const { return id >= config_.first && id <= config_.last; }
+
+  const core::Yard& yard_;
+  transport::Bus& bus_;
+  VehicleHostConfig config_;
+  transport::LockstepInbox inbox_;
+  std::map<core::VehicleId, VehicleAgent> agents_;
+  bool finished_ = false;
+  std::uint64_t plan_evaluations_ = 0;
+  std::uint64_t replans_ = 0;
+};
+
+}  // namespace yard::agent

@@ -1,0 +1,73 @@
+#include "yard/agent/vehicle_host.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace yard::agent {
+
+core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snapshot& snapshot,
+                                        const PolicyOptions& options, const core::TickPlan* shared_plan,
+                                        const core::IsolatedView* shared_view) {
+  core::VehicleState next;
+  if (options.policy == core::PolicyKind::orchestrated) {
+    std::optional<core::TickPlan> own;
+    if (shared_plan == nullptr) own = core::plan_tick(yard, options.orchestrated, snapshot);
+    const core::TickPlan& plan = shared_plan != nullptr ? *shared_plan : *own;
+    auto it = std::lower_bound(plan.next.begin(), plan.next.end(), id_,
+                               [](const core::VehicleState& v, core::VehicleId id) { return v.vehicle < id; });
+    if (it == plan.next.end() || it->vehicle != id_) {
+      throw std::logic_error("[yard::agent::VehicleAgent::decide] vehicle [" + std::to_string(id_) +
+                             "] is not in the plan of tick " + std::to_string(snapshot.tick));
+    }
+    next = *it;
+  } else {
+    std::optional<core::IsolatedView> own;
+    if (shared_view == nullptr) own.emplace(yard, snapshot);
+    next = (shared_view != nullptr ? *shared_view : *own).decide(id_);
+  }
+  state_ = next;
+  return next;
+}
+
+VehicleHost::VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHostConfig config)
+    : yard_(yard), bus_(bus), config_(config), inbox_(bus) {
+  if (config_.first > config_.last) {
+    throw std::invalid_argument("[yard::agent::VehicleHost] empty vehicle range " + std::to_string(config_.first) +
+                                "-" + std::to_string(config_.last));
+  }
+}
+
+bool VehicleHost::step(core::Tick k) {
+  inbox_.poll();
+  if (!inbox_.has_events_of(k)) return false;
+  if (inbox_.tick(k)->final_tick) {
+    finished_ = true;
+    return true;
+  }
+  const core::Snapshot snapshot = inbox_.snapshot(yard_, k);
+  for (const auto& a : snapshot.arrivals) {
+    if (serves(a.vehicle)) agents_.try_emplace(a.vehicle, a.vehicle);
+  }
+  std::optional<core::TickPlan> plan;
+  std::optional<core::IsolatedView> view;
+  if (config_.share_plans && !agents_.empty()) {
+    if (config_.policy.policy == core::PolicyKind::orchestrated) {
+      plan = core::plan_tick(yard_, config_.policy.orchestrated, snapshot);
+      if (plan->replanned) ++replans_;
+    } else {
+      view.emplace(yard_, snapshot);
+    }
+    ++plan_evaluations_;
+  }
+  for (auto& [id, agent] : agents_) {
+    const core::VehicleState state =
+        agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr);
+    if (!config_.share_plans) ++plan_evaluations_;
+    bus_.publish(state);
+  }
+  std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
+  inbox_.forget_before(k);
+  return true;
+}
+
+}  // namespace yard::agent

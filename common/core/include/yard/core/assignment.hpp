@@ -1,0 +1,36 @@
+#pragma once
+/// Greedy station assignment, steps 1-4 of the paper, in priority order.
+
+#include <vector>
+
+#include "yard/core/messages.hpp"
+
+namespace yard::core {
+
+struct AssignmentRequest {
+  VehicleId vehicle = 0;
+  int from_cell = 0;         ///< road cell index distances are measured from
+  int extra_ticks = 0;       ///< ticks before the vehicle is at from_cell (1 when leaving a bay)
+  TaskMask remaining = kAllTasks;
+  bool failed_inspection = false;
+  StationId previous = kNoStation;  ///< assignment of the last plan
+  StationId inside = kNoStation;    ///< station the vehicle is in, if any
+  bool committed = false;           ///< admitted by, or asking, `previous`: keeps it, already counted
+};
+
+struct Assignment {
+  VehicleId vehicle = 0;
+  /// A station, kToExit, or kNoStation when every place is full: the vehicle is stranded.
+  StationId target = kNoStation;
+};
+
+/// Stations whose prerequisites `remaining` meets: any of charging, inspection, cleaning
+/// still to do; loading only when it is the last task.
+std::vector<StationKind> eligible_kinds(TaskMask remaining);
+
+/// Assigns every request, highest priority first. `used[s]` counts the vehicles already
+/// holding a place at station s (inside, admitted or committed); it is updated in place.
+std::vector<Assignment> assign_stations(const Yard& yard, const std::vector<AssignmentRequest>& in_priority_order,
+                                        std::vector<int>& used);
+
+}  // namespace yard::core

@@ -1,0 +1,131 @@
+#pragma once
+/// Domain messages: the only things agents, stations and the world exchange. Each mirrors
+/// one topic of idl/yard.idl (DESIGN §5); transport backends convert them to and from their
+/// vendor's generated types. Plain values: copy freely, no thread-safety concerns.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "yard/core/cell.hpp"
+#include "yard/core/units.hpp"
+#include "yard/core/yard.hpp"
+
+namespace yard::core {
+
+using VehicleId = std::uint32_t;
+
+/// Longest planned path a VehicleState may carry (the IDL bound of the sequence).
+inline constexpr std::size_t kMaxPathLength = 256;
+
+enum class VehicleStatus : std::uint8_t {
+  waiting_outside = 0,
+  driving = 1,
+  at_gate = 2,
+  in_station = 3,
+  parked = 4,
+  exited = 5,
+  failed_inspection = 6,
+  stranded = 7,
+};
+const char* to_string(VehicleStatus status);
+
+enum class PolicyKind : std::uint8_t { isolated = 0, orchestrated = 1 };
+const char* to_string(PolicyKind policy);
+
+/// Published by yardsim: vehicle `vehicle` arrives outside the entrance at `tick`.
+/// The world draws every random attribute so that agents never draw anything themselves.
+struct Arrival {
+  VehicleId vehicle = 0;
+  Tick tick = 0;
+  Tick charge_need = 0;        ///< ticks of charging to reach 100 %
+  std::int32_t trust_micro = 0;  ///< trust score in millionths, uniform in [0, 10'000'000]
+  friend bool operator==(const Arrival&, const Arrival&) = default;
+};
+
+/// Published by yardsim: the task (or parking dwell) of `vehicle` at `station` ends at `tick`.
+struct TaskCompletion {
+  VehicleId vehicle = 0;
+  StationId station = kNoStation;
+  Tick tick = 0;
+  friend bool operator==(const TaskCompletion&, const TaskCompletion&) = default;
+};
+
+/// Published by yardsim together with the inspection's TaskCompletion: the vehicle failed.
+struct InspectionFailure {
+  VehicleId vehicle = 0;
+  StationId station = kNoStation;
+  Tick tick = 0;
+  friend bool operator==(const InspectionFailure&, const InspectionFailure&) = default;
+};
+
+/// Published by yardsim to open lockstep tick `tick`, after the events of that tick. The
+/// counts let a receiver know when it holds every event of the tick.
+struct TickMessage {
+  Tick tick = 0;
+  std::uint32_t arrivals = 0;
+  std::uint32_t completions = 0;
+  std::uint32_t failures = 0;
+  std::uint32_t vehicles_expected = 0;  ///< vehicle states that tick-1 carried
+  bool final_tick = false;              ///< the run is over; participants stop after this
+  friend bool operator==(const TickMessage&, const TickMessage&) = default;
+};
+
+/// Published by every vehicle every tick (key: vehicle).
+struct VehicleState {
+  VehicleId vehicle = 0;
+  Tick tick = 0;
+  Cell cell = kOffRoad;  ///< road cell, or the bay's cell while in a station; off-road outside
+  VehicleStatus status = VehicleStatus::waiting_outside;
+  StationId station = kNoStation;  ///< station whose gate or bay the vehicle occupies
+  std::int16_t bay = -1;            ///< bay index within `station` while inside
+  TaskMask remaining = kAllTasks;   ///< tasks still to do
+  std::uint8_t completed = 0;       ///< tasks done
+  Tick charge_remaining = 0;        ///< ticks of charging still needed
+  Tick entry_tick = 0;              ///< tick of arrival
+  std::int32_t trust_micro = 0;
+  Tick status_since = 0;            ///< tick at which status, cell kind or station last changed
+  bool task_done = false;           ///< in a station whose task (or dwell) has ended
+  bool failed_inspection = false;
+  StationId assignment = kNoStation;  ///< target station, kToExit, or none
+  StationId entry_request = kNoStation;  ///< station asked to admit this vehicle
+  Tick request_since = 0;           ///< tick the current entry request was first made
+  std::uint64_t tried_stations = 0; ///< isolated: stations found full on this lap (bit = id)
+  std::vector<Cell> path;           ///< planned cells from tick+1 on; kOffRoad = inside/outside
+  bool plan_blocked = false;        ///< the plan does not reach its goal yet: re-plan next tick
+  std::int64_t priority_micro = 0;  ///< priority score (1) in millionths of a point
+  std::uint64_t plan_hash = 0;      ///< hash of the snapshot the plan came from
+  friend bool operator==(const VehicleState&, const VehicleState&) = default;
+};
+
+struct Occupant {
+  VehicleId vehicle = 0;
+  std::int16_t bay = 0;
+  friend bool operator==(const Occupant&, const Occupant&) = default;
+};
+
+/// Published by every station every tick (key: station).
+struct StationStatus {
+  StationId station = kNoStation;
+  Tick tick = 0;
+  std::uint16_t capacity = 0;
+  std::vector<Occupant> occupants;  ///< vehicles inside, by vehicle id
+  std::vector<Occupant> admitted;   ///< vehicles at or approaching the gate that may enter
+  friend bool operator==(const StationStatus&, const StationStatus&) = default;
+};
+
+/// Published once by yardsim, transient-local, so that late or mismatched participants can
+/// refuse to start.
+struct RunConfig {
+  std::uint64_t run_id = 0;
+  std::string yard_name;
+  std::uint64_t yard_hash = 0;
+  std::uint64_t seed = 0;
+  PolicyKind policy = PolicyKind::orchestrated;
+  std::uint32_t demand = 0;
+  Tick window_ticks = kWindowTicks;
+  std::uint32_t vehicle_capacity = 0;  ///< ids 0..vehicle_capacity-1 may arrive
+  friend bool operator==(const RunConfig&, const RunConfig&) = default;
+};
+
+}  // namespace yard::core

@@ -1,0 +1,38 @@
+#pragma once
+/// The orchestrated policy (the paper's framework): every vehicle computes the same joint
+/// plan - priorities, assignments, paths - from the same snapshot. plan_tick is a pure
+/// function of its inputs.
+
+#include <cstdint>
+#include <vector>
+
+#include "yard/core/priority.hpp"
+#include "yard/core/snapshot.hpp"
+
+namespace yard::core {
+
+struct OrchestratedConfig {
+  PriorityWeights weights;
+  Tick horizon = 250;     ///< ticks a path may look ahead; below kMaxPathLength
+  Tick wait_slack = 64;   ///< ticks of waiting a path may add to its free-road time
+};
+
+struct TickPlan {
+  std::uint64_t snapshot_hash = 0;
+  bool replanned = false;
+  std::vector<VehicleState> next;  ///< state at snapshot.tick of every vehicle present, by id
+  std::size_t expansions = 0;      ///< A* nodes expanded (for benchmarks)
+  std::size_t planned = 0;         ///< vehicles given a new path
+};
+
+/// Decides tick snapshot.tick for every vehicle. Re-plans (assignment of steps 1-4 and
+/// prioritized Space-Time A*) when an event happened, a vehicle left a station or entered the
+/// yard, or a plan is blocked; otherwise every vehicle follows the path it broadcast.
+TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot);
+
+/// Moves `vehicle` (a state of tick k with the events applied) to `next` at tick k and
+/// applies what happens there: entering an admitting station, leaving the yard, or staying
+/// at a gate that did not admit (flagged for re-planning). Shared with the isolated policy.
+VehicleState advance_vehicle(const Yard& yard, const Snapshot& snapshot, const VehicleState& vehicle, Cell next);
+
+}  // namespace yard::core

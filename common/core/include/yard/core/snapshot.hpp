@@ -1,0 +1,46 @@
+#pragma once
+/// What every participant knows when it decides tick k: the states of tick k-1 and the
+/// events of tick k, in canonical order. Plans are pure functions of a snapshot.
+
+#include <cstdint>
+#include <vector>
+
+#include "yard/core/messages.hpp"
+
+namespace yard::core {
+
+struct Snapshot {
+  Tick tick = 0;                            ///< the tick being decided (k)
+  std::vector<VehicleState> vehicles;       ///< states of k-1, sorted by vehicle id
+  std::vector<StationStatus> stations;      ///< statuses of k-1, index = station id
+  std::vector<Arrival> arrivals;            ///< events of k, sorted by vehicle id
+  std::vector<TaskCompletion> completions;  ///< events of k, sorted by vehicle id
+  std::vector<InspectionFailure> failures;  ///< events of k, sorted by vehicle id
+};
+
+/// Sorts every list into canonical order, so that the order in which messages arrived can
+/// never change a decision. Stations missing from `stations` get an empty status.
+void canonicalize(Snapshot& snapshot, const Yard& yard);
+
+/// Stable digest of every field of the snapshot.
+std::uint64_t hash(const Snapshot& snapshot);
+
+/// A vehicle as the snapshot implies it at tick k: its state of k-1 with the events of k
+/// applied (task ended, inspection failed), or a new vehicle waiting outside for arrivals.
+VehicleState apply_events(const Yard& yard, const Snapshot& snapshot, const VehicleState& previous);
+VehicleState arrived_vehicle(const Arrival& arrival);
+
+/// Every vehicle present at tick k (previous states with events applied, plus arrivals),
+/// sorted by id. Exited vehicles are left out.
+std::vector<VehicleState> vehicles_at_tick(const Yard& yard, const Snapshot& snapshot);
+
+/// The state of `vehicle` in the snapshot, or nullptr.
+const VehicleState* find_vehicle(const std::vector<VehicleState>& sorted, VehicleId vehicle);
+
+/// True when `status` admits `vehicle`.
+bool admits(const StationStatus& status, VehicleId vehicle, std::int16_t* bay = nullptr);
+
+/// Head of the queue outside the entrance: the earliest arrival, lowest id on ties.
+const VehicleState* outside_queue_head(const std::vector<VehicleState>& vehicles);
+
+}  // namespace yard::core

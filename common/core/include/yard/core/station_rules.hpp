@@ -1,0 +1,29 @@
+#pragma once
+/// How a station admits vehicles. The station agent is the authority; vehicles that plan
+/// ahead only read the statuses it publishes.
+
+#include <vector>
+
+#include "yard/core/snapshot.hpp"
+
+namespace yard::core {
+
+/// True while `v` is inside a station (doing a task, done and waiting to leave, parked).
+inline bool is_inside(const VehicleState& v) {
+  return v.status == VehicleStatus::in_station || v.status == VehicleStatus::parked ||
+         v.status == VehicleStatus::failed_inspection;
+}
+
+inline bool is_on_road(const VehicleState& v) {
+  return v.status == VehicleStatus::driving || v.status == VehicleStatus::at_gate ||
+         (v.status == VehicleStatus::stranded && v.cell.on_grid() && v.bay < 0);
+}
+
+/// Status of station `id` at tick `tick` from its previous status and the vehicle states of
+/// tick-1 (sorted by id). Occupants are the vehicles that report being inside. An admission
+/// lasts while the vehicle keeps asking; new requests are admitted in id order while
+/// occupants + admitted < capacity, each given the lowest free bay.
+StationStatus next_station_status(const Yard& yard, StationId id, const StationStatus& previous,
+                                  const std::vector<VehicleState>& vehicles, Tick tick);
+
+}  // namespace yard::core

@@ -1,0 +1,47 @@
+#pragma once
+/// The Bus: the only way participants talk. One Bus is one participant (one DDS
+/// participant per process for the DDS backends). Implementations: inproc (this folder),
+/// cyclonedds and fastdds (their own folders, issue 3). Vendor types never appear here.
+/// A Bus may be used from one thread at a time; different Bus objects are independent.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "yard/core/messages.hpp"
+
+namespace yard::transport {
+
+class Bus {
+ public:
+  virtual ~Bus() = default;
+  Bus() = default;
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  virtual void publish(const core::RunConfig& sample) = 0;
+  virtual void publish(const core::TickMessage& sample) = 0;
+  virtual void publish(const core::Arrival& sample) = 0;
+  virtual void publish(const core::TaskCompletion& sample) = 0;
+  virtual void publish(const core::InspectionFailure& sample) = 0;
+  virtual void publish(const core::VehicleState& sample) = 0;
+  virtual void publish(const core::StationStatus& sample) = 0;
+
+  /// Appends every sample of the topic received since the last take, in the order this
+  /// participant received them (which callers must never let decide an outcome).
+  virtual void take(std::vector<core::RunConfig>& out) = 0;
+  virtual void take(std::vector<core::TickMessage>& out) = 0;
+  virtual void take(std::vector<core::Arrival>& out) = 0;
+  virtual void take(std::vector<core::TaskCompletion>& out) = 0;
+  virtual void take(std::vector<core::InspectionFailure>& out) = 0;
+  virtual void take(std::vector<core::VehicleState>& out) = 0;
+  virtual void take(std::vector<core::StationStatus>& out) = 0;
+
+  /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
+  virtual bool wait(std::chrono::milliseconds timeout) = 0;
+
+  /// Transport name as the registry knows it ("inproc", ...).
+  [[nodiscard]] virtual std::string transport() const = 0;
+};
+
+}  // namespace yard::transport

@@ -1,0 +1,36 @@
+#pragma once
+/// Transport backends by name, chosen at run time. An unknown or not-built name is an error
+/// that lists the available ones; there is never a silent fallback.
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "yard/transport/bus.hpp"
+#include "yard/transport/inproc_bus.hpp"
+
+namespace yard::transport {
+
+struct BusOptions {
+  int domain_id = 0;                        ///< DDS domain; ignored by inproc
+  std::string profile;                      ///< DDS profile file; ignored by inproc
+  std::shared_ptr<InprocNetwork> network;   ///< inproc: the network to join (required)
+};
+
+class TransportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using BusFactory = std::function<std::unique_ptr<Bus>(const BusOptions&)>;
+
+/// Names of every backend built into this binary, sorted.
+std::vector<std::string> available_transports();
+/// Throws TransportError("unknown transport [x]; available: a, b") for other names.
+std::unique_ptr<Bus> make_bus(const std::string& name, const BusOptions& options);
+/// Backends register themselves here (the DDS ones from their own libraries).
+void register_transport(const std::string& name, BusFactory factory);
+
+}  // namespace yard::transport

@@ -1,0 +1,83 @@
+#include "yard/transport/lockstep.hpp"
+
+namespace yard::transport {
+
+void LockstepInbox::poll() {
+  std::vector<core::RunConfig> configs;
+  bus_.take(configs);
+  run_configs_.insert(run_configs_.end(), configs.begin(), configs.end());
+  std::vector<core::TickMessage> ticks;
+  bus_.take(ticks);
+  for (auto& t : ticks) ticks_[t.tick] = t;
+  std::vector<core::Arrival> arrivals;
+  bus_.take(arrivals);
+  for (auto& a : arrivals) arrivals_[a.tick].push_back(a);
+  std::vector<core::TaskCompletion> completions;
+  bus_.take(completions);
+  for (auto& c : completions) completions_[c.tick].push_back(c);
+  std::vector<core::InspectionFailure> failures;
+  bus_.take(failures);
+  for (auto& f : failures) failures_[f.tick].push_back(f);
+  std::vector<core::VehicleState> states;
+  bus_.take(states);
+  for (auto& v : states) vehicles_[v.tick][v.vehicle] = std::move(v);
+  std::vector<core::StationStatus> statuses;
+  bus_.take(statuses);
+  for (auto& s : statuses) stations_[s.tick][s.station] = std::move(s);
+}
+
+std::optional<core::TickMessage> LockstepInbox::tick(core::Tick k) const {
+  auto it = ticks_.find(k);
+  if (it == ticks_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool LockstepInbox::has_events_of(core::Tick k) const {
+  const auto t = tick(k);
+  if (!t) return false;
+  auto count = [k](const auto& by_tick) {
+    auto it = by_tick.find(k);
+    return it == by_tick.end() ? std::size_t{0} : it->second.size();
+  };
+  return count(arrivals_) >= t->arrivals && count(completions_) >= t->completions && count(failures_) >= t->failures;
+}
+
+std::vector<core::VehicleState> LockstepInbox::vehicle_states(core::Tick t) const {
+  std::vector<core::VehicleState> out;
+  if (auto it = vehicles_.find(t); it != vehicles_.end()) {
+    for (const auto& [id, v] : it->second) out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<core::StationStatus> LockstepInbox::station_statuses(core::Tick t) const {
+  std::vector<core::StationStatus> out;
+  if (auto it = stations_.find(t); it != stations_.end()) {
+    for (const auto& [id, s] : it->second) out.push_back(s);
+  }
+  return out;
+}
+
+core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) const {
+  core::Snapshot s;
+  s.tick = k;
+  s.vehicles = vehicle_states(k - 1);
+  s.stations = station_statuses(k - 1);
+  if (auto it = arrivals_.find(k); it != arrivals_.end()) s.arrivals = it->second;
+  if (auto it = completions_.find(k); it != completions_.end()) s.completions = it->second;
+  if (auto it = failures_.find(k); it != failures_.end()) s.failures = it->second;
+  core::canonicalize(s, yard);
+  return s;
+}
+
+void LockstepInbox::forget_before(core::Tick k) {
+  auto drop = [k](auto& by_tick) { by_tick.erase(by_tick.begin(), by_tick.lower_bound(k - 1)); };
+  drop(ticks_);
+  drop(arrivals_);
+  drop(completions_);
+  drop(failures_);
+  drop(vehicles_);
+  drop(stations_);
+}
+
+}  // namespace yard::transport

@@ -1,0 +1,32 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(yard_test_support STATIC
+  support/trace_checker.cpp
+)
+target_include_directories(yard_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(yard_test_support PUBLIC nlohmann_json::nlohmann_json yard::config PRIVATE yard_warnings)
+
+add_executable(yard_tests
+  main.cpp
+  config/test_yard_file.cpp
+  core/test_assignment.cpp
+  core/test_priority.cpp
+  core/test_space_time_astar.cpp
+  sim/test_determinism.cpp
+  sim/test_invariants.cpp
+  sim/test_outcomes.cpp
+)
+target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard_test_support Catch2::Catch2 yard_warnings)
+
+# Fast cases in the default set; the slow scenario matrix carries the label "slow" (CI runs
+# both: ctest -L slow selects it, ctest -LE slow leaves it out).
+catch_discover_tests(yard_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit: ")
+catch_discover_tests(yard_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow)
+
+if(YARD_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+add_executable(trace-check support/trace_check_main.cpp)
+target_link_libraries(trace-check PRIVATE yard_test_support yard_warnings)

@@ -1,0 +1,74 @@
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "../support/test_yards.hpp"
+#include "../support/trace_checker.hpp"
+#include "yard/sim/run.hpp"
+
+using namespace yard;
+using Catch::Matchers::Contains;
+
+TEST_CASE("an overloaded yard ends in facility failure, with tick and cause", "[sim][failure]") {
+  const auto yard = test::preset("small");
+  sim::RunOptions options;
+  options.world.demand = 400;
+  options.world.seed = 2;
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated}) {
+    INFO(core::to_string(policy));
+    options.world.policy = policy;
+    std::stringstream trace;
+    options.trace = &trace;
+    const auto s = sim::run_in_process(yard, options);
+    CHECK(s.result != sim::RunResult::completed);
+    CHECK(s.failure_tick > 0);
+    CHECK(s.failure_tick < core::kWindowTicks + options.world.drain_limit_ticks);
+    CHECK_FALSE(s.cause.empty());
+    CHECK(s.collisions == 0);
+    const auto report = test::check_trace(trace);
+    CHECK(report.violation_count == 0);
+    CHECK(report.result == sim::to_string(s.result));
+    CHECK(report.end_tick == s.end_tick);
+  }
+}
+
+TEST_CASE("orchestrated strands a vehicle when every place is full", "[sim][failure]") {
+  const auto yard = test::preset("small");
+  sim::RunOptions options;
+  options.world.demand = 400;
+  options.world.seed = 2;
+  options.world.policy = core::PolicyKind::orchestrated;
+  const auto s = sim::run_in_process(yard, options);
+  CHECK(s.result == sim::RunResult::facility_failure);
+  CHECK_THAT(s.cause, Contains("stranded"));
+}
+
+TEST_CASE("a light load completes with every vehicle served", "[sim][outcome]") {
+  const auto yard = test::preset("medium");
+  sim::RunOptions options;
+  options.world.demand = 30;
+  options.world.seed = 4;
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated}) {
+    options.world.policy = policy;
+    const auto s = sim::run_in_process(yard, options);
+    CHECK(s.result == sim::RunResult::completed);
+    CHECK(s.exited + s.failed_inspections == s.arrivals);
+    CHECK(s.throughput_window > 0.0);
+    CHECK(s.throughput_drain > 0.0);
+    // Never above the charging bottleneck: 28 bays / 1 h mean service.
+    CHECK(s.throughput_drain <= 28.0);
+    CHECK(s.mean_time_in_yard_s > 110 * 60 * 0.5);
+    CHECK(s.distance_m > 0.0);
+  }
+}
+
+TEST_CASE("without drain the run stops at the end of the window", "[sim][outcome]") {
+  const auto yard = test::preset("small");
+  sim::RunOptions options;
+  options.world.demand = 60;
+  options.world.seed = 4;
+  options.world.drain = false;
+  const auto s = sim::run_in_process(yard, options);
+  CHECK(s.end_tick == core::kWindowTicks - 1);
+  CHECK(s.exited == s.exited_in_window);
+}

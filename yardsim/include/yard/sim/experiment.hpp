@@ -1,0 +1,53 @@
+#pragma once
+/// The paper's experiment: yards x demand levels x policies x seeds over worker threads,
+/// with runs.csv, summary.csv and the Fig. 2 / Fig. 3 plots. Files appear atomically.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "yard/sim/run.hpp"
+
+namespace yard::sim {
+
+struct ExperimentCell {
+  std::string yard_path;
+  std::string yard_name;
+  std::vector<std::uint32_t> demands;
+};
+
+struct ExperimentOptions {
+  std::string out_dir;
+  std::vector<ExperimentCell> yards;  ///< default: the paper's three presets and demands
+  std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated};
+  std::uint32_t seeds = 30;           ///< seeds 1..seeds
+  unsigned jobs = 2;
+  bool plots = true;
+  bool quiet = false;
+  const std::atomic<bool>* interrupted = nullptr;  ///< set from a signal handler to stop early
+};
+
+/// The paper's grid: small 60/80/100, medium 80/160/225, large 160/225/340.
+std::vector<ExperimentCell> paper_grid();
+
+struct ConfigurationSummary {
+  std::string yard;
+  std::uint32_t demand = 0;
+  core::PolicyKind policy = core::PolicyKind::orchestrated;
+  std::uint32_t runs = 0;
+  std::uint32_t failures = 0;  ///< facility failures and gridlocks
+  std::uint32_t gridlocks = 0;
+  double throughput_window_mean = 0, throughput_window_ci95 = 0;
+  double throughput_drain_mean = 0, throughput_drain_ci95 = 0;
+  double time_in_yard_s = 0, distance_m = 0;
+  std::uint64_t collisions = 0;
+};
+
+std::vector<ConfigurationSummary> summarize(const std::vector<RunSummary>& runs);
+
+/// Runs the grid and writes the files. Returns false if interrupted (nothing complete written).
+bool run_experiment(const ExperimentOptions& options);
+
+}  // namespace yard::sim

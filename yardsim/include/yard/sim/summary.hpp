@@ -1,0 +1,46 @@
+#pragma once
+/// What one run measured, and how it is printed.
+
+#include <array>
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "yard/core/messages.hpp"
+
+namespace yard::sim {
+
+enum class RunResult : std::uint8_t { completed, facility_failure, gridlock };
+const char* to_string(RunResult result);
+
+struct RunSummary {
+  std::string yard;
+  std::uint32_t demand = 0;
+  core::PolicyKind policy = core::PolicyKind::orchestrated;
+  std::uint64_t seed = 0;
+  RunResult result = RunResult::completed;
+  core::Tick end_tick = 0;
+  core::Tick failure_tick = -1;  ///< -1 unless the run failed
+  std::string cause;             ///< why it failed, empty when completed
+  std::uint32_t arrivals = 0;
+  std::uint32_t exited = 0;
+  std::uint32_t exited_in_window = 0;
+  std::uint32_t failed_inspections = 0;
+  std::uint32_t waited_outside = 0;  ///< arrivals that found the entrance occupied
+  double throughput_window = 0.0;    ///< exits in the 5-hour window per hour
+  double throughput_drain = 0.0;     ///< exits per hour from first arrival to last exit
+  double mean_time_in_yard_s = 0.0;  ///< over exited vehicles, arrival to exit
+  double distance_m = 0.0;           ///< driven by all vehicles
+  std::array<double, core::kStationKindCount> utilization{};  ///< busy bay share by kind
+  std::uint32_t collisions = 0;      ///< shared road cells and swaps
+  std::uint32_t capacity_violations = 0;
+  std::uint32_t illegal_moves = 0;
+  std::uint64_t replans = 0;         ///< ticks on which the plan was recomputed
+};
+
+nlohmann::ordered_json to_json(const RunSummary& summary);
+void print_text(std::ostream& out, const RunSummary& summary);
+
+}  // namespace yard::sim

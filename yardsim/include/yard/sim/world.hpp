@@ -1,0 +1,89 @@
+#pragma once
+/// The world: arrivals (Poisson), task completions (Table I), inspection failures, the
+/// clock, and ground truth (collisions, capacity, facility failure, gridlock), metrics and
+/// the trace. Just another participant on the Bus. Not thread-safe.
+
+#include <cstdint>
+#include <vector>
+
+#include "yard/core/messages.hpp"
+#include "yard/sim/summary.hpp"
+#include "yard/sim/trace.hpp"
+#include "yard/transport/bus.hpp"
+
+namespace yard::sim {
+
+struct WorldConfig {
+  std::uint32_t demand = 60;  ///< expected arrivals in the window (rate demand / 5 h)
+  core::PolicyKind policy = core::PolicyKind::orchestrated;
+  std::uint64_t seed = 1;
+  bool drain = true;  ///< after the window, run until every vehicle has left
+  core::Tick window_ticks = core::kWindowTicks;
+  core::Tick gridlock_ticks = core::ticks_from_seconds(30 * 60);  ///< no road vehicle moved this long
+  core::Tick drain_limit_ticks = 4 * core::kWindowTicks;          ///< give up draining after this
+  double inspection_failure_rate = 0.005;
+};
+
+/// Table I service times, minutes (mean, standard deviation), by station kind.
+struct ServiceTime {
+  double mean_minutes;
+  double sd_minutes;
+};
+ServiceTime service_time(core::StationKind kind);
+
+/// Arrival ticks of a run: a Poisson process of rate demand / window over the window.
+std::vector<core::Arrival> arrival_schedule(const WorldConfig& config);
+
+class World {
+ public:
+  /// `bus` and `trace` (may be null) must outlive the world.
+  World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, TraceWriter* trace);
+
+  [[nodiscard]] core::RunConfig run_config() const;
+  /// Publishes RunConfig and writes the trace header.
+  void start();
+  /// Publishes the events of tick k, then Tick k.
+  void begin_tick(core::Tick k);
+  /// Reads every state of tick k, checks ground truth, records metrics and the trace.
+  /// Returns true when the run is over; then call finish(k).
+  bool end_tick(core::Tick k);
+  /// Publishes the final Tick k+1 and writes the end of the trace.
+  void finish(core::Tick k);
+  [[nodiscard]] const RunSummary& summary() const { return summary_; }
+  /// Ids 0..vehicle_capacity()-1 may arrive in this run.
+  [[nodiscard]] std::uint32_t vehicle_capacity() const { return static_cast<std::uint32_t>(schedule_.size()); }
+
+ private:
+  struct Vehicle {
+    bool arrived = false;
+    bool active = false;
+    bool has_last = false;
+    core::VehicleState last;
+    core::Tick task_end = -1;
+    core::StationId task_station = core::kNoStation;
+    std::uint32_t parking_visits = 0;
+    core::Tick entered = -1;
+    core::Tick exited = -1;
+  };
+  void check_vehicle(core::Tick k, const core::VehicleState& state, Vehicle& record);
+  void start_task(core::Tick k, const core::VehicleState& state, Vehicle& record);
+  void fail(core::Tick k, RunResult result, std::string cause);
+
+  const core::Yard& yard_;
+  transport::Bus& bus_;
+  WorldConfig config_;
+  TraceWriter* trace_;
+  std::vector<core::Arrival> schedule_;
+  std::size_t next_arrival_ = 0;
+  std::vector<Vehicle> vehicles_;
+  RunSummary summary_;
+  bool over_ = false;
+  core::Tick last_road_move_ = 0;
+  core::Tick first_arrival_ = -1;
+  core::Tick last_exit_ = -1;
+  double time_in_yard_ticks_ = 0.0;
+  std::array<double, core::kStationKindCount> busy_bay_ticks_{};
+  core::Tick measured_ticks_ = 0;
+};
+
+}  // namespace yard::sim

@@ -1,0 +1,266 @@
+#include "yard/sim/experiment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "yard/config/yard_file.hpp"
+
+namespace yard::sim {
+namespace fs = std::filesystem;
+namespace {
+
+/// Two-sided 95 % Student t quantile for `df` degrees of freedom.
+double t95(std::uint32_t df) {
+  static const double table[] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                 2.201,  2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080,
+                                 2.074,  2.069,  2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df == 0) return 0.0;
+  if (df <= 30) return table[df];
+  if (df <= 40) return 2.021;
+  if (df <= 60) return 2.000;
+  if (df <= 120) return 1.980;
+  return 1.960;
+}
+
+void mean_ci(const std::vector<double>& xs, double& mean, double& ci) {
+  mean = 0;
+  ci = 0;
+  if (xs.empty()) return;
+  for (double x : xs) mean += x;
+  mean /= static_cast<double>(xs.size());
+  if (xs.size() < 2) return;
+  double ss = 0;
+  for (double x : xs) ss += (x - mean) * (x - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(xs.size() - 1));
+  ci = t95(static_cast<std::uint32_t>(xs.size() - 1)) * sd / std::sqrt(static_cast<double>(xs.size()));
+}
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string quoted = "\"";
+  for (char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+/// Writes `path` via `path.partial` and a rename, so a reader never sees half a file.
+void write_atomically(const fs::path& path, const std::string& content) {
+  const fs::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + partial.string());
+    out << content;
+    if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
+  }
+  fs::rename(partial, path);
+}
+
+std::string runs_csv(const std::vector<RunSummary>& runs) {
+  std::ostringstream out;
+  out << std::setprecision(10);
+  out << "yard,demand,policy,seed,result,failure_tick,arrivals,exited,exited_in_window,throughput_window,"
+         "throughput_drain,mean_time_in_yard_s,distance_m,collisions,capacity_violations,illegal_moves,"
+         "failed_inspections,waited_outside,replans,cause\n";
+  for (const auto& r : runs) {
+    out << r.yard << ',' << r.demand << ',' << core::to_string(r.policy) << ',' << r.seed << ',' << to_string(r.result)
+        << ',' << r.failure_tick << ',' << r.arrivals << ',' << r.exited << ',' << r.exited_in_window << ','
+        << r.throughput_window << ',' << r.throughput_drain << ',' << r.mean_time_in_yard_s << ',' << r.distance_m
+        << ',' << r.collisions << ',' << r.capacity_violations << ',' << r.illegal_moves << ','
+        << r.failed_inspections << ',' << r.waited_outside << ',' << r.replans << ',' << csv_text(r.cause) << '\n';
+  }
+  return out.str();
+}
+
+std::string summary_csv(const std::vector<ConfigurationSummary>& rows) {
+  std::ostringstream out;
+  out << std::setprecision(6);
+  out << "yard,demand,policy,runs,failures,gridlocks,throughput_window_mean,throughput_window_ci95,"
+         "throughput_drain_mean,throughput_drain_ci95,mean_time_in_yard_s,distance_m,collisions\n";
+  for (const auto& r : rows) {
+    out << r.yard << ',' << r.demand << ',' << core::to_string(r.policy) << ',' << r.runs << ',' << r.failures << ','
+        << r.gridlocks << ',' << r.throughput_window_mean << ',' << r.throughput_window_ci95 << ','
+        << r.throughput_drain_mean << ',' << r.throughput_drain_ci95 << ',' << r.time_in_yard_s << ','
+        << r.distance_m << ',' << r.collisions << '\n';
+  }
+  return out.str();
+}
+
+void draw_plots(const fs::path& dir, const std::vector<ConfigurationSummary>& rows) {
+  // One data row per yard x demand: label, then mean and interval (throughput) or failure
+  // count for isolated and orchestrated.
+  std::map<std::pair<std::string, std::uint32_t>, std::map<core::PolicyKind, ConfigurationSummary>> table;
+  std::vector<std::pair<std::string, std::uint32_t>> order;
+  for (const auto& r : rows) {
+    const auto key = std::make_pair(r.yard, r.demand);
+    if (table.find(key) == table.end()) order.push_back(key);
+    table[key][r.policy] = r;
+  }
+  std::ostringstream data;
+  for (const auto& key : order) {
+    auto& cell = table[key];
+    data << '"' << key.first << "\\n" << key.second << '"';
+    for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated}) {
+      const auto& c = cell[policy];
+      data << ' ' << c.throughput_window_mean << ' ' << c.throughput_window_ci95 << ' ' << c.failures;
+    }
+    data << '\n';
+  }
+  write_atomically(dir / ".plot-data", data.str());
+  std::ostringstream script;
+  const std::string data_file = (dir / ".plot-data").string();
+  for (const std::string ext : {"png", "svg"}) {
+    script << (ext == "png" ? "set terminal pngcairo size 1000,520 font ',10'\n"
+                            : "set terminal svg size 1000,520 dynamic font ',10'\n")
+           << "set style data histograms\nset style fill solid 0.8 border -1\nset grid ytics\n"
+           << "set key top left\nset xtics nomirror\nset boxwidth 0.9\n";
+    script << "set output '" << (dir / ("throughput." + ext + ".partial")).string() << "'\n"
+           << "set title 'Vehicle throughput in the 5-hour window (mean over successful runs, 95 % interval)'\n"
+           << "set ylabel 'vehicles per hour'\nset style histogram errorbars gap 2 lw 1\nset yrange [0:*]\n"
+           << "plot '" << data_file << "' using 2:3:xtic(1) title 'isolated' lc rgb '#c0504d', '' using 5:6 title "
+           << "'orchestrated' lc rgb '#4f81bd'\n";
+    script << "set output '" << (dir / ("failures." + ext + ".partial")).string() << "'\n"
+           << "set title 'Facility failures and gridlocks per configuration'\nset ylabel 'failed runs'\n"
+           << "set style histogram clustered gap 2\nset yrange [0:*]\n"
+           << "plot '" << data_file << "' using 4:xtic(1) title 'isolated' lc rgb '#c0504d', '' using 7 title "
+           << "'orchestrated' lc rgb '#4f81bd'\nunset output\n";
+  }
+  const fs::path script_path = dir / ".plot.gp";
+  write_atomically(script_path, script.str());
+  const std::string command = "gnuplot '" + script_path.string() + "' 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("cannot start gnuplot");
+  std::string output;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  if (status != 0) {
+    throw std::runtime_error("gnuplot failed (is gnuplot-nox installed?): " + output);
+  }
+  for (const std::string name : {"throughput", "failures"}) {
+    for (const std::string ext : {"png", "svg"}) {
+      fs::rename(dir / (name + "." + ext + ".partial"), dir / (name + "." + ext));
+    }
+  }
+  fs::remove(script_path);
+  fs::remove(dir / ".plot-data");
+}
+
+}  // namespace
+
+std::vector<ExperimentCell> paper_grid() {
+  return {{"small", "small", {60, 80, 100}}, {"medium", "medium", {80, 160, 225}}, {"large", "large", {160, 225, 340}}};
+}
+
+std::vector<ConfigurationSummary> summarize(const std::vector<RunSummary>& runs) {
+  std::vector<ConfigurationSummary> rows;
+  std::map<std::tuple<std::string, std::uint32_t, core::PolicyKind>, std::vector<const RunSummary*>> groups;
+  std::vector<std::tuple<std::string, std::uint32_t, core::PolicyKind>> order;
+  for (const auto& r : runs) {
+    const auto key = std::make_tuple(r.yard, r.demand, r.policy);
+    if (groups.find(key) == groups.end()) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  for (const auto& key : order) {
+    ConfigurationSummary c;
+    std::tie(c.yard, c.demand, c.policy) = key;
+    std::vector<double> window, drain, time, distance;
+    for (const RunSummary* r : groups[key]) {
+      ++c.runs;
+      c.collisions += r->collisions;
+      if (r->result != RunResult::completed) {
+        ++c.failures;
+        if (r->result == RunResult::gridlock) ++c.gridlocks;
+        continue;
+      }
+      window.push_back(r->throughput_window);
+      drain.push_back(r->throughput_drain);
+      time.push_back(r->mean_time_in_yard_s);
+      distance.push_back(r->distance_m);
+    }
+    double unused = 0;
+    mean_ci(window, c.throughput_window_mean, c.throughput_window_ci95);
+    mean_ci(drain, c.throughput_drain_mean, c.throughput_drain_ci95);
+    mean_ci(time, c.time_in_yard_s, unused);
+    mean_ci(distance, c.distance_m, unused);
+    rows.push_back(c);
+  }
+  return rows;
+}
+
+bool run_experiment(const ExperimentOptions& options) {
+  const fs::path dir(options.out_dir);
+  fs::create_directories(dir);
+  struct Job {
+    std::size_t yard;
+    std::uint32_t demand;
+    core::PolicyKind policy;
+    std::uint64_t seed;
+  };
+  const auto cells = options.yards.empty() ? paper_grid() : options.yards;
+  std::vector<std::unique_ptr<core::Yard>> yards;
+  for (const auto& cell : cells) {
+    yards.push_back(std::make_unique<core::Yard>(config::load_yard_file(config::resolve_yard_path(cell.yard_path))));
+  }
+  std::vector<Job> jobs;
+  for (std::size_t y = 0; y < cells.size(); ++y) {
+    for (std::uint32_t demand : cells[y].demands) {
+      for (core::PolicyKind policy : options.policies) {
+        for (std::uint64_t seed = 1; seed <= options.seeds; ++seed) jobs.push_back({y, demand, policy, seed});
+      }
+    }
+  }
+  std::vector<RunSummary> results(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex progress;
+  std::exception_ptr error;
+  auto worker = [&] {
+    while (true) {
+      if (options.interrupted != nullptr && options.interrupted->load()) return;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      const Job& job = jobs[i];
+      RunOptions run;
+      run.world.demand = job.demand;
+      run.world.policy = job.policy;
+      run.world.seed = job.seed;
+      try {
+        results[i] = run_in_process(*yards[job.yard], run);
+      } catch (...) {
+        std::lock_guard lock(progress);
+        if (!error) error = std::current_exception();
+        next = jobs.size();
+        return;
+      }
+      const std::size_t finished = ++done;
+      if (!options.quiet) {
+        std::lock_guard lock(progress);
+        std::cerr << "[" << finished << "/" << jobs.size() << "] " << results[i].yard << " " << job.demand << " "
+                  << core::to_string(job.policy) << " seed " << job.seed << ": " << to_string(results[i].result)
+                  << ", " << std::fixed << std::setprecision(2) << results[i].throughput_window << " veh/h\n";
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < std::max(1U, options.jobs); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  if (done.load() != jobs.size()) return false;
+  const auto rows = summarize(results);
+  write_atomically(dir / "runs.csv", runs_csv(results));
+  write_atomically(dir / "summary.csv", summary_csv(rows));
+  if (options.plots) draw_plots(dir, rows);
+  return true;
+}
+
+}  // namespace yard::sim

@@ -1,0 +1,73 @@
+#include "yard/sim/summary.hpp"
+
+#include <iomanip>
+
+namespace yard::sim {
+
+const char* to_string(RunResult result) {
+  switch (result) {
+    case RunResult::completed: return "completed";
+    case RunResult::facility_failure: return "facility_failure";
+    case RunResult::gridlock: return "gridlock";
+  }
+  return "?";
+}
+
+nlohmann::ordered_json to_json(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["yard"] = s.yard;
+  j["demand"] = s.demand;
+  j["policy"] = core::to_string(s.policy);
+  j["seed"] = s.seed;
+  j["result"] = to_string(s.result);
+  j["end_tick"] = s.end_tick;
+  j["failure_tick"] = s.failure_tick >= 0 ? nlohmann::ordered_json(s.failure_tick) : nlohmann::ordered_json(nullptr);
+  j["cause"] = s.cause;
+  j["arrivals"] = s.arrivals;
+  j["exited"] = s.exited;
+  j["exited_in_window"] = s.exited_in_window;
+  j["failed_inspections"] = s.failed_inspections;
+  j["waited_outside"] = s.waited_outside;
+  j["throughput_window"] = s.throughput_window;
+  j["throughput_drain"] = s.throughput_drain;
+  j["mean_time_in_yard_s"] = s.mean_time_in_yard_s;
+  j["distance_m"] = s.distance_m;
+  nlohmann::ordered_json u;
+  for (int k = 0; k < core::kStationKindCount; ++k) {
+    u[core::to_string(static_cast<core::StationKind>(k))] = s.utilization[static_cast<std::size_t>(k)];
+  }
+  j["utilization"] = u;
+  j["collisions"] = s.collisions;
+  j["capacity_violations"] = s.capacity_violations;
+  j["illegal_moves"] = s.illegal_moves;
+  j["replans"] = s.replans;
+  return j;
+}
+
+void print_text(std::ostream& out, const RunSummary& s) {
+  out << std::fixed << std::setprecision(2);
+  out << "yard " << s.yard << ", demand " << s.demand << ", policy " << core::to_string(s.policy) << ", seed "
+      << s.seed << "\n";
+  out << "  result              " << to_string(s.result);
+  if (s.failure_tick >= 0) {
+    out << " at tick " << s.failure_tick << " (" << core::seconds_from_ticks(s.failure_tick) / 3600.0 << " h): " << s.cause;
+  }
+  out << "\n";
+  out << "  arrivals            " << s.arrivals << " (" << s.waited_outside << " waited outside the entrance)\n";
+  out << "  exited              " << s.exited << " (" << s.exited_in_window << " within the 5 h window), "
+      << s.failed_inspections << " failed inspection\n";
+  out << "  throughput          " << s.throughput_window << " vehicles/h in the window, " << s.throughput_drain
+      << " vehicles/h first arrival to last exit\n";
+  out << "  mean time in yard   " << s.mean_time_in_yard_s / 60.0 << " min\n";
+  out << "  distance driven     " << s.distance_m / 1000.0 << " km\n";
+  out << "  utilization        ";
+  for (int k = 0; k < core::kStationKindCount; ++k) {
+    out << " " << core::to_string(static_cast<core::StationKind>(k)) << " "
+        << 100.0 * s.utilization[static_cast<std::size_t>(k)] << "%";
+  }
+  out << "\n";
+  out << "  collisions          " << s.collisions << ", capacity violations " << s.capacity_violations
+      << ", illegal moves " << s.illegal_moves << "\n";
+}
+
+}  // namespace yard::sim

@@ -1,0 +1,322 @@
+#include "yard/sim/world.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "yard/core/station_rules.hpp"
+#include "yard/sim/random.hpp"
+
+namespace yard::sim {
+
+ServiceTime service_time(core::StationKind kind) {
+  switch (kind) {
+    case core::StationKind::charging: return {60.0, 30.0};
+    case core::StationKind::cleaning: return {20.0, 2.0};
+    case core::StationKind::inspection: return {10.0, 2.0};
+    case core::StationKind::loading: return {20.0, 2.0};
+    case core::StationKind::parking: return {2.0, 2.0};
+  }
+  return {0.0, 0.0};
+}
+
+std::vector<core::Arrival> arrival_schedule(const WorldConfig& config) {
+  std::vector<core::Arrival> schedule;
+  if (config.demand == 0) return schedule;
+  Random arrivals(config.seed, Stream::arrivals);
+  const double window_s = core::seconds_from_ticks(config.window_ticks);
+  const double mean_gap_s = window_s / static_cast<double>(config.demand);
+  double t = 0.0;
+  while (true) {
+    t += arrivals.exponential(mean_gap_s);
+    if (t >= window_s) break;
+    core::Arrival a;
+    a.vehicle = static_cast<core::VehicleId>(schedule.size());
+    a.tick = std::min<core::Tick>(static_cast<core::Tick>(t * 1000.0 / static_cast<double>(core::kTickMilliseconds)),
+                                  config.window_ticks - 1);
+    Random attributes(config.seed, Stream::vehicle_attributes, a.vehicle);
+    const double charge_minutes = attributes.truncated_normal(60.0, 30.0, 0.0, 120.0);
+    a.charge_need = core::ticks_from_seconds(charge_minutes * 60.0);
+    a.trust_micro = static_cast<std::int32_t>(attributes.uniform_int(0, 10'000'000));
+    schedule.push_back(a);
+  }
+  return schedule;
+}
+
+World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, TraceWriter* trace)
+    : yard_(yard), bus_(bus), config_(config), trace_(trace), schedule_(arrival_schedule(config)),
+      vehicles_(schedule_.size()) {
+  summary_.yard = yard.name();
+  summary_.demand = config.demand;
+  summary_.policy = config.policy;
+  summary_.seed = config.seed;
+}
+
+core::RunConfig World::run_config() const {
+  core::RunConfig c;
+  c.run_id = config_.seed ^ (yard_.hash() * 31) ^ (static_cast<std::uint64_t>(config_.demand) << 48) ^
+             static_cast<std::uint64_t>(config_.policy);
+  c.yard_name = yard_.name();
+  c.yard_hash = yard_.hash();
+  c.seed = config_.seed;
+  c.policy = config_.policy;
+  c.demand = config_.demand;
+  c.window_ticks = config_.window_ticks;
+  c.vehicle_capacity = vehicle_capacity();
+  return c;
+}
+
+void World::start() {
+  bus_.publish(run_config());
+  if (trace_ != nullptr) trace_->header(yard_, config_.seed, config_.policy, config_.demand);
+}
+
+void World::begin_tick(core::Tick k) {
+  core::TickMessage tick;
+  tick.tick = k;
+  while (next_arrival_ < schedule_.size() && schedule_[next_arrival_].tick == k) {
+    const auto& a = schedule_[next_arrival_++];
+    bus_.publish(a);
+    auto& v = vehicles_[a.vehicle];
+    v.arrived = true;
+    v.active = true;
+    ++summary_.arrivals;
+    ++tick.arrivals;
+    if (first_arrival_ < 0) first_arrival_ = k;
+  }
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    auto& v = vehicles_[id];
+    if (!v.active || v.task_end != k) continue;
+    const auto vehicle = static_cast<core::VehicleId>(id);
+    bus_.publish(core::TaskCompletion{vehicle, v.task_station, k});
+    ++tick.completions;
+    if (trace_ != nullptr) trace_->task(yard_, k, vehicle, v.task_station, false);
+    if (yard_.station(v.task_station).kind == core::StationKind::inspection) {
+      Random draw(config_.seed, Stream::inspection_failure, vehicle);
+      if (draw.uniform() < config_.inspection_failure_rate) {
+        bus_.publish(core::InspectionFailure{vehicle, v.task_station, k});
+        ++tick.failures;
+        ++summary_.failed_inspections;
+      }
+    }
+    v.task_end = -1;
+  }
+  std::uint32_t expected = 0;
+  for (const auto& v : vehicles_) expected += v.has_last && v.active ? 1U : 0U;
+  tick.vehicles_expected = expected;
+  bus_.publish(tick);
+}
+
+void World::start_task(core::Tick k, const core::VehicleState& state, Vehicle& record) {
+  const auto& station = yard_.station(state.station);
+  if (trace_ != nullptr) trace_->task(yard_, k, state.vehicle, state.station, true);
+  record.task_station = state.station;
+  if (station.kind == core::StationKind::parking && state.failed_inspection) {
+    record.task_end = -1;  // stays for the rest of the run
+    return;
+  }
+  core::Tick duration = 0;
+  if (station.kind == core::StationKind::charging) {
+    duration = schedule_[state.vehicle].charge_need;
+  } else {
+    const ServiceTime st = service_time(station.kind);
+    const std::uint64_t visit = station.kind == core::StationKind::parking ? record.parking_visits++ : 0;
+    Random draw(config_.seed, Stream::service, state.vehicle,
+                static_cast<std::uint64_t>(station.kind) * 1'000'003ULL + visit);
+    duration = core::ticks_from_seconds(draw.truncated_normal(st.mean_minutes, st.sd_minutes, 0.0, 1e9) * 60.0);
+  }
+  record.task_end = k + std::max<core::Tick>(duration, 1);
+}
+
+void World::fail(core::Tick k, RunResult result, std::string cause) {
+  if (over_) return;
+  over_ = true;
+  summary_.result = result;
+  summary_.failure_tick = k;
+  summary_.cause = std::move(cause);
+}
+
+void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& record) {
+  const bool on_road_now = core::is_on_road(s);
+  if (record.has_last) {
+    const auto& prev = record.last;
+    const bool on_road_before = core::is_on_road(prev);
+    if (on_road_before && on_road_now) {
+      if (prev.cell != s.cell) {
+        if (!yard_.can_move(prev.cell, s.cell)) ++summary_.illegal_moves;
+        summary_.distance_m += core::kCellMeters;
+        last_road_move_ = k;
+      }
+    } else if (on_road_before && core::is_inside(s)) {
+      if (s.station >= yard_.stations().size() || prev.cell != yard_.station(s.station).gate) ++summary_.illegal_moves;
+    } else if (core::is_inside(prev) && s.status == core::VehicleStatus::stranded && s.station == prev.station) {
+      // stays in its bay, with nowhere to go
+    } else if (core::is_inside(prev) && on_road_now) {
+      if (s.cell != yard_.station(prev.station).exit) ++summary_.illegal_moves;
+      summary_.distance_m += core::kCellMeters;
+      last_road_move_ = k;
+    } else if (prev.status == core::VehicleStatus::waiting_outside && on_road_now) {
+      if (s.cell != yard_.entrance()) ++summary_.illegal_moves;
+      record.entered = k;
+      if (k > schedule_[s.vehicle].tick + 1) ++summary_.waited_outside;
+      last_road_move_ = k;
+    } else if (on_road_before && s.status == core::VehicleStatus::exited) {
+      if (prev.cell != yard_.exit()) ++summary_.illegal_moves;
+    } else if (core::is_inside(prev) && core::is_inside(s) && prev.station != s.station) {
+      ++summary_.illegal_moves;
+    }
+    const bool new_task = core::is_inside(s) && (!core::is_inside(prev) || prev.station != s.station);
+    if (new_task) start_task(k, s, record);
+    if (trace_ != nullptr && (prev.cell != s.cell || prev.status != s.status || prev.station != s.station)) {
+      trace_->vehicle(yard_, k, s);
+    }
+  } else {
+    // A new vehicle waits outside or, when the entrance is free, drives straight onto it.
+    if (on_road_now && s.cell == yard_.entrance()) {
+      record.entered = k;
+      last_road_move_ = k;
+    } else if (s.status != core::VehicleStatus::waiting_outside) {
+      ++summary_.illegal_moves;
+    }
+    if (trace_ != nullptr) trace_->vehicle(yard_, k, s);
+  }
+  if (s.status == core::VehicleStatus::exited) {
+    record.active = false;
+    record.exited = k;
+    ++summary_.exited;
+    if (k < config_.window_ticks) ++summary_.exited_in_window;
+    time_in_yard_ticks_ += static_cast<double>(k - schedule_[s.vehicle].tick);
+    last_exit_ = k;
+  }
+  if (s.status == core::VehicleStatus::stranded) {
+    std::string where = "at the entrance";
+    if (s.station < yard_.stations().size()) where = "leaving " + yard_.station(s.station).name;
+    else if (s.cell.on_grid()) where = "at [" + std::to_string(s.cell.x) + ", " + std::to_string(s.cell.y) + "]";
+    fail(k, RunResult::facility_failure,
+         "vehicle " + std::to_string(s.vehicle) + " stranded " + where + ": no station it may enter and no parking with room");
+  }
+  record.last = s;
+  record.has_last = true;
+}
+
+bool World::end_tick(core::Tick k) {
+  std::vector<core::VehicleState> states;
+  bus_.take(states);
+  {  // the world reads only vehicle states; drop the rest of what it received
+    std::vector<core::RunConfig> a;
+    std::vector<core::TickMessage> b;
+    std::vector<core::Arrival> c;
+    std::vector<core::TaskCompletion> d;
+    std::vector<core::InspectionFailure> e;
+    std::vector<core::StationStatus> f;
+    bus_.take(a);
+    bus_.take(b);
+    bus_.take(c);
+    bus_.take(d);
+    bus_.take(e);
+    bus_.take(f);
+  }
+  std::erase_if(states, [k](const core::VehicleState& s) { return s.tick != k; });
+  std::sort(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
+  std::size_t expected = 0;
+  for (const auto& v : vehicles_) expected += v.active ? 1U : 0U;
+  for (std::size_t i = 0; i + 1 < states.size(); ++i) {
+    if (states[i].vehicle == states[i + 1].vehicle) {
+      throw std::runtime_error("[yard::sim::World::end_tick] two states of vehicle " +
+                               std::to_string(states[i].vehicle) + " at tick " + std::to_string(k));
+    }
+  }
+  if (states.size() != expected) {
+    std::string missing;
+    for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+      if (!vehicles_[id].active) continue;
+      const bool found = std::any_of(states.begin(), states.end(), [&](const auto& s) { return s.vehicle == id; });
+      if (!found) missing += (missing.empty() ? "" : ", ") + std::to_string(id);
+    }
+    throw std::runtime_error("[yard::sim::World::end_tick] tick " + std::to_string(k) + ": no state from vehicle(s) " +
+                             (missing.empty() ? std::string("(unexpected extra states)") : missing));
+  }
+  const auto nobody = static_cast<core::VehicleId>(-1);
+  const auto cells = static_cast<std::size_t>(yard_.cell_count());
+  std::vector<core::VehicleId> road_before(cells, nobody);
+  std::vector<core::VehicleId> road_now(cells, nobody);
+  std::vector<core::Cell> cell_before(states.size(), core::kOffRoad);
+  std::vector<int> inside(yard_.stations().size(), 0);
+  bool any_on_road = false;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto& s = states[i];
+    if (s.vehicle >= vehicles_.size() || !vehicles_[s.vehicle].arrived) {
+      throw std::runtime_error("[yard::sim::World::end_tick] state from vehicle " + std::to_string(s.vehicle) +
+                               " that never arrived");
+    }
+    const auto& record = vehicles_[s.vehicle];
+    if (record.has_last && core::is_on_road(record.last) && yard_.contains(record.last.cell)) {
+      cell_before[i] = record.last.cell;
+      road_before[static_cast<std::size_t>(yard_.index(record.last.cell))] = s.vehicle;
+    }
+  }
+  for (const auto& s : states) {
+    check_vehicle(k, s, vehicles_[s.vehicle]);
+    if (core::is_on_road(s) && yard_.contains(s.cell)) {
+      any_on_road = true;
+      auto& slot = road_now[static_cast<std::size_t>(yard_.index(s.cell))];
+      if (slot != nobody) ++summary_.collisions;
+      slot = s.vehicle;
+    }
+    if (core::is_inside(s) && s.station < inside.size()) ++inside[s.station];
+  }
+  // A swap: vehicle a drove p -> q while b drove q -> p. Counted once, from the lower id.
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto& s = states[i];
+    if (!cell_before[i].on_grid() || !core::is_on_road(s) || cell_before[i] == s.cell) continue;
+    const core::VehicleId other = road_before[static_cast<std::size_t>(yard_.index(s.cell))];
+    if (other == nobody || other <= s.vehicle) continue;
+    if (road_now[static_cast<std::size_t>(yard_.index(cell_before[i]))] == other) ++summary_.collisions;
+  }
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    const auto& station = yard_.station(static_cast<core::StationId>(i));
+    if (inside[i] > station.capacity) ++summary_.capacity_violations;
+    busy_bay_ticks_[static_cast<std::size_t>(station.kind)] += inside[i];
+  }
+  ++measured_ticks_;
+  if (!any_on_road) last_road_move_ = k;
+  if (any_on_road && k - last_road_move_ >= config_.gridlock_ticks) {
+    fail(k, RunResult::gridlock, "no vehicle on the road moved for " +
+                                     std::to_string(core::seconds_from_ticks(config_.gridlock_ticks) / 60.0) + " min");
+  }
+  const bool all_arrived = next_arrival_ == schedule_.size() && k >= config_.window_ticks - 1;
+  bool anyone_left = false;
+  for (const auto& v : vehicles_) {
+    anyone_left = anyone_left || (v.active && v.last.status != core::VehicleStatus::failed_inspection);
+  }
+  if (!over_ && all_arrived && !anyone_left) over_ = true;
+  if (!over_ && !config_.drain && k >= config_.window_ticks - 1) over_ = true;
+  if (!over_ && k >= config_.window_ticks + config_.drain_limit_ticks) {
+    fail(k, RunResult::gridlock, "vehicles still in the yard after the drain limit");
+  }
+  return over_;
+}
+
+void World::finish(core::Tick k) {
+  core::TickMessage final_tick;
+  final_tick.tick = k + 1;
+  final_tick.final_tick = true;
+  bus_.publish(final_tick);
+  summary_.end_tick = k;
+  const double window_hours = core::seconds_from_ticks(config_.window_ticks) / 3600.0;
+  summary_.throughput_window = static_cast<double>(summary_.exited_in_window) / window_hours;
+  if (summary_.exited > 0 && last_exit_ > first_arrival_) {
+    summary_.throughput_drain =
+        static_cast<double>(summary_.exited) / (core::seconds_from_ticks(last_exit_ - first_arrival_) / 3600.0);
+    summary_.mean_time_in_yard_s = core::seconds_from_ticks(1) * time_in_yard_ticks_ / summary_.exited;
+  }
+  for (int kind = 0; kind < core::kStationKindCount; ++kind) {
+    const int capacity = yard_.capacity_of(static_cast<core::StationKind>(kind));
+    if (capacity > 0 && measured_ticks_ > 0) {
+      summary_.utilization[static_cast<std::size_t>(kind)] =
+          busy_bay_ticks_[static_cast<std::size_t>(kind)] / (static_cast<double>(capacity) * measured_ticks_);
+    }
+  }
+  if (trace_ != nullptr) trace_->end(summary_);
+}
+
+}  // namespace yard::sim
