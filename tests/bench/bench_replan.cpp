@@ -1,0 +1,84 @@
+// One full re-plan (priorities, assignment, prioritized Space-Time A* for every vehicle that
+// needs a path) of the large yard at 340-vehicle demand, on real snapshots of a run.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "recorded_run.hpp"
+#include "yard/config/yard_file.hpp"
+
+namespace {
+
+using namespace yard;
+
+struct Recorded {
+  core::Yard yard = config::load_yard_file(config::resolve_yard_path("large"));
+  std::vector<core::Snapshot> snapshots;
+  std::size_t busiest = 0;
+  std::size_t busiest_planned = 0;
+  Recorded() {
+    sim::WorldConfig c;
+    c.demand = 340;
+    c.seed = 1;
+    c.policy = core::PolicyKind::orchestrated;
+    snapshots = bench::record_snapshots(yard, c);
+    for (auto& s : snapshots) s = bench::forcing_replan(std::move(s));
+    core::OrchestratedConfig config;
+    for (std::size_t i = 0; i < snapshots.size(); ++i) {
+      const auto plan = core::plan_tick(yard, config, snapshots[i]);
+      if (plan.planned > busiest_planned) {
+        busiest_planned = plan.planned;
+        busiest = i;
+      }
+    }
+  }
+};
+
+const Recorded& recorded() {
+  static const Recorded r;
+  return r;
+}
+
+void BM_FullReplanBusiestTick(benchmark::State& state) {
+  const auto& r = recorded();
+  const core::OrchestratedConfig config;
+  std::size_t expansions = 0;
+  for (auto _ : state) {
+    auto plan = core::plan_tick(r.yard, config, r.snapshots[r.busiest]);
+    expansions = plan.expansions;
+    benchmark::DoNotOptimize(plan);
+  }
+  state.counters["vehicles_planned"] = static_cast<double>(r.busiest_planned);
+  state.counters["vehicles_present"] = static_cast<double>(r.snapshots[r.busiest].vehicles.size());
+  state.counters["astar_expansions"] = static_cast<double>(expansions);
+  state.counters["tick"] = static_cast<double>(r.snapshots[r.busiest].tick);
+}
+BENCHMARK(BM_FullReplanBusiestTick)->Unit(benchmark::kMillisecond);
+
+// Every tick of the run re-planned in full once per iteration; reports the distribution.
+void BM_FullReplanEveryTick(benchmark::State& state) {
+  const auto& r = recorded();
+  const core::OrchestratedConfig config;
+  std::vector<double> micros;
+  for (auto _ : state) {
+    micros.clear();
+    for (const auto& s : r.snapshots) {
+      const auto start = std::chrono::steady_clock::now();
+      auto plan = core::plan_tick(r.yard, config, s);
+      benchmark::DoNotOptimize(plan);
+      micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  std::sort(micros.begin(), micros.end());
+  auto at = [&](double q) { return micros[static_cast<std::size_t>(q * static_cast<double>(micros.size() - 1))]; };
+  state.counters["ticks"] = static_cast<double>(micros.size());
+  state.counters["p50_us"] = at(0.50);
+  state.counters["p99_us"] = at(0.99);
+  state.counters["max_us"] = micros.back();
+}
+BENCHMARK(BM_FullReplanEveryTick)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
