@@ -4,14 +4,27 @@
 #include <stdexcept>
 
 namespace yard::agent {
+namespace {
+
+bool plans_jointly(core::PolicyKind policy) {
+  return policy != core::PolicyKind::isolated;
+}
+
+core::OrchestratedConfig planner_config(const PolicyOptions& options) {
+  core::OrchestratedConfig config = options.orchestrated;
+  config.meter_entrance = options.policy == core::PolicyKind::orchestrated_metered;
+  return config;
+}
+
+}  // namespace
 
 core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snapshot& snapshot,
                                         const PolicyOptions& options, const core::TickPlan* shared_plan,
                                         const core::IsolatedView* shared_view) {
   core::VehicleState next;
-  if (options.policy == core::PolicyKind::orchestrated) {
+  if (plans_jointly(options.policy)) {
     std::optional<core::TickPlan> own;
-    if (shared_plan == nullptr) own = core::plan_tick(yard, options.orchestrated, snapshot);
+    if (shared_plan == nullptr) own = core::plan_tick(yard, planner_config(options), snapshot);
     const core::TickPlan& plan = shared_plan != nullptr ? *shared_plan : *own;
     auto it = std::lower_bound(plan.next.begin(), plan.next.end(), id_,
                                [](const core::VehicleState& v, core::VehicleId id) { return v.vehicle < id; });
@@ -51,8 +64,8 @@ bool VehicleHost::step(core::Tick k) {
   std::optional<core::TickPlan> plan;
   std::optional<core::IsolatedView> view;
   if (config_.share_plans && !agents_.empty()) {
-    if (config_.policy.policy == core::PolicyKind::orchestrated) {
-      plan = core::plan_tick(yard_, config_.policy.orchestrated, snapshot);
+    if (plans_jointly(config_.policy.policy)) {
+      plan = core::plan_tick(yard_, planner_config(config_.policy), snapshot);
       if (plan->replanned) ++replans_;
     } else {
       view.emplace(yard_, snapshot);

@@ -15,8 +15,9 @@ using namespace yard;
 struct Recorded {
   core::Yard yard = config::load_yard_file(config::resolve_yard_path("large"));
   std::vector<core::Snapshot> snapshots;
-  std::size_t busiest = 0;
+  std::size_t busiest = 0;  // the tick whose full re-plan expands the most A* nodes
   std::size_t busiest_planned = 0;
+  std::size_t busiest_expansions = 0;
   Recorded() {
     sim::WorldConfig c;
     c.demand = 340;
@@ -27,7 +28,8 @@ struct Recorded {
     core::OrchestratedConfig config;
     for (std::size_t i = 0; i < snapshots.size(); ++i) {
       const auto plan = core::plan_tick(yard, config, snapshots[i]);
-      if (plan.planned > busiest_planned) {
+      if (plan.expansions > busiest_expansions) {
+        busiest_expansions = plan.expansions;
         busiest_planned = plan.planned;
         busiest = i;
       }

@@ -25,12 +25,18 @@ void BM_FiveHourRun(benchmark::State& state, const char* yard_name, std::uint32_
   state.counters["replans"] = static_cast<double>(summary.replans);
 }
 
-BENCHMARK_CAPTURE(BM_FiveHourRun, small_isolated, "small", 80, core::PolicyKind::isolated)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FiveHourRun, small_orchestrated, "small", 80, core::PolicyKind::orchestrated)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FiveHourRun, medium_isolated, "medium", 160, core::PolicyKind::isolated)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FiveHourRun, medium_orchestrated, "medium", 160, core::PolicyKind::orchestrated)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FiveHourRun, large_isolated, "large", 225, core::PolicyKind::isolated)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FiveHourRun, large_orchestrated, "large", 225, core::PolicyKind::orchestrated)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FiveHourRun, small_isolated, "small", 80, core::PolicyKind::isolated)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FiveHourRun, small_orchestrated, "small", 80, core::PolicyKind::orchestrated)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FiveHourRun, medium_isolated, "medium", 160, core::PolicyKind::isolated)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FiveHourRun, medium_orchestrated, "medium", 160, core::PolicyKind::orchestrated)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FiveHourRun, large_isolated, "large", 225, core::PolicyKind::isolated)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FiveHourRun, large_orchestrated, "large", 225, core::PolicyKind::orchestrated)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -55,27 +55,31 @@ TEST_CASE("assignment steps 1-4", "[core][assignment]") {
     CHECK(out[0].target == charge2);
   }
   SECTION("step 2: prerequisites: loading waits for the other three") {
-    auto out = assign_stations(yard, {on_road(yard, 1, Cell{2, 4}, static_cast<TaskMask>(task_bit(StationKind::loading) |
-                                                                                         task_bit(StationKind::inspection)))},
-                               used);
+    auto out = assign_stations(
+        yard,
+        {on_road(yard, 1, Cell{2, 4},
+                 static_cast<TaskMask>(task_bit(StationKind::loading) | task_bit(StationKind::inspection)))},
+        used);
     CHECK(out[0].target == inspect);
     auto last = assign_stations(yard, {on_road(yard, 2, Cell{9, 2}, task_bit(StationKind::loading))}, used);
     CHECK(last[0].target == load);
   }
   SECTION("step 4: no eligible station with room: parking; none there either: stranded") {
     used[inspect] = 2;
-    auto out = assign_stations(yard, {on_road(yard, 1, Cell{3, 2}, task_bit(StationKind::inspection)),
-                                      on_road(yard, 2, Cell{3, 2}, task_bit(StationKind::inspection)),
-                                      on_road(yard, 3, Cell{3, 2}, task_bit(StationKind::inspection))},
+    auto out = assign_stations(yard,
+                               {on_road(yard, 1, Cell{3, 2}, task_bit(StationKind::inspection)),
+                                on_road(yard, 2, Cell{3, 2}, task_bit(StationKind::inspection)),
+                                on_road(yard, 3, Cell{3, 2}, task_bit(StationKind::inspection))},
                                used);
     CHECK(out[0].target == park);
     CHECK(out[1].target == park);
     CHECK(out[2].target == kNoStation);
   }
   SECTION("capacity is consumed in priority order") {
-    auto out = assign_stations(yard, {on_road(yard, 5, Cell{3, 2}, task_bit(StationKind::inspection)),
-                                      on_road(yard, 1, Cell{3, 2}, task_bit(StationKind::inspection)),
-                                      on_road(yard, 9, Cell{3, 2}, task_bit(StationKind::inspection))},
+    auto out = assign_stations(yard,
+                               {on_road(yard, 5, Cell{3, 2}, task_bit(StationKind::inspection)),
+                                on_road(yard, 1, Cell{3, 2}, task_bit(StationKind::inspection)),
+                                on_road(yard, 9, Cell{3, 2}, task_bit(StationKind::inspection))},
                                used);
     CHECK(out[0].target == inspect);
     CHECK(out[1].target == inspect);

@@ -72,3 +72,28 @@ TEST_CASE("without drain the run stops at the end of the window", "[sim][outcome
   CHECK(s.end_tick == core::kWindowTicks - 1);
   CHECK(s.exited == s.exited_in_window);
 }
+
+TEST_CASE("gate metering keeps an overloaded yard from failing", "[sim][outcome]") {
+  const auto yard = test::preset("small");
+  sim::RunOptions options;
+  options.world.demand = 160;
+  options.world.seed = 3;
+  options.world.policy = core::PolicyKind::orchestrated;
+  const auto plain = sim::run_in_process(yard, options);
+  options.world.policy = core::PolicyKind::orchestrated_metered;
+  std::stringstream trace;
+  options.trace = &trace;
+  const auto metered = sim::run_in_process(yard, options);
+  CHECK(plain.result == sim::RunResult::facility_failure);
+  CHECK(metered.result == sim::RunResult::completed);
+  CHECK(metered.waited_outside > 0);
+  CHECK(metered.exited + metered.failed_inspections == metered.arrivals);
+  CHECK(test::check_trace(trace).violation_count == 0);
+}
+
+TEST_CASE("policy names round-trip", "[sim][outcome]") {
+  for (auto p : {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
+    CHECK(core::policy_from_string(core::to_string(p)) == p);
+  }
+  CHECK_FALSE(core::policy_from_string("central"));
+}

@@ -28,7 +28,9 @@ stations:
   - {name: charge-2, kind: charging, symbol: D, capacity: 2, gate: [7, 4], exit: [8, 4]}
 )";
 
-inline core::Yard corridor_yard() { return config::load_yard_text(kCorridorYard, "corridor.yaml"); }
+inline core::Yard corridor_yard() {
+  return config::load_yard_text(kCorridorYard, "corridor.yaml");
+}
 
 inline core::Yard preset(const std::string& name) {
   return config::load_yard_file(config::resolve_yard_path(name));

@@ -65,11 +65,13 @@ TraceReport check_trace(std::istream& in) {
     std::map<std::string, int> inside;
     for (const auto& [id, v] : vehicles) {
       if (v.status == "exited") continue;
-      const bool on_road = v.has_cell && (v.status == "driving" || v.status == "at_gate" || (v.status == "stranded" && v.station.empty()));
+      const bool on_road = v.has_cell && (v.status == "driving" || v.status == "at_gate" ||
+                                          (v.status == "stranded" && v.station.empty()));
       if (on_road) {
         auto [it, fresh] = now.emplace(v.cell, id);
-        if (!fresh) violate("t=" + std::to_string(t) + ": vehicles " + std::to_string(it->second) + " and " +
-                            std::to_string(id) + " share a cell");
+        if (!fresh)
+          violate("t=" + std::to_string(t) + ": vehicles " + std::to_string(it->second) + " and " + std::to_string(id) +
+                  " share a cell");
       }
       if (v.status == "in_station" || v.status == "parked" || v.status == "failed_inspection" ||
           (v.status == "stranded" && !v.station.empty())) {
@@ -134,15 +136,18 @@ TraceReport check_trace(std::istream& in) {
       const Cell cell = has_cell ? Cell{j.at("cell")[0], j.at("cell")[1]} : Cell{-1, -1};
       const std::string station = j.at("station").is_null() ? "" : j.at("station").get<std::string>();
       // A stranded vehicle stays where it was: on the road (no station), in a bay, or outside.
-      const bool road_now = has_cell && (status == "driving" || status == "at_gate" || (status == "stranded" && station.empty()));
-      const bool road_before = v.has_cell && (v.status == "driving" || v.status == "at_gate" || (v.status == "stranded" && v.station.empty()));
+      const bool road_now =
+          has_cell && (status == "driving" || status == "at_gate" || (status == "stranded" && station.empty()));
+      const bool road_before = v.has_cell && (v.status == "driving" || v.status == "at_gate" ||
+                                              (v.status == "stranded" && v.station.empty()));
       const bool inside_now = status == "in_station" || status == "parked" || status == "failed_inspection" ||
                               (status == "stranded" && !station.empty());
       const bool inside_before = v.status == "in_station" || v.status == "parked" || v.status == "failed_inspection";
       const std::string where = "t=" + std::to_string(t) + " v=" + std::to_string(id) + ": ";
       if (fresh) {
         ++report.vehicles;
-        if (status != "waiting_outside" && !(status == "stranded" && !has_cell) && !(road_now && map[static_cast<std::size_t>(cell.second)][static_cast<std::size_t>(cell.first)] == 'E')) {
+        if (status != "waiting_outside" && !(status == "stranded" && !has_cell) &&
+            !(road_now && map[static_cast<std::size_t>(cell.second)][static_cast<std::size_t>(cell.first)] == 'E')) {
           violate(where + "first appears as " + status + " away from the entrance");
         }
       } else if (road_before && road_now) {
@@ -160,7 +165,8 @@ TraceReport check_trace(std::istream& in) {
           violate(where + "entered the yard away from the entrance");
         }
       } else if (status == "exited") {
-        if (!road_before || map[static_cast<std::size_t>(v.cell.second)][static_cast<std::size_t>(v.cell.first)] != 'X') {
+        if (!road_before ||
+            map[static_cast<std::size_t>(v.cell.second)][static_cast<std::size_t>(v.cell.first)] != 'X') {
           violate(where + "exited away from the exit");
         }
         for (const char* kind : {"charging", "inspection", "cleaning", "loading"}) {

@@ -22,9 +22,9 @@ namespace {
 
 /// Two-sided 95 % Student t quantile for `df` degrees of freedom.
 double t95(std::uint32_t df) {
-  static const double table[] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                 2.201,  2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080,
-                                 2.074,  2.069,  2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  static const double table[] = {0,     12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                 2.201, 2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080,
+                                 2.074, 2.069,  2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (df == 0) return 0.0;
   if (df <= 30) return table[df];
   if (df <= 40) return 2.021;
@@ -75,8 +75,8 @@ std::string runs_csv(const std::vector<RunSummary>& runs) {
     out << r.yard << ',' << r.demand << ',' << core::to_string(r.policy) << ',' << r.seed << ',' << to_string(r.result)
         << ',' << r.failure_tick << ',' << r.arrivals << ',' << r.exited << ',' << r.exited_in_window << ','
         << r.throughput_window << ',' << r.throughput_drain << ',' << r.mean_time_in_yard_s << ',' << r.distance_m
-        << ',' << r.collisions << ',' << r.capacity_violations << ',' << r.illegal_moves << ','
-        << r.failed_inspections << ',' << r.waited_outside << ',' << r.replans << ',' << csv_text(r.cause) << '\n';
+        << ',' << r.collisions << ',' << r.capacity_violations << ',' << r.illegal_moves << ',' << r.failed_inspections
+        << ',' << r.waited_outside << ',' << r.replans << ',' << csv_text(r.cause) << '\n';
   }
   return out.str();
 }
@@ -89,8 +89,8 @@ std::string summary_csv(const std::vector<ConfigurationSummary>& rows) {
   for (const auto& r : rows) {
     out << r.yard << ',' << r.demand << ',' << core::to_string(r.policy) << ',' << r.runs << ',' << r.failures << ','
         << r.gridlocks << ',' << r.throughput_window_mean << ',' << r.throughput_window_ci95 << ','
-        << r.throughput_drain_mean << ',' << r.throughput_drain_ci95 << ',' << r.time_in_yard_s << ','
-        << r.distance_m << ',' << r.collisions << '\n';
+        << r.throughput_drain_mean << ',' << r.throughput_drain_ci95 << ',' << r.time_in_yard_s << ',' << r.distance_m
+        << ',' << r.collisions << '\n';
   }
   return out.str();
 }
@@ -105,34 +105,50 @@ void draw_plots(const fs::path& dir, const std::vector<ConfigurationSummary>& ro
     if (table.find(key) == table.end()) order.push_back(key);
     table[key][r.policy] = r;
   }
+  std::vector<core::PolicyKind> policies;
+  for (const auto& r : rows) {
+    if (std::find(policies.begin(), policies.end(), r.policy) == policies.end()) policies.push_back(r.policy);
+  }
+  std::sort(policies.begin(), policies.end());
   std::ostringstream data;
   for (const auto& key : order) {
     auto& cell = table[key];
     data << '"' << key.first << "\\n" << key.second << '"';
-    for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated}) {
+    for (auto policy : policies) {
       const auto& c = cell[policy];
       data << ' ' << c.throughput_window_mean << ' ' << c.throughput_window_ci95 << ' ' << c.failures;
     }
     data << '\n';
   }
   write_atomically(dir / ".plot-data", data.str());
-  std::ostringstream script;
   const std::string data_file = (dir / ".plot-data").string();
+  const char* colours[] = {"#c0504d", "#4f81bd", "#9bbb59", "#8064a2"};
+  auto series = [&](bool throughput) {
+    std::string plot = "plot ";
+    for (std::size_t p = 0; p < policies.size(); ++p) {
+      const std::size_t column = 2 + 3 * p;
+      plot += p == 0 ? "'" + data_file + "'" : std::string(", ''");
+      plot += throughput ? " using " + std::to_string(column) + ":" + std::to_string(column + 1)
+                         : " using " + std::to_string(column + 2);
+      if (p == 0) plot += ":xtic(1)";
+      plot += std::string(" title '") + core::to_string(policies[p]) + "' lc rgb '" + colours[p % 4] + "'";
+    }
+    return plot + "\n";
+  };
+  std::ostringstream script;
   for (const std::string ext : {"png", "svg"}) {
     script << (ext == "png" ? "set terminal pngcairo size 1000,520 font ',10'\n"
                             : "set terminal svg size 1000,520 dynamic font ',10'\n")
            << "set style data histograms\nset style fill solid 0.8 border -1\nset grid ytics\n"
-           << "set key top left\nset xtics nomirror\nset boxwidth 0.9\n";
+           << "set key top left\nset xtics nomirror\nset boxwidth 0.9\nset bmargin 4\n";
     script << "set output '" << (dir / ("throughput." + ext + ".partial")).string() << "'\n"
            << "set title 'Vehicle throughput in the 5-hour window (mean over successful runs, 95 % interval)'\n"
            << "set ylabel 'vehicles per hour'\nset style histogram errorbars gap 2 lw 1\nset yrange [0:*]\n"
-           << "plot '" << data_file << "' using 2:3:xtic(1) title 'isolated' lc rgb '#c0504d', '' using 5:6 title "
-           << "'orchestrated' lc rgb '#4f81bd'\n";
+           << series(true);
     script << "set output '" << (dir / ("failures." + ext + ".partial")).string() << "'\n"
            << "set title 'Facility failures and gridlocks per configuration'\nset ylabel 'failed runs'\n"
            << "set style histogram clustered gap 2\nset yrange [0:*]\n"
-           << "plot '" << data_file << "' using 4:xtic(1) title 'isolated' lc rgb '#c0504d', '' using 7 title "
-           << "'orchestrated' lc rgb '#4f81bd'\nunset output\n";
+           << series(false) << "unset output\n";
   }
   const fs::path script_path = dir / ".plot.gp";
   write_atomically(script_path, script.str());
@@ -246,8 +262,8 @@ bool run_experiment(const ExperimentOptions& options) {
       if (!options.quiet) {
         std::lock_guard lock(progress);
         std::cerr << "[" << finished << "/" << jobs.size() << "] " << results[i].yard << " " << job.demand << " "
-                  << core::to_string(job.policy) << " seed " << job.seed << ": " << to_string(results[i].result)
-                  << ", " << std::fixed << std::setprecision(2) << results[i].throughput_window << " veh/h\n";
+                  << core::to_string(job.policy) << " seed " << job.seed << ": " << to_string(results[i].result) << ", "
+                  << std::fixed << std::setprecision(2) << results[i].throughput_window << " veh/h\n";
       }
     }
   };

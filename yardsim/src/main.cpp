@@ -16,12 +16,14 @@
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) { g_interrupted = true; }  // only sets a flag
+extern "C" void on_signal(int) {
+  g_interrupted = true;
+}  // only sets a flag
 
 yard::core::PolicyKind parse_policy(const std::string& name) {
-  if (name == "isolated") return yard::core::PolicyKind::isolated;
-  if (name == "orchestrated") return yard::core::PolicyKind::orchestrated;
-  throw CLI::ValidationError("--policy", "unknown policy [" + name + "] (known: isolated, orchestrated)");
+  if (auto policy = yard::core::policy_from_string(name)) return *policy;
+  throw CLI::ValidationError("--policy",
+                             "unknown policy [" + name + "] (known: isolated, orchestrated, orchestrated-metered)");
 }
 
 void print_yard(const yard::core::Yard& y) {
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
   std::string transport = "inproc";
   run->add_option("--yard", yard_arg, "yard file or preset name (small, medium, large)")->required();
   run->add_option("--demand", demand, "expected arrivals in the 5-hour window")->check(CLI::Range(1U, 100000U));
-  run->add_option("--policy", policy_name, "isolated or orchestrated");
+  run->add_option("--policy", policy_name, "isolated, orchestrated or orchestrated-metered");
   run->add_option("--seed", seed, "seed of every random draw of the run");
   run->add_option("--trace", trace_path, "write the JSON-lines trace to this file");
   run->add_flag("--json", json, "print the summary as one JSON object");
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
   experiment->add_option("--seeds", seeds, "seeds 1..N per configuration")->check(CLI::Range(1U, 100000U));
   experiment->add_option("--jobs", jobs, "worker threads")->check(CLI::Range(1U, 256U));
   experiment->add_option("--yards", yard_names, "presets or yard files (default: small medium large)");
-  experiment->add_option("--policies", policy_names, "policies (default: isolated orchestrated)");
+  experiment->add_option("--policies", policy_names, "policies (default: isolated orchestrated orchestrated-metered)");
   experiment->add_option("--demands", demands, "demand levels for yards that are not presets, or to override");
   experiment->add_flag("--no-plots", no_plots, "write the CSV files only");
   experiment->add_flag("--quiet", quiet, "no progress on stderr");
@@ -129,8 +131,10 @@ int main(int argc, char** argv) {
         trace.close();
         std::filesystem::rename(partial, trace_path);
       }
-      if (json) std::cout << yard::sim::to_json(summary).dump() << "\n";
-      else yard::sim::print_text(std::cout, summary);
+      if (json)
+        std::cout << yard::sim::to_json(summary).dump() << "\n";
+      else
+        yard::sim::print_text(std::cout, summary);
       return 0;
     }
     if (*experiment) {

@@ -19,7 +19,9 @@ Random::Random(std::uint64_t seed, Stream stream, std::uint64_t index, std::uint
     : engine_(splitmix(splitmix(splitmix(seed) ^ static_cast<std::uint64_t>(stream)) ^ index) ^
               (sub_index * 0x632be59bd9b4e019ULL)) {}
 
-double Random::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+double Random::uniform() {
+  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+}
 
 std::uint64_t Random::uniform_int(std::uint64_t low, std::uint64_t high) {
   if (low > high) throw std::invalid_argument("[yard::sim::Random::uniform_int] empty range");
@@ -59,6 +61,8 @@ double Random::truncated_normal(double mean, double sd, double low, double high)
   throw std::runtime_error("[yard::sim::Random::truncated_normal] interval holds almost no mass");
 }
 
-double Random::exponential(double mean) { return -mean * std::log(1.0 - uniform()); }
+double Random::exponential(double mean) {
+  return -mean * std::log(1.0 - uniform());
+}
 
 }  // namespace yard::sim

@@ -6,9 +6,12 @@ namespace yard::sim {
 
 const char* to_string(RunResult result) {
   switch (result) {
-    case RunResult::completed: return "completed";
-    case RunResult::facility_failure: return "facility_failure";
-    case RunResult::gridlock: return "gridlock";
+    case RunResult::completed:
+      return "completed";
+    case RunResult::facility_failure:
+      return "facility_failure";
+    case RunResult::gridlock:
+      return "gridlock";
   }
   return "?";
 }
@@ -46,11 +49,12 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
 
 void print_text(std::ostream& out, const RunSummary& s) {
   out << std::fixed << std::setprecision(2);
-  out << "yard " << s.yard << ", demand " << s.demand << ", policy " << core::to_string(s.policy) << ", seed "
-      << s.seed << "\n";
+  out << "yard " << s.yard << ", demand " << s.demand << ", policy " << core::to_string(s.policy) << ", seed " << s.seed
+      << "\n";
   out << "  result              " << to_string(s.result);
   if (s.failure_tick >= 0) {
-    out << " at tick " << s.failure_tick << " (" << core::seconds_from_ticks(s.failure_tick) / 3600.0 << " h): " << s.cause;
+    out << " at tick " << s.failure_tick << " (" << core::seconds_from_ticks(s.failure_tick) / 3600.0
+        << " h): " << s.cause;
   }
   out << "\n";
   out << "  arrivals            " << s.arrivals << " (" << s.waited_outside << " waited outside the entrance)\n";

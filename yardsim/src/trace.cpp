@@ -5,7 +5,9 @@
 namespace yard::sim {
 namespace {
 
-nlohmann::ordered_json cell_json(core::Cell c) { return nlohmann::ordered_json::array({c.x, c.y}); }
+nlohmann::ordered_json cell_json(core::Cell c) {
+  return nlohmann::ordered_json::array({c.x, c.y});
+}
 
 }  // namespace
 
@@ -41,11 +43,15 @@ void TraceWriter::header(const core::Yard& yard, std::uint64_t seed, core::Polic
 
 void TraceWriter::vehicle(const core::Yard& yard, core::Tick t, const core::VehicleState& v) {
   out_ << R"({"type":"vehicle","t":)" << t << R"(,"v":)" << v.vehicle << R"(,"cell":)";
-  if (v.cell.on_grid()) out_ << '[' << v.cell.x << ',' << v.cell.y << ']';
-  else out_ << "null";
+  if (v.cell.on_grid())
+    out_ << '[' << v.cell.x << ',' << v.cell.y << ']';
+  else
+    out_ << "null";
   out_ << R"(,"status":")" << core::to_string(v.status) << R"(","station":)";
-  if (v.station < yard.stations().size()) out_ << '"' << yard.station(v.station).name << '"';
-  else out_ << "null";
+  if (v.station < yard.stations().size())
+    out_ << '"' << yard.station(v.station).name << '"';
+  else
+    out_ << "null";
   out_ << "}\n";
 }
 

@@ -10,11 +10,16 @@ namespace yard::sim {
 
 ServiceTime service_time(core::StationKind kind) {
   switch (kind) {
-    case core::StationKind::charging: return {60.0, 30.0};
-    case core::StationKind::cleaning: return {20.0, 2.0};
-    case core::StationKind::inspection: return {10.0, 2.0};
-    case core::StationKind::loading: return {20.0, 2.0};
-    case core::StationKind::parking: return {2.0, 2.0};
+    case core::StationKind::charging:
+      return {60.0, 30.0};
+    case core::StationKind::cleaning:
+      return {20.0, 2.0};
+    case core::StationKind::inspection:
+      return {10.0, 2.0};
+    case core::StationKind::loading:
+      return {20.0, 2.0};
+    case core::StationKind::parking:
+      return {2.0, 2.0};
   }
   return {0.0, 0.0};
 }
@@ -43,7 +48,11 @@ std::vector<core::Arrival> arrival_schedule(const WorldConfig& config) {
 }
 
 World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, TraceWriter* trace)
-    : yard_(yard), bus_(bus), config_(config), trace_(trace), schedule_(arrival_schedule(config)),
+    : yard_(yard),
+      bus_(bus),
+      config_(config),
+      trace_(trace),
+      schedule_(arrival_schedule(config)),
       vehicles_(schedule_.size()) {
   summary_.yard = yard.name();
   summary_.demand = config.demand;
@@ -189,10 +198,13 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   }
   if (s.status == core::VehicleStatus::stranded) {
     std::string where = "at the entrance";
-    if (s.station < yard_.stations().size()) where = "leaving " + yard_.station(s.station).name;
-    else if (s.cell.on_grid()) where = "at [" + std::to_string(s.cell.x) + ", " + std::to_string(s.cell.y) + "]";
+    if (s.station < yard_.stations().size())
+      where = "leaving " + yard_.station(s.station).name;
+    else if (s.cell.on_grid())
+      where = "at [" + std::to_string(s.cell.x) + ", " + std::to_string(s.cell.y) + "]";
     fail(k, RunResult::facility_failure,
-         "vehicle " + std::to_string(s.vehicle) + " stranded " + where + ": no station it may enter and no parking with room");
+         "vehicle " + std::to_string(s.vehicle) + " stranded " + where +
+             ": no station it may enter and no parking with room");
   }
   record.last = s;
   record.has_last = true;
@@ -280,8 +292,9 @@ bool World::end_tick(core::Tick k) {
   ++measured_ticks_;
   if (!any_on_road) last_road_move_ = k;
   if (any_on_road && k - last_road_move_ >= config_.gridlock_ticks) {
-    fail(k, RunResult::gridlock, "no vehicle on the road moved for " +
-                                     std::to_string(core::seconds_from_ticks(config_.gridlock_ticks) / 60.0) + " min");
+    fail(k, RunResult::gridlock,
+         "no vehicle on the road moved for " + std::to_string(core::seconds_from_ticks(config_.gridlock_ticks) / 60.0) +
+             " min");
   }
   const bool all_arrived = next_arrival_ == schedule_.size() && k >= config_.window_ticks - 1;
   bool anyone_left = false;

@@ -105,7 +105,8 @@ class Loader {
       }
       st.kind = *kind;
       const auto symbol = scalar<std::string>(require(s, "symbol", prefix, line), prefix + "symbol", "one character");
-      if (symbol.size() != 1) fail(line_of(s["symbol"]), prefix + "symbol", "expected one character, got [" + symbol + "]");
+      if (symbol.size() != 1)
+        fail(line_of(s["symbol"]), prefix + "symbol", "expected one character, got [" + symbol + "]");
       st.symbol = symbol[0];
       st.capacity = scalar<int>(require(s, "capacity", prefix, line), prefix + "capacity", "an integer");
       st.gate = cell(require(s, "gate", prefix, line), prefix + "gate");

@@ -14,20 +14,28 @@ namespace {
 // cell: from the south first (the northbound column), then west (lanes), north, east.
 int right_of_way_rank(Direction from_side) {
   switch (from_side) {
-    case Direction::south: return 0;
-    case Direction::west: return 1;
-    case Direction::north: return 2;
-    case Direction::east: return 3;
+    case Direction::south:
+      return 0;
+    case Direction::west:
+      return 1;
+    case Direction::north:
+      return 2;
+    case Direction::east:
+      return 3;
   }
   return 4;
 }
 
-std::uint64_t station_bit(StationId s) { return std::uint64_t{1} << s; }
+std::uint64_t station_bit(StationId s) {
+  return std::uint64_t{1} << s;
+}
 
 }  // namespace
 
 IsolatedView::IsolatedView(const Yard& yard, const Snapshot& snapshot)
-    : yard_(yard), snapshot_(snapshot), vehicles_(vehicles_at_tick(yard, snapshot)),
+    : yard_(yard),
+      snapshot_(snapshot),
+      vehicles_(vehicles_at_tick(yard, snapshot)),
       occupied_(static_cast<std::size_t>(yard.cell_count()), kNobody) {
   for (const auto& v : snapshot.vehicles) {
     if (is_on_road(v) && yard.contains(v.cell)) occupied_[static_cast<std::size_t>(yard.index(v.cell))] = v.vehicle;

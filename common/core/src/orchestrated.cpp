@@ -33,8 +33,9 @@ bool triggers_replan(const Snapshot& s, const std::vector<VehicleState>& vehicle
     // Someone left a station (a place is free) or entered the yard (a new queue head).
     if (v.status == VehicleStatus::driving && v.status_since == s.tick - 1) return true;
   }
+  // A new head of the queue has never been planned; a metered head waiting for room has.
   const VehicleState* head = outside_queue_head(vehicles);
-  return head != nullptr && head->path.empty();
+  return head != nullptr && head->path.empty() && head->plan_hash == 0;
 }
 
 void update_request(const Yard& yard, VehicleState& v, Tick tick) {
@@ -50,7 +51,8 @@ void update_request(const Yard& yard, VehicleState& v, Tick tick) {
 }
 
 bool entering_now(const Snapshot& s, const VehicleState& v) {
-  return v.status == VehicleStatus::at_gate && v.station < s.stations.size() && admits(s.stations[v.station], v.vehicle);
+  return v.status == VehicleStatus::at_gate && v.station < s.stations.size() &&
+         admits(s.stations[v.station], v.vehicle);
 }
 
 VehicleState follow(const Yard& yard, const Snapshot& s, const VehicleState& v) {
@@ -148,8 +150,8 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
       ++used[v.station];
       continue;
     }
-    const bool needs_plan = is_on_road(v) || (is_inside(v) && v.task_done && v.status != VehicleStatus::failed_inspection) ||
-                            &v == head;
+    const bool needs_plan =
+        is_on_road(v) || (is_inside(v) && v.task_done && v.status != VehicleStatus::failed_inspection) || &v == head;
     if (!needs_plan) continue;
     const bool committed = is_on_road(v) && v.assignment < yard.stations().size() &&
                            (v.entry_request == v.assignment || admits(s.stations[v.assignment], v.vehicle));
@@ -184,6 +186,17 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     requests.push_back(r);
   }
   const auto assignments = assign_stations(yard, requests, used);
+  // Gate metering keeps parking able to take every vehicle already in the yard that still
+  // has tasks to do: admitting one more must leave a parking bay for each of them.
+  int parking_free = 0;
+  for (StationId id : yard.stations_of(StationKind::parking)) parking_free += yard.station(id).capacity - used[id];
+  int open_in_yard = 0;
+  for (const auto& v : vehicles) {
+    const bool parked_here = is_inside(v) && yard.station(v.station).kind == StationKind::parking;
+    if (v.status != VehicleStatus::waiting_outside && !parked_here && !v.failed_inspection && v.remaining != 0) {
+      ++open_in_yard;
+    }
+  }
 
   Workspace& work = workspace_for(yard, config.horizon);
   ReservationTable& table = *work.table;
@@ -192,8 +205,10 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     if (!is_on_road(v)) continue;
     // Vehicles not planned yet are obstacles where they stand, so that waiting in place is
     // always a conflict-free plan for each of them.
-    if (planned[i]) table.hold(yard.index(v.cell), k - 1, v.vehicle);
-    else table.reserve(yard.index(v.cell), k - 1, v.vehicle);
+    if (planned[i])
+      table.hold(yard.index(v.cell), k - 1, v.vehicle);
+    else
+      table.reserve(yard.index(v.cell), k - 1, v.vehicle);
   }
   // Which vehicle not planned yet stands on each cell: they are obstacles until planned.
   std::vector<int> obstacle_at(static_cast<std::size_t>(yard.cell_count()), -1);
@@ -213,6 +228,14 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     w.path.clear();
     w.plan_blocked = false;
     auto& out = result.next[order[j].index];
+    const bool outside = v.status == VehicleStatus::waiting_outside;
+    const bool task_station =
+        w.assignment < yard.stations().size() && yard.station(w.assignment).kind != StationKind::parking;
+    if (outside && config.meter_entrance && (!task_station || parking_free < open_in_yard + 1)) {
+      w.assignment = kNoStation;  // waits outside: see OrchestratedConfig::meter_entrance
+      out = advance_vehicle(yard, s, w, kOffRoad);
+      return;
+    }
     if (w.assignment == kNoStation) {
       out = w;
       out.tick = k;
@@ -253,8 +276,10 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     Cell next = is_on_road(v) ? v.cell : kOffRoad;
     for (std::size_t c = 0; c < plan.cells.size(); ++c) {
       const Cell cell = plan.cells[c] >= 0 ? yard.cell(plan.cells[c]) : kOffRoad;
-      if (c == 0) next = cell;
-      else w.path.push_back(cell);
+      if (c == 0)
+        next = cell;
+      else
+        w.path.push_back(cell);
     }
     w.plan_blocked = !plan.reached;
     out = advance_vehicle(yard, s, w, next);
@@ -280,9 +305,12 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
       int blocker = -1;
       if (target != kNoStation && !(is_inside(v) && target == v.station)) {
         const auto& field = yard.distance_field(target);
-        int at = is_on_road(v) ? yard.index(v.cell) : yard.index(is_inside(v) ? yard.station(v.station).exit : yard.entrance());
-        if (!is_on_road(v) && obstacle_at[static_cast<std::size_t>(at)] >= 0) blocker = obstacle_at[static_cast<std::size_t>(at)];
-        for (int steps = 0; blocker < 0 && at >= 0 && field[static_cast<std::size_t>(at)] > 0 && steps < kUnreachable; ++steps) {
+        int at = is_on_road(v) ? yard.index(v.cell)
+                               : yard.index(is_inside(v) ? yard.station(v.station).exit : yard.entrance());
+        if (!is_on_road(v) && obstacle_at[static_cast<std::size_t>(at)] >= 0)
+          blocker = obstacle_at[static_cast<std::size_t>(at)];
+        for (int steps = 0; blocker < 0 && at >= 0 && field[static_cast<std::size_t>(at)] > 0 && steps < kUnreachable;
+             ++steps) {
           int hop = -1;
           for (Direction d : kDirections) {
             const int n = yard.move(at, d);
@@ -292,7 +320,8 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
             }
           }
           at = hop;
-          if (at >= 0 && obstacle_at[static_cast<std::size_t>(at)] >= 0) blocker = obstacle_at[static_cast<std::size_t>(at)];
+          if (at >= 0 && obstacle_at[static_cast<std::size_t>(at)] >= 0)
+            blocker = obstacle_at[static_cast<std::size_t>(at)];
         }
       }
       if (blocker >= 0 && progress[static_cast<std::size_t>(blocker)] == Progress::waiting) {

@@ -11,7 +11,8 @@ std::int64_t priority_micro(const VehicleState& v, Tick now, Tick circuit_travel
   const std::int64_t battery = w.battery * 3'600'000'000'000LL / std::max<std::int64_t>(remaining_ms, 60'000);
   const std::int64_t completed = w.completed * 1'000'000LL * v.completed;
   const std::int64_t elapsed_ms = static_cast<std::int64_t>(now - v.entry_tick) * kTickMilliseconds;
-  const std::int64_t expected_ms = static_cast<std::int64_t>(circuit_travel_ticks) * kTickMilliseconds + kMeanServiceMilliseconds;
+  const std::int64_t expected_ms =
+      static_cast<std::int64_t>(circuit_travel_ticks) * kTickMilliseconds + kMeanServiceMilliseconds;
   const std::int64_t overtime = w.overtime * std::max<std::int64_t>(elapsed_ms - expected_ms, 0) * 1000;
   const std::int64_t trust = w.trust * v.trust_micro;
   return battery + completed + overtime + trust;

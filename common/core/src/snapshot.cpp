@@ -8,20 +8,43 @@ namespace yard::core {
 
 const char* to_string(VehicleStatus status) {
   switch (status) {
-    case VehicleStatus::waiting_outside: return "waiting_outside";
-    case VehicleStatus::driving: return "driving";
-    case VehicleStatus::at_gate: return "at_gate";
-    case VehicleStatus::in_station: return "in_station";
-    case VehicleStatus::parked: return "parked";
-    case VehicleStatus::exited: return "exited";
-    case VehicleStatus::failed_inspection: return "failed_inspection";
-    case VehicleStatus::stranded: return "stranded";
+    case VehicleStatus::waiting_outside:
+      return "waiting_outside";
+    case VehicleStatus::driving:
+      return "driving";
+    case VehicleStatus::at_gate:
+      return "at_gate";
+    case VehicleStatus::in_station:
+      return "in_station";
+    case VehicleStatus::parked:
+      return "parked";
+    case VehicleStatus::exited:
+      return "exited";
+    case VehicleStatus::failed_inspection:
+      return "failed_inspection";
+    case VehicleStatus::stranded:
+      return "stranded";
   }
   return "?";
 }
 
 const char* to_string(PolicyKind policy) {
-  return policy == PolicyKind::isolated ? "isolated" : "orchestrated";
+  switch (policy) {
+    case PolicyKind::isolated:
+      return "isolated";
+    case PolicyKind::orchestrated:
+      return "orchestrated";
+    case PolicyKind::orchestrated_metered:
+      return "orchestrated-metered";
+  }
+  return "?";
+}
+
+std::optional<PolicyKind> policy_from_string(const std::string& name) {
+  for (auto p : {PolicyKind::isolated, PolicyKind::orchestrated, PolicyKind::orchestrated_metered}) {
+    if (name == to_string(p)) return p;
+  }
+  return std::nullopt;
 }
 
 void canonicalize(Snapshot& s, const Yard& yard) {

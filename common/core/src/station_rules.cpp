@@ -40,7 +40,8 @@ StationStatus next_station_status(const Yard& yard, StationId id, const StationS
     *free_bay = true;
     next.admitted.push_back({v.vehicle, bay});
   }
-  std::sort(next.admitted.begin(), next.admitted.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
+  std::sort(next.admitted.begin(), next.admitted.end(),
+            [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
   return next;
 }
 

@@ -15,15 +15,22 @@ constexpr std::string_view kReservedSymbols = "#.+<>^vEX";
 
 std::optional<Direction> arrow(char c) {
   switch (c) {
-    case '^': return Direction::north;
-    case '>': return Direction::east;
-    case 'v': return Direction::south;
-    case '<': return Direction::west;
-    default: return std::nullopt;
+    case '^':
+      return Direction::north;
+    case '>':
+      return Direction::east;
+    case 'v':
+      return Direction::south;
+    case '<':
+      return Direction::west;
+    default:
+      return std::nullopt;
   }
 }
 
-bool is_road_symbol(char c) { return c == '.' || c == '+' || arrow(c).has_value(); }
+bool is_road_symbol(char c) {
+  return c == '.' || c == '+' || arrow(c).has_value();
+}
 
 std::string where(Cell c) {
   std::ostringstream out;
@@ -44,11 +51,16 @@ YardError::YardError(std::vector<YardIssue> issues)
 
 const char* to_string(StationKind kind) {
   switch (kind) {
-    case StationKind::charging: return "charging";
-    case StationKind::inspection: return "inspection";
-    case StationKind::cleaning: return "cleaning";
-    case StationKind::loading: return "loading";
-    case StationKind::parking: return "parking";
+    case StationKind::charging:
+      return "charging";
+    case StationKind::inspection:
+      return "inspection";
+    case StationKind::cleaning:
+      return "cleaning";
+    case StationKind::loading:
+      return "loading";
+    case StationKind::parking:
+      return "parking";
   }
   return "?";
 }
@@ -118,9 +130,12 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
                      std::to_string(width));
     }
     for (char c : row) {
-      if (c == 'E') ++entrances;
-      else if (c == 'X') ++exits;
-      else if (c != '#' && !is_road_symbol(c)) ++symbol_cells[c];
+      if (c == 'E')
+        ++entrances;
+      else if (c == 'X')
+        ++exits;
+      else if (c != '#' && !is_road_symbol(c))
+        ++symbol_cells[c];
     }
   }
   if (width == 0) add("map", "the map has empty rows");
@@ -192,15 +207,20 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
     for (int x = 0; x < yard.width_; ++x) {
       const char c = spec.map[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
       auto& kind = yard.kinds_[static_cast<std::size_t>(y * yard.width_ + x)];
-      if (c == 'E') kind = CellKind::entrance;
-      else if (c == 'X') kind = CellKind::exit;
-      else if (is_road_symbol(c)) kind = CellKind::road;
-      else if (c != '#') kind = CellKind::bay;
+      if (c == 'E')
+        kind = CellKind::entrance;
+      else if (c == 'X')
+        kind = CellKind::exit;
+      else if (is_road_symbol(c))
+        kind = CellKind::road;
+      else if (c != '#')
+        kind = CellKind::bay;
       if (c == 'E') yard.entrance_ = Cell{static_cast<std::int16_t>(x), static_cast<std::int16_t>(y)};
       if (c == 'X') yard.exit_ = Cell{static_cast<std::int16_t>(x), static_cast<std::int16_t>(y)};
     }
   }
-  for (const auto& s : spec.stations) yard.stations_.push_back(Station{s.name, s.kind, s.symbol, s.capacity, s.gate, s.exit, {}});
+  for (const auto& s : spec.stations)
+    yard.stations_.push_back(Station{s.name, s.kind, s.symbol, s.capacity, s.gate, s.exit, {}});
   yard.build_moves();
   yard.build_distances();
   const int entrance = yard.index(yard.entrance_);
@@ -216,8 +236,8 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
     }
     for (std::size_t j = 0; j < yard.stations_.size(); ++j) {
       if (yard.distance_to_gate(static_cast<StationId>(j), exit_index) >= kUnreachable) {
-        add(key + ".exit", "from the exit of [" + s.name + "] no road leads to the gate of [" +
-                               yard.stations_[j].name + "]");
+        add(key + ".exit",
+            "from the exit of [" + s.name + "] no road leads to the gate of [" + yard.stations_[j].name + "]");
       }
     }
   }
@@ -266,7 +286,8 @@ Yard Yard::build(const YardSpec& spec) {
   // list, loading last. Entering and leaving a station take one tick each.
   int at = yard.index(yard.entrance_);
   Tick travel = 0;
-  for (StationKind kind : {StationKind::charging, StationKind::inspection, StationKind::cleaning, StationKind::loading}) {
+  for (StationKind kind :
+       {StationKind::charging, StationKind::inspection, StationKind::cleaning, StationKind::loading}) {
     int best = kUnreachable;
     StationId chosen = kNoStation;
     for (StationId id : yard.stations_of(kind)) {

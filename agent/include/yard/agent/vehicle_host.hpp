@@ -39,7 +39,7 @@ class VehicleAgent {
 };
 
 struct VehicleHostConfig {
-  core::VehicleId first = 0;  ///< lowest id served
+  core::VehicleId first = 0;                                               ///< lowest id served
   core::VehicleId last = std::numeric_limits<core::VehicleId>::max() - 1;  ///< highest id served
   PolicyOptions policy;
   /// Agents of this host share one evaluation of the plan per snapshot (memoized by the

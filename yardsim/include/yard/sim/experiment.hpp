@@ -21,8 +21,9 @@ struct ExperimentCell {
 struct ExperimentOptions {
   std::string out_dir;
   std::vector<ExperimentCell> yards;  ///< default: the paper's three presets and demands
-  std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated};
-  std::uint32_t seeds = 30;           ///< seeds 1..seeds
+  std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                                         core::PolicyKind::orchestrated_metered};
+  std::uint32_t seeds = 30;  ///< seeds 1..seeds
   unsigned jobs = 2;
   bool plots = true;
   bool quiet = false;

@@ -16,9 +16,9 @@ namespace yard::sim {
 struct RunOptions {
   WorldConfig world;
   core::OrchestratedConfig orchestrated;
-  std::ostream* trace = nullptr;            ///< JSON-lines trace, if wanted
+  std::ostream* trace = nullptr;              ///< JSON-lines trace, if wanted
   std::optional<std::uint64_t> shuffle_seed;  ///< deliver each batch in a shuffled order
-  bool share_plans = true;                  ///< agents share one plan evaluation per tick
+  bool share_plans = true;                    ///< agents share one plan evaluation per tick
 };
 
 RunSummary run_in_process(const core::Yard& yard, const RunOptions& options);

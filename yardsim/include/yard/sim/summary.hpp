@@ -28,16 +28,16 @@ struct RunSummary {
   std::uint32_t exited = 0;
   std::uint32_t exited_in_window = 0;
   std::uint32_t failed_inspections = 0;
-  std::uint32_t waited_outside = 0;  ///< arrivals that found the entrance occupied
-  double throughput_window = 0.0;    ///< exits in the 5-hour window per hour
-  double throughput_drain = 0.0;     ///< exits per hour from first arrival to last exit
-  double mean_time_in_yard_s = 0.0;  ///< over exited vehicles, arrival to exit
-  double distance_m = 0.0;           ///< driven by all vehicles
+  std::uint32_t waited_outside = 0;                           ///< arrivals that found the entrance occupied
+  double throughput_window = 0.0;                             ///< exits in the 5-hour window per hour
+  double throughput_drain = 0.0;                              ///< exits per hour from first arrival to last exit
+  double mean_time_in_yard_s = 0.0;                           ///< over exited vehicles, arrival to exit
+  double distance_m = 0.0;                                    ///< driven by all vehicles
   std::array<double, core::kStationKindCount> utilization{};  ///< busy bay share by kind
-  std::uint32_t collisions = 0;      ///< shared road cells and swaps
+  std::uint32_t collisions = 0;                               ///< shared road cells and swaps
   std::uint32_t capacity_violations = 0;
   std::uint32_t illegal_moves = 0;
-  std::uint64_t replans = 0;         ///< ticks on which the plan was recomputed
+  std::uint64_t replans = 0;  ///< ticks on which the plan was recomputed
 };
 
 nlohmann::ordered_json to_json(const RunSummary& summary);

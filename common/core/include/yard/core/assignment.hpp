@@ -9,8 +9,8 @@ namespace yard::core {
 
 struct AssignmentRequest {
   VehicleId vehicle = 0;
-  int from_cell = 0;         ///< road cell index distances are measured from
-  int extra_ticks = 0;       ///< ticks before the vehicle is at from_cell (1 when leaving a bay)
+  int from_cell = 0;    ///< road cell index distances are measured from
+  int extra_ticks = 0;  ///< ticks before the vehicle is at from_cell (1 when leaving a bay)
   TaskMask remaining = kAllTasks;
   bool failed_inspection = false;
   StationId previous = kNoStation;  ///< assignment of the last plan

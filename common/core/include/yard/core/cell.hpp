@@ -22,15 +22,19 @@ inline constexpr Cell kOffRoad{-1, -1};
 
 enum class Direction : std::uint8_t { north = 0, east = 1, south = 2, west = 3 };
 
-inline constexpr std::array<Direction, 4> kDirections{Direction::north, Direction::east,
-                                                      Direction::south, Direction::west};
+inline constexpr std::array<Direction, 4> kDirections{Direction::north, Direction::east, Direction::south,
+                                                      Direction::west};
 
 inline constexpr Cell step(Cell from, Direction d) {
   switch (d) {
-    case Direction::north: return Cell{from.x, static_cast<std::int16_t>(from.y - 1)};
-    case Direction::east: return Cell{static_cast<std::int16_t>(from.x + 1), from.y};
-    case Direction::south: return Cell{from.x, static_cast<std::int16_t>(from.y + 1)};
-    case Direction::west: return Cell{static_cast<std::int16_t>(from.x - 1), from.y};
+    case Direction::north:
+      return Cell{from.x, static_cast<std::int16_t>(from.y - 1)};
+    case Direction::east:
+      return Cell{static_cast<std::int16_t>(from.x + 1), from.y};
+    case Direction::south:
+      return Cell{from.x, static_cast<std::int16_t>(from.y + 1)};
+    case Direction::west:
+      return Cell{static_cast<std::int16_t>(from.x - 1), from.y};
   }
   return from;
 }

@@ -18,7 +18,7 @@ class Fnv1a {
   }
   /// Integers are fed little-endian byte by byte so the digest does not depend on the host.
   template <typename T>
-    requires std::is_integral_v<T> || std::is_enum_v<T>
+  requires std::is_integral_v<T> || std::is_enum_v<T>
   void value(T v) {
     auto u = static_cast<std::uint64_t>(v);
     for (std::size_t i = 0; i < sizeof(T); ++i) {

@@ -4,6 +4,7 @@
 /// vendor's generated types. Plain values: copy freely, no thread-safety concerns.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,15 +31,22 @@ enum class VehicleStatus : std::uint8_t {
 };
 const char* to_string(VehicleStatus status);
 
-enum class PolicyKind : std::uint8_t { isolated = 0, orchestrated = 1 };
+enum class PolicyKind : std::uint8_t {
+  isolated = 0,      ///< the paper's baseline
+  orchestrated = 1,  ///< the paper's framework
+  /// Beyond the paper: orchestrated, and the head of the queue outside enters only when a
+  /// task station has room for it, so that parking stays the buffer of vehicles already in.
+  orchestrated_metered = 2,
+};
 const char* to_string(PolicyKind policy);
+std::optional<PolicyKind> policy_from_string(const std::string& name);
 
 /// Published by yardsim: vehicle `vehicle` arrives outside the entrance at `tick`.
 /// The world draws every random attribute so that agents never draw anything themselves.
 struct Arrival {
   VehicleId vehicle = 0;
   Tick tick = 0;
-  Tick charge_need = 0;        ///< ticks of charging to reach 100 %
+  Tick charge_need = 0;          ///< ticks of charging to reach 100 %
   std::int32_t trust_micro = 0;  ///< trust score in millionths, uniform in [0, 10'000'000]
   friend bool operator==(const Arrival&, const Arrival&) = default;
 };
@@ -78,23 +86,23 @@ struct VehicleState {
   Cell cell = kOffRoad;  ///< road cell, or the bay's cell while in a station; off-road outside
   VehicleStatus status = VehicleStatus::waiting_outside;
   StationId station = kNoStation;  ///< station whose gate or bay the vehicle occupies
-  std::int16_t bay = -1;            ///< bay index within `station` while inside
-  TaskMask remaining = kAllTasks;   ///< tasks still to do
-  std::uint8_t completed = 0;       ///< tasks done
-  Tick charge_remaining = 0;        ///< ticks of charging still needed
-  Tick entry_tick = 0;              ///< tick of arrival
+  std::int16_t bay = -1;           ///< bay index within `station` while inside
+  TaskMask remaining = kAllTasks;  ///< tasks still to do
+  std::uint8_t completed = 0;      ///< tasks done
+  Tick charge_remaining = 0;       ///< ticks of charging still needed
+  Tick entry_tick = 0;             ///< tick of arrival
   std::int32_t trust_micro = 0;
-  Tick status_since = 0;            ///< tick at which status, cell kind or station last changed
-  bool task_done = false;           ///< in a station whose task (or dwell) has ended
+  Tick status_since = 0;   ///< tick at which status, cell kind or station last changed
+  bool task_done = false;  ///< in a station whose task (or dwell) has ended
   bool failed_inspection = false;
-  StationId assignment = kNoStation;  ///< target station, kToExit, or none
+  StationId assignment = kNoStation;     ///< target station, kToExit, or none
   StationId entry_request = kNoStation;  ///< station asked to admit this vehicle
-  Tick request_since = 0;           ///< tick the current entry request was first made
-  std::uint64_t tried_stations = 0; ///< isolated: stations found full on this lap (bit = id)
-  std::vector<Cell> path;           ///< planned cells from tick+1 on; kOffRoad = inside/outside
-  bool plan_blocked = false;        ///< the plan does not reach its goal yet: re-plan next tick
-  std::int64_t priority_micro = 0;  ///< priority score (1) in millionths of a point
-  std::uint64_t plan_hash = 0;      ///< hash of the snapshot the plan came from
+  Tick request_since = 0;                ///< tick the current entry request was first made
+  std::uint64_t tried_stations = 0;      ///< isolated: stations found full on this lap (bit = id)
+  std::vector<Cell> path;                ///< planned cells from tick+1 on; kOffRoad = inside/outside
+  bool plan_blocked = false;             ///< the plan does not reach its goal yet: re-plan next tick
+  std::int64_t priority_micro = 0;       ///< priority score (1) in millionths of a point
+  std::uint64_t plan_hash = 0;           ///< hash of the snapshot the plan came from
   friend bool operator==(const VehicleState&, const VehicleState&) = default;
 };
 

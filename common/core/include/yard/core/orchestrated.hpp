@@ -13,8 +13,13 @@ namespace yard::core {
 
 struct OrchestratedConfig {
   PriorityWeights weights;
-  Tick horizon = 250;     ///< ticks a path may look ahead; below kMaxPathLength
-  Tick wait_slack = 64;   ///< ticks of waiting a path may add to its free-road time
+  Tick horizon = 250;    ///< ticks a path may look ahead; below kMaxPathLength
+  Tick wait_slack = 64;  ///< ticks of waiting a path may add to its free-road time
+  /// Gate metering (policy orchestrated-metered): the head of the outside queue enters only
+  /// when a task station has room for it and, after it, parking would still have a free bay
+  /// for every vehicle in the yard that has tasks left and is not parked; else it waits
+  /// outside. So a vehicle finishing a task can always fall back on parking.
+  bool meter_entrance = false;
 };
 
 struct TickPlan {

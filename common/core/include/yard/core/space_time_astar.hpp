@@ -44,22 +44,22 @@ class ReservationTable {
 
 struct PathQuery {
   VehicleId vehicle = 0;
-  Tick start_tick = 0;    ///< tick of the start position
-  int start_cell = -1;    ///< road cell index, or -1 when starting off-road (in a bay, outside)
-  int entry_cell = -1;    ///< off-road start: the road cell it may appear at (station exit, entrance)
-  StationId target = kToExit;  ///< enter this station at its gate, or kToExit
-  Tick earliest_inside = 0;    ///< station target: first tick the vehicle may be inside
+  Tick start_tick = 0;             ///< tick of the start position
+  int start_cell = -1;             ///< road cell index, or -1 when starting off-road (in a bay, outside)
+  int entry_cell = -1;             ///< off-road start: the road cell it may appear at (station exit, entrance)
+  StationId target = kToExit;      ///< enter this station at its gate, or kToExit
+  Tick earliest_inside = 0;        ///< station target: first tick the vehicle may be inside
   bool admission_certain = false;  ///< else the gate stays reserved one tick more, for safety
-  Tick horizon = 250;          ///< ticks after start_tick the search may look
-  Tick wait_slack = 64;        ///< ticks of waiting allowed beyond the free-road time
+  Tick horizon = 250;              ///< ticks after start_tick the search may look
+  Tick wait_slack = 64;            ///< ticks of waiting allowed beyond the free-road time
 };
 
 struct PathPlan {
   /// Positions for start_tick+1, start_tick+2, ...: a road cell index, or -1 off-road
   /// (still inside / outside at the start, or inside the target station / gone at the end).
   std::vector<int> cells;
-  bool reached = false;  ///< false: a partial path to the best place it may hold
-  Tick gate_release = 0; ///< station target: last tick the gate is reserved
+  bool reached = false;   ///< false: a partial path to the best place it may hold
+  Tick gate_release = 0;  ///< station target: last tick the gate is reserved
   std::size_t expansions = 0;
 };
 

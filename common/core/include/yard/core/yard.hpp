@@ -102,7 +102,9 @@ class Yard {
   [[nodiscard]] Cell cell(int index) const {
     return Cell{static_cast<std::int16_t>(index % width_), static_cast<std::int16_t>(index / width_)};
   }
-  [[nodiscard]] CellKind kind(Cell c) const { return contains(c) ? kinds_[static_cast<std::size_t>(index(c))] : CellKind::blocked; }
+  [[nodiscard]] CellKind kind(Cell c) const {
+    return contains(c) ? kinds_[static_cast<std::size_t>(index(c))] : CellKind::blocked;
+  }
   /// Road, entrance and exit cells: the cells a vehicle drives on.
   [[nodiscard]] bool drivable(Cell c) const {
     const CellKind k = kind(c);

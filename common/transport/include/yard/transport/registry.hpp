@@ -14,9 +14,9 @@
 namespace yard::transport {
 
 struct BusOptions {
-  int domain_id = 0;                        ///< DDS domain; ignored by inproc
-  std::string profile;                      ///< DDS profile file; ignored by inproc
-  std::shared_ptr<InprocNetwork> network;   ///< inproc: the network to join (required)
+  int domain_id = 0;                       ///< DDS domain; ignored by inproc
+  std::string profile;                     ///< DDS profile file; ignored by inproc
+  std::shared_ptr<InprocNetwork> network;  ///< inproc: the network to join (required)
 };
 
 class TransportError : public std::runtime_error {
