@@ -30,3 +30,36 @@ endif()
 
 add_executable(trace-check support/trace_check_main.cpp)
 target_link_libraries(trace-check PRIVATE yard_test_support yard_warnings)
+
+# Transport conformance: built once, registered once per backend, each run inside a private
+# network namespace with its own DDS domain id.
+add_executable(transport_conformance
+  transport/main.cpp
+  transport/conformance.cpp
+  transport/test_conformance.cpp
+)
+target_link_libraries(transport_conformance PRIVATE yard::transports yard::transport Catch2::Catch2 yard_warnings)
+set(conformance_backends inproc)
+if(YARD_WITH_CYCLONEDDS)
+  list(APPEND conformance_backends cyclonedds)
+endif()
+if(YARD_WITH_FASTDDS)
+  list(APPEND conformance_backends fastdds)
+endif()
+set(profiles
+  "YARD_DDS_PROFILE_cyclonedds=${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml"
+  "YARD_DDS_PROFILE_fastdds=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
+set(domain 11)
+foreach(backend IN LISTS conformance_backends)
+  add_test(NAME "transport: ${backend}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_conformance> "~[mixed]")
+  set_tests_properties("transport: ${backend}" PROPERTIES
+    ENVIRONMENT "YARD_TRANSPORT=${backend};YARD_DDS_DOMAIN=${domain};${profiles}" TIMEOUT 300 LABELS transport)
+  math(EXPR domain "${domain} + 1")
+endforeach()
+if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
+  add_test(NAME "transport: mixed cyclonedds and fastdds"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_conformance> "[mixed]")
+  set_tests_properties("transport: mixed cyclonedds and fastdds" PROPERTIES
+    ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${profiles}" TIMEOUT 300 LABELS transport)
+endif()

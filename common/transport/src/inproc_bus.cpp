@@ -1,7 +1,12 @@
 #include "yard/transport/inproc_bus.hpp"
 
+#include "yard/transport/bounds.hpp"
+#include "yard/transport/qos.hpp"
+
 #include <algorithm>
 #include <condition_variable>
+#include <deque>
+#include <map>
 #include <mutex>
 #include <random>
 #include <tuple>
@@ -16,8 +21,26 @@ using Inbox = std::tuple<std::vector<core::RunConfig>, std::vector<core::TickMes
 
 }  // namespace
 
+/// Transient-local history, as the DDS backends keep it (qos.hpp): the last `depth` samples
+/// of every instance of RunConfig, VehicleState and StationStatus, handed to late joiners.
+template <typename T>
+struct History {
+  std::map<std::uint64_t, std::deque<T>> by_key;
+  void keep(std::uint64_t key, const T& sample, int depth) {
+    auto& samples = by_key[key];
+    samples.push_back(sample);
+    while (samples.size() > static_cast<std::size_t>(depth)) samples.pop_front();
+  }
+  void replay(std::vector<T>& into) const {
+    for (const auto& [key, samples] : by_key) into.insert(into.end(), samples.begin(), samples.end());
+  }
+};
+
 struct InprocNetwork::State {
   InprocOptions options;
+  History<core::RunConfig> run_configs;
+  History<core::VehicleState> vehicles;
+  History<core::StationStatus> stations;
   std::mutex mutex;
   std::condition_variable arrived;
   std::vector<std::shared_ptr<Inbox>> inboxes;
@@ -36,13 +59,22 @@ class InprocBus final : public Bus {
     boxes.erase(std::remove(boxes.begin(), boxes.end(), inbox_), boxes.end());
   }
 
-  void publish(const core::RunConfig& s) override { deliver(s); }
+  void publish(const core::RunConfig& s) override {
+    check_bounds(s);
+    deliver(s);
+  }
   void publish(const core::TickMessage& s) override { deliver(s); }
   void publish(const core::Arrival& s) override { deliver(s); }
   void publish(const core::TaskCompletion& s) override { deliver(s); }
   void publish(const core::InspectionFailure& s) override { deliver(s); }
-  void publish(const core::VehicleState& s) override { deliver(s); }
-  void publish(const core::StationStatus& s) override { deliver(s); }
+  void publish(const core::VehicleState& s) override {
+    check_bounds(s);
+    deliver(s);
+  }
+  void publish(const core::StationStatus& s) override {
+    check_bounds(s);
+    deliver(s);
+  }
 
   void take(std::vector<core::RunConfig>& out) override { collect(out); }
   void take(std::vector<core::TickMessage>& out) override { collect(out); }
@@ -64,6 +96,7 @@ class InprocBus final : public Bus {
   void deliver(const T& sample) {
     {
       std::lock_guard lock(state_.mutex);
+      remember(sample);
       for (auto& box : state_.inboxes) std::get<std::vector<T>>(*box).push_back(sample);
     }
     state_.arrived.notify_all();
@@ -77,6 +110,12 @@ class InprocBus final : public Bus {
     out.insert(out.end(), std::make_move_iterator(queue.begin()), std::make_move_iterator(queue.end()));
     queue.clear();
   }
+
+  void remember(const core::RunConfig& s) { state_.run_configs.keep(s.run_id, s, kConfigQos.depth); }
+  void remember(const core::VehicleState& s) { state_.vehicles.keep(s.vehicle, s, kStateQos.depth); }
+  void remember(const core::StationStatus& s) { state_.stations.keep(s.station, s, kStateQos.depth); }
+  template <typename T>
+  void remember(const T&) {}  // events are volatile
 
   bool pending() const {
     return std::apply([](const auto&... queues) { return (!queues.empty() || ...); }, *inbox_);
@@ -104,6 +143,9 @@ std::unique_ptr<Bus> InprocNetwork::join() {
   auto inbox = std::make_shared<Inbox>();
   {
     std::lock_guard lock(state_->mutex);
+    state_->run_configs.replay(std::get<std::vector<core::RunConfig>>(*inbox));
+    state_->vehicles.replay(std::get<std::vector<core::VehicleState>>(*inbox));
+    state_->stations.replay(std::get<std::vector<core::StationStatus>>(*inbox));
     state_->inboxes.push_back(inbox);
   }
   return std::make_unique<InprocBus>(shared_from_this(), *state_, std::move(inbox));

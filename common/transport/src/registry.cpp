@@ -1,5 +1,6 @@
 #include "yard/transport/registry.hpp"
 
+#include <cstdlib>
 #include <map>
 #include <mutex>
 
@@ -9,11 +10,13 @@ namespace {
 struct Registry {
   std::mutex mutex;
   std::map<std::string, BusFactory> factories;
+  std::map<std::string, TransportFeatures> features;
   Registry() {
     factories["inproc"] = [](const BusOptions& options) -> std::unique_ptr<Bus> {
       if (!options.network) throw TransportError("[yard::transport::make_bus] inproc needs a network to join");
       return options.network->join();
     };
+    features["inproc"] = TransportFeatures{false, true};
   }
 };
 
@@ -47,10 +50,38 @@ std::unique_ptr<Bus> make_bus(const std::string& name, const BusOptions& options
   return factory(options);
 }
 
-void register_transport(const std::string& name, BusFactory factory) {
+void register_transport(const std::string& name, BusFactory factory, TransportFeatures features) {
   auto& r = registry();
   std::lock_guard lock(r.mutex);
   r.factories[name] = std::move(factory);
+  r.features[name] = features;
+}
+
+TransportFeatures transport_features(const std::string& name) {
+  {
+    auto& r = registry();
+    std::lock_guard lock(r.mutex);
+    if (auto it = r.features.find(name); it != r.features.end()) return it->second;
+  }
+  std::string list;
+  for (const auto& known : available_transports()) list += (list.empty() ? "" : ", ") + known;
+  throw TransportError("unknown transport [" + name + "]; available: " + list);
+}
+
+std::string transport_from_environment(const std::string& fallback) {
+  const char* value = std::getenv("YARD_TRANSPORT");
+  return value != nullptr && *value != '\0' ? std::string(value) : fallback;
+}
+
+int domain_from_environment(int fallback) {
+  const char* value = std::getenv("YARD_DDS_DOMAIN");
+  if (value == nullptr || *value == '\0') return fallback;
+  char* end = nullptr;
+  const long domain = std::strtol(value, &end, 10);
+  if (*end != '\0' || domain < 0 || domain > 232) {
+    throw TransportError(std::string("YARD_DDS_DOMAIN must be a domain id 0..232, got [") + value + "]");
+  }
+  return static_cast<int>(domain);
 }
 
 }  // namespace yard::transport

@@ -42,6 +42,8 @@ class Bus {
 
   /// Transport name as the registry knows it ("inproc", ...).
   [[nodiscard]] virtual std::string transport() const = 0;
+  /// One line for the log: profile, domain and QoS this participant runs with.
+  [[nodiscard]] virtual std::string describe() const { return transport(); }
 };
 
 }  // namespace yard::transport

@@ -26,11 +26,23 @@ class TransportError : public std::runtime_error {
 
 using BusFactory = std::function<std::unique_ptr<Bus>(const BusOptions&)>;
 
+/// What a backend can do; ask this, never the backend's name.
+struct TransportFeatures {
+  bool crosses_processes = false;  ///< participants in different processes can talk
+  bool needs_network = false;      ///< inproc: BusOptions::network must be given
+};
+
 /// Names of every backend built into this binary, sorted.
 std::vector<std::string> available_transports();
 /// Throws TransportError("unknown transport [x]; available: a, b") for other names.
 std::unique_ptr<Bus> make_bus(const std::string& name, const BusOptions& options);
 /// Backends register themselves here (the DDS ones from their own libraries).
-void register_transport(const std::string& name, BusFactory factory);
+void register_transport(const std::string& name, BusFactory factory, TransportFeatures features);
+/// Throws TransportError for unknown names, like make_bus.
+TransportFeatures transport_features(const std::string& name);
+/// The name chosen by the environment (YARD_TRANSPORT), or `fallback` when it is unset.
+std::string transport_from_environment(const std::string& fallback);
+/// The DDS domain id from YARD_DDS_DOMAIN, or `fallback`; throws TransportError if malformed.
+int domain_from_environment(int fallback);
 
 }  // namespace yard::transport

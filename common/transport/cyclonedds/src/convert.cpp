@@ -1,0 +1,171 @@
+#include "convert.hpp"
+
+#include <cstring>
+
+namespace yard::transport::cyclonedds {
+namespace {
+
+yard_Cell cell(core::Cell c) {
+  return yard_Cell{c.x, c.y};
+}
+core::Cell cell(const yard_Cell& c) {
+  return core::Cell{c.x, c.y};
+}
+
+template <typename Sequence, typename Element>
+Sequence borrow(std::vector<Element>& buffer) {
+  Sequence s{};
+  s._maximum = static_cast<std::uint32_t>(buffer.size());
+  s._length = static_cast<std::uint32_t>(buffer.size());
+  s._buffer = buffer.empty() ? nullptr : buffer.data();
+  s._release = false;
+  return s;
+}
+
+std::vector<core::Occupant> occupants(const dds_sequence_yard_Occupant& s) {
+  std::vector<core::Occupant> out;
+  out.reserve(s._length);
+  for (std::uint32_t i = 0; i < s._length; ++i) out.push_back({s._buffer[i].vehicle, s._buffer[i].bay});
+  return out;
+}
+
+}  // namespace
+
+yard_RunConfig to_c(const core::RunConfig& in) {
+  yard_RunConfig out{};
+  out.run_id = in.run_id;
+  std::strncpy(out.yard_name, in.yard_name.c_str(), sizeof out.yard_name - 1);
+  out.yard_hash = in.yard_hash;
+  out.seed = in.seed;
+  out.policy = static_cast<std::uint8_t>(in.policy);
+  out.demand = in.demand;
+  out.window_ticks = in.window_ticks;
+  out.vehicle_capacity = in.vehicle_capacity;
+  return out;
+}
+
+core::RunConfig from_c(const yard_RunConfig& in) {
+  core::RunConfig out;
+  out.run_id = in.run_id;
+  out.yard_name = std::string(in.yard_name, strnlen(in.yard_name, sizeof in.yard_name));
+  out.yard_hash = in.yard_hash;
+  out.seed = in.seed;
+  out.policy = static_cast<core::PolicyKind>(in.policy);
+  out.demand = in.demand;
+  out.window_ticks = in.window_ticks;
+  out.vehicle_capacity = in.vehicle_capacity;
+  return out;
+}
+
+yard_Tick to_c(const core::TickMessage& in) {
+  return yard_Tick{in.tick, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick};
+}
+
+core::TickMessage from_c(const yard_Tick& in) {
+  return core::TickMessage{in.number, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick};
+}
+
+yard_Arrival to_c(const core::Arrival& in) {
+  return yard_Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro};
+}
+core::Arrival from_c(const yard_Arrival& in) {
+  return core::Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro};
+}
+
+yard_TaskCompletion to_c(const core::TaskCompletion& in) {
+  return yard_TaskCompletion{in.vehicle, in.station, in.tick};
+}
+core::TaskCompletion from_c(const yard_TaskCompletion& in) {
+  return core::TaskCompletion{in.vehicle, in.station, in.tick};
+}
+
+yard_InspectionFailure to_c(const core::InspectionFailure& in) {
+  return yard_InspectionFailure{in.vehicle, in.station, in.tick};
+}
+core::InspectionFailure from_c(const yard_InspectionFailure& in) {
+  return core::InspectionFailure{in.vehicle, in.station, in.tick};
+}
+
+yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cells) {
+  cells.clear();
+  for (core::Cell c : in.path) cells.push_back(cell(c));
+  yard_VehicleState out{};
+  out.vehicle = in.vehicle;
+  out.tick = in.tick;
+  out.cell = cell(in.cell);
+  out.status = static_cast<std::uint8_t>(in.status);
+  out.station = in.station;
+  out.bay = in.bay;
+  out.remaining = in.remaining;
+  out.completed = in.completed;
+  out.charge_remaining = in.charge_remaining;
+  out.entry_tick = in.entry_tick;
+  out.trust_micro = in.trust_micro;
+  out.status_since = in.status_since;
+  out.task_done = in.task_done;
+  out.failed_inspection = in.failed_inspection;
+  out.assignment = in.assignment;
+  out.entry_request = in.entry_request;
+  out.request_since = in.request_since;
+  out.tried_stations = in.tried_stations;
+  out.path = borrow<dds_sequence_yard_Cell>(cells);
+  out.plan_blocked = in.plan_blocked;
+  out.priority_micro = in.priority_micro;
+  out.plan_hash = in.plan_hash;
+  return out;
+}
+
+core::VehicleState from_c(const yard_VehicleState& in) {
+  core::VehicleState out;
+  out.vehicle = in.vehicle;
+  out.tick = in.tick;
+  out.cell = cell(in.cell);
+  out.status = static_cast<core::VehicleStatus>(in.status);
+  out.station = in.station;
+  out.bay = in.bay;
+  out.remaining = in.remaining;
+  out.completed = in.completed;
+  out.charge_remaining = in.charge_remaining;
+  out.entry_tick = in.entry_tick;
+  out.trust_micro = in.trust_micro;
+  out.status_since = in.status_since;
+  out.task_done = in.task_done;
+  out.failed_inspection = in.failed_inspection;
+  out.assignment = in.assignment;
+  out.entry_request = in.entry_request;
+  out.request_since = in.request_since;
+  out.tried_stations = in.tried_stations;
+  out.path.reserve(in.path._length);
+  for (std::uint32_t i = 0; i < in.path._length; ++i) out.path.push_back(cell(in.path._buffer[i]));
+  out.plan_blocked = in.plan_blocked;
+  out.priority_micro = in.priority_micro;
+  out.plan_hash = in.plan_hash;
+  return out;
+}
+
+yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant>& occupants_buffer,
+                        std::vector<yard_Occupant>& admitted_buffer) {
+  occupants_buffer.clear();
+  admitted_buffer.clear();
+  for (const auto& o : in.occupants) occupants_buffer.push_back(yard_Occupant{o.vehicle, o.bay});
+  for (const auto& o : in.admitted) admitted_buffer.push_back(yard_Occupant{o.vehicle, o.bay});
+  yard_StationStatus out{};
+  out.station = in.station;
+  out.tick = in.tick;
+  out.capacity = in.capacity;
+  out.occupants = borrow<dds_sequence_yard_Occupant>(occupants_buffer);
+  out.admitted = borrow<dds_sequence_yard_Occupant>(admitted_buffer);
+  return out;
+}
+
+core::StationStatus from_c(const yard_StationStatus& in) {
+  core::StationStatus out;
+  out.station = in.station;
+  out.tick = in.tick;
+  out.capacity = in.capacity;
+  out.occupants = occupants(in.occupants);
+  out.admitted = occupants(in.admitted);
+  return out;
+}
+
+}  // namespace yard::transport::cyclonedds

@@ -1,0 +1,226 @@
+#include "yard/transport/cyclonedds_bus.hpp"
+
+#include <dds/dds.h>
+
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "convert.hpp"
+#include "yard/transport/bounds.hpp"
+#include "yard/transport/qos.hpp"
+
+namespace yard::transport {
+namespace {
+
+[[noreturn]] void fail(const std::string& what, dds_return_t rc) {
+  throw TransportError("[cyclonedds] " + what + ": " + dds_strretcode(rc));
+}
+
+dds_entity_t check(dds_entity_t e, const std::string& what) {
+  if (e < 0) fail(what, e);
+  return e;
+}
+
+/// Explicitly configured domains are shared by every participant of the process on that id
+/// and deleted with the last of them.
+class Domains {
+ public:
+  static Domains& instance() {
+    static Domains d;
+    return d;
+  }
+  void acquire(int id, const std::string& xml) {
+    std::lock_guard lock(mutex_);
+    auto& entry = domains_[id];
+    if (entry.count++ == 0 && !xml.empty()) {
+      entry.handle = dds_create_domain(static_cast<dds_domainid_t>(id), xml.c_str());
+      if (entry.handle < 0 && entry.handle != DDS_RETCODE_PRECONDITION_NOT_MET) {
+        const dds_return_t rc = entry.handle;
+        domains_.erase(id);
+        fail("cannot configure domain " + std::to_string(id), rc);
+      }
+    }
+  }
+  void release(int id) {
+    std::lock_guard lock(mutex_);
+    auto it = domains_.find(id);
+    if (it == domains_.end()) return;
+    if (--it->second.count == 0) {
+      if (it->second.handle > 0) dds_delete(it->second.handle);
+      domains_.erase(it);
+    }
+  }
+
+ private:
+  struct Entry {
+    int count = 0;
+    dds_entity_t handle = 0;
+  };
+  std::mutex mutex_;
+  std::map<int, Entry> domains_;
+};
+
+dds_qos_t* make_qos(const TopicQos& q) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
+  dds_qset_durability(qos, q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.depth);
+  return qos;
+}
+
+/// One topic with its writer and reader.
+struct Endpoint {
+  dds_entity_t topic = 0;
+  dds_entity_t writer = 0;
+  dds_entity_t reader = 0;
+  dds_entity_t condition = 0;
+};
+
+class CycloneBus final : public Bus {
+ public:
+  explicit CycloneBus(const BusOptions& options) : domain_(options.domain_id), profile_(options.profile) {
+    std::string xml;
+    if (!options.profile.empty()) {
+      std::ifstream in(options.profile);
+      if (!in) throw TransportError("[cyclonedds] cannot read profile " + options.profile);
+      std::ostringstream text;
+      text << in.rdbuf();
+      xml = text.str();
+    }
+    Domains::instance().acquire(domain_, xml);
+    try {
+      participant_ = check(dds_create_participant(static_cast<dds_domainid_t>(domain_), nullptr, nullptr),
+                           "cannot create a participant on domain " + std::to_string(domain_));
+      waitset_ = check(dds_create_waitset(participant_), "cannot create a waitset");
+      open(run_config_, &yard_RunConfig_desc, "RunConfig", kConfigQos);
+      open(tick_, &yard_Tick_desc, "Tick", kEventQos);
+      open(arrival_, &yard_Arrival_desc, "Arrival", kEventQos);
+      open(completion_, &yard_TaskCompletion_desc, "TaskCompletion", kEventQos);
+      open(failure_, &yard_InspectionFailure_desc, "InspectionFailure", kEventQos);
+      open(vehicle_, &yard_VehicleState_desc, "VehicleState", kStateQos);
+      open(station_, &yard_StationStatus_desc, "StationStatus", kStateQos);
+    } catch (...) {
+      if (participant_ > 0) dds_delete(participant_);
+      Domains::instance().release(domain_);
+      throw;
+    }
+  }
+
+  ~CycloneBus() override {
+    dds_delete(participant_);  // deletes every topic, reader, writer and the waitset with it
+    Domains::instance().release(domain_);
+  }
+
+  void publish(const core::RunConfig& s) override {
+    check_bounds(s);
+    const auto c = cyclonedds::to_c(s);
+    write(run_config_, &c, "RunConfig");
+  }
+  void publish(const core::TickMessage& s) override {
+    const auto c = cyclonedds::to_c(s);
+    write(tick_, &c, "Tick");
+  }
+  void publish(const core::Arrival& s) override {
+    const auto c = cyclonedds::to_c(s);
+    write(arrival_, &c, "Arrival");
+  }
+  void publish(const core::TaskCompletion& s) override {
+    const auto c = cyclonedds::to_c(s);
+    write(completion_, &c, "TaskCompletion");
+  }
+  void publish(const core::InspectionFailure& s) override {
+    const auto c = cyclonedds::to_c(s);
+    write(failure_, &c, "InspectionFailure");
+  }
+  void publish(const core::VehicleState& s) override {
+    check_bounds(s);
+    const auto c = cyclonedds::to_c(s, cells_);
+    write(vehicle_, &c, "VehicleState");
+  }
+  void publish(const core::StationStatus& s) override {
+    check_bounds(s);
+    const auto c = cyclonedds::to_c(s, occupants_, admitted_);
+    write(station_, &c, "StationStatus");
+  }
+
+  void take(std::vector<core::RunConfig>& out) override { take_all<yard_RunConfig>(run_config_, out); }
+  void take(std::vector<core::TickMessage>& out) override { take_all<yard_Tick>(tick_, out); }
+  void take(std::vector<core::Arrival>& out) override { take_all<yard_Arrival>(arrival_, out); }
+  void take(std::vector<core::TaskCompletion>& out) override { take_all<yard_TaskCompletion>(completion_, out); }
+  void take(std::vector<core::InspectionFailure>& out) override { take_all<yard_InspectionFailure>(failure_, out); }
+  void take(std::vector<core::VehicleState>& out) override { take_all<yard_VehicleState>(vehicle_, out); }
+  void take(std::vector<core::StationStatus>& out) override { take_all<yard_StationStatus>(station_, out); }
+
+  bool wait(std::chrono::milliseconds timeout) override {
+    const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
+    if (n < 0) fail("waitset", n);
+    return n > 0;
+  }
+
+  [[nodiscard]] std::string transport() const override { return "cyclonedds"; }
+  [[nodiscard]] std::string describe() const override {
+    return "cyclonedds domain " + std::to_string(domain_) + ", profile " +
+           (profile_.empty() ? std::string("(CYCLONEDDS_URI or defaults)") : profile_) + "; state topics " +
+           transport::describe(kStateQos) + "; RunConfig " + transport::describe(kConfigQos) + "; events " +
+           transport::describe(kEventQos);
+  }
+
+ private:
+  void open(Endpoint& e, const dds_topic_descriptor_t* descriptor, const char* name, const TopicQos& q) {
+    dds_qos_t* qos = make_qos(q);
+    e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
+    if (e.topic >= 0) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
+    if (e.topic >= 0 && e.writer >= 0) e.reader = dds_create_reader(participant_, e.topic, qos, nullptr);
+    dds_delete_qos(qos);
+    check(e.topic, std::string("cannot create topic ") + name);
+    check(e.writer, std::string("cannot create the writer of ") + name);
+    check(e.reader, std::string("cannot create the reader of ") + name);
+    e.condition = check(dds_create_readcondition(e.reader, DDS_ANY_STATE), "cannot create a read condition");
+    const dds_return_t rc = dds_waitset_attach(waitset_, e.condition, 0);
+    if (rc < 0) fail("cannot attach a read condition", rc);
+  }
+
+  void write(const Endpoint& e, const void* sample, const char* name) {
+    const dds_return_t rc = dds_write(e.writer, sample);
+    if (rc < 0) fail(std::string("cannot write ") + name, rc);
+  }
+
+  template <typename C, typename Domain>
+  void take_all(const Endpoint& e, std::vector<Domain>& out) {
+    constexpr std::size_t kBatch = 64;
+    void* samples[kBatch];
+    dds_sample_info_t infos[kBatch];
+    while (true) {
+      for (auto& s : samples) s = nullptr;
+      const dds_return_t n = dds_take(e.reader, samples, infos, kBatch, kBatch);
+      if (n < 0) fail("take", n);
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) out.push_back(cyclonedds::from_c(*static_cast<const C*>(samples[i])));
+      }
+      if (n > 0) dds_return_loan(e.reader, samples, n);
+      if (static_cast<std::size_t>(n) < kBatch) break;
+    }
+  }
+
+  int domain_;
+  std::string profile_;
+  dds_entity_t participant_ = 0;
+  dds_entity_t waitset_ = 0;
+  Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_;
+  std::vector<yard_Cell> cells_;
+  std::vector<yard_Occupant> occupants_, admitted_;
+};
+
+}  // namespace
+
+std::unique_ptr<Bus> make_cyclonedds_bus(const BusOptions& options) {
+  return std::make_unique<CycloneBus>(options);
+}
+
+void register_cyclonedds_transport() {
+  register_transport("cyclonedds", make_cyclonedds_bus, TransportFeatures{true, false});
+}
+
+}  // namespace yard::transport

@@ -1,0 +1,192 @@
+#include "convert.hpp"
+
+namespace yard::transport::fastdds {
+namespace {
+
+::yard::Cell cell(core::Cell c) {
+  ::yard::Cell out;
+  out.x(c.x);
+  out.y(c.y);
+  return out;
+}
+core::Cell cell(const ::yard::Cell& c) {
+  return core::Cell{c.x(), c.y()};
+}
+
+std::vector<::yard::Occupant> occupants(const std::vector<core::Occupant>& in) {
+  std::vector<::yard::Occupant> out;
+  out.reserve(in.size());
+  for (const auto& o : in) {
+    ::yard::Occupant x;
+    x.vehicle(o.vehicle);
+    x.bay(o.bay);
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::vector<core::Occupant> occupants(const std::vector<::yard::Occupant>& in) {
+  std::vector<core::Occupant> out;
+  out.reserve(in.size());
+  for (const auto& o : in) out.push_back({o.vehicle(), o.bay()});
+  return out;
+}
+
+}  // namespace
+
+::yard::RunConfig to_dds(const core::RunConfig& in) {
+  ::yard::RunConfig out;
+  out.run_id(in.run_id);
+  out.yard_name(in.yard_name);
+  out.yard_hash(in.yard_hash);
+  out.seed(in.seed);
+  out.policy(static_cast<std::uint8_t>(in.policy));
+  out.demand(in.demand);
+  out.window_ticks(in.window_ticks);
+  out.vehicle_capacity(in.vehicle_capacity);
+  return out;
+}
+
+core::RunConfig from_dds(const ::yard::RunConfig& in) {
+  core::RunConfig out;
+  out.run_id = in.run_id();
+  out.yard_name = in.yard_name().to_string();
+  out.yard_hash = in.yard_hash();
+  out.seed = in.seed();
+  out.policy = static_cast<core::PolicyKind>(in.policy());
+  out.demand = in.demand();
+  out.window_ticks = in.window_ticks();
+  out.vehicle_capacity = in.vehicle_capacity();
+  return out;
+}
+
+::yard::Tick to_dds(const core::TickMessage& in) {
+  ::yard::Tick out;
+  out.number(in.tick);
+  out.arrivals(in.arrivals);
+  out.completions(in.completions);
+  out.failures(in.failures);
+  out.vehicles_expected(in.vehicles_expected);
+  out.final_tick(in.final_tick);
+  return out;
+}
+
+core::TickMessage from_dds(const ::yard::Tick& in) {
+  return core::TickMessage{in.number(),   in.arrivals(),          in.completions(),
+                           in.failures(), in.vehicles_expected(), in.final_tick()};
+}
+
+::yard::Arrival to_dds(const core::Arrival& in) {
+  ::yard::Arrival out;
+  out.vehicle(in.vehicle);
+  out.tick(in.tick);
+  out.charge_need(in.charge_need);
+  out.trust_micro(in.trust_micro);
+  return out;
+}
+
+core::Arrival from_dds(const ::yard::Arrival& in) {
+  return core::Arrival{in.vehicle(), in.tick(), in.charge_need(), in.trust_micro()};
+}
+
+::yard::TaskCompletion to_dds(const core::TaskCompletion& in) {
+  ::yard::TaskCompletion out;
+  out.vehicle(in.vehicle);
+  out.station(in.station);
+  out.tick(in.tick);
+  return out;
+}
+
+core::TaskCompletion from_dds(const ::yard::TaskCompletion& in) {
+  return core::TaskCompletion{in.vehicle(), in.station(), in.tick()};
+}
+
+::yard::InspectionFailure to_dds(const core::InspectionFailure& in) {
+  ::yard::InspectionFailure out;
+  out.vehicle(in.vehicle);
+  out.station(in.station);
+  out.tick(in.tick);
+  return out;
+}
+
+core::InspectionFailure from_dds(const ::yard::InspectionFailure& in) {
+  return core::InspectionFailure{in.vehicle(), in.station(), in.tick()};
+}
+
+::yard::VehicleState to_dds(const core::VehicleState& in) {
+  ::yard::VehicleState out;
+  out.vehicle(in.vehicle);
+  out.tick(in.tick);
+  out.cell(cell(in.cell));
+  out.status(static_cast<std::uint8_t>(in.status));
+  out.station(in.station);
+  out.bay(in.bay);
+  out.remaining(in.remaining);
+  out.completed(in.completed);
+  out.charge_remaining(in.charge_remaining);
+  out.entry_tick(in.entry_tick);
+  out.trust_micro(in.trust_micro);
+  out.status_since(in.status_since);
+  out.task_done(in.task_done);
+  out.failed_inspection(in.failed_inspection);
+  out.assignment(in.assignment);
+  out.entry_request(in.entry_request);
+  out.request_since(in.request_since);
+  out.tried_stations(in.tried_stations);
+  out.path().reserve(in.path.size());
+  for (core::Cell c : in.path) out.path().push_back(cell(c));
+  out.plan_blocked(in.plan_blocked);
+  out.priority_micro(in.priority_micro);
+  out.plan_hash(in.plan_hash);
+  return out;
+}
+
+core::VehicleState from_dds(const ::yard::VehicleState& in) {
+  core::VehicleState out;
+  out.vehicle = in.vehicle();
+  out.tick = in.tick();
+  out.cell = cell(in.cell());
+  out.status = static_cast<core::VehicleStatus>(in.status());
+  out.station = in.station();
+  out.bay = in.bay();
+  out.remaining = in.remaining();
+  out.completed = in.completed();
+  out.charge_remaining = in.charge_remaining();
+  out.entry_tick = in.entry_tick();
+  out.trust_micro = in.trust_micro();
+  out.status_since = in.status_since();
+  out.task_done = in.task_done();
+  out.failed_inspection = in.failed_inspection();
+  out.assignment = in.assignment();
+  out.entry_request = in.entry_request();
+  out.request_since = in.request_since();
+  out.tried_stations = in.tried_stations();
+  out.path.reserve(in.path().size());
+  for (const auto& c : in.path()) out.path.push_back(cell(c));
+  out.plan_blocked = in.plan_blocked();
+  out.priority_micro = in.priority_micro();
+  out.plan_hash = in.plan_hash();
+  return out;
+}
+
+::yard::StationStatus to_dds(const core::StationStatus& in) {
+  ::yard::StationStatus out;
+  out.station(in.station);
+  out.tick(in.tick);
+  out.capacity(in.capacity);
+  out.occupants(occupants(in.occupants));
+  out.admitted(occupants(in.admitted));
+  return out;
+}
+
+core::StationStatus from_dds(const ::yard::StationStatus& in) {
+  core::StationStatus out;
+  out.station = in.station();
+  out.tick = in.tick();
+  out.capacity = in.capacity();
+  out.occupants = occupants(in.occupants());
+  out.admitted = occupants(in.admitted());
+  return out;
+}
+
+}  // namespace yard::transport::fastdds

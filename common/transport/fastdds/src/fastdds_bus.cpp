@@ -1,0 +1,215 @@
+#include "yard/transport/fastdds_bus.hpp"
+
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <mutex>
+
+#include "convert.hpp"
+#include "yard/transport/bounds.hpp"
+#include "yard/transport/qos.hpp"
+#include "yardPubSubTypes.h"
+
+namespace yard::transport {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+
+/// Profiles are process-wide in Fast DDS: load each file once, before any QoS is read.
+void load_profile(const std::string& path) {
+  static std::mutex mutex;
+  static std::vector<std::string> loaded;
+  std::lock_guard lock(mutex);
+  if (std::find(loaded.begin(), loaded.end(), path) != loaded.end()) return;
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+    throw TransportError("[fastdds] cannot load XML profiles from " + path);
+  }
+  loaded.push_back(path);
+}
+
+template <typename Qos>
+void apply(Qos& qos, const TopicQos& q) {
+  qos.reliability().kind = q.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = q.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = q.depth;
+  qos.resource_limits().max_instances = kMaxInstances;
+  qos.resource_limits().max_samples_per_instance = q.depth;
+  qos.resource_limits().max_samples = kMaxInstances * q.depth;
+}
+
+/// One topic with its writer and reader.
+template <typename PubSubType>
+struct Endpoint {
+  dds::Topic* topic = nullptr;
+  dds::DataWriter* writer = nullptr;
+  dds::DataReader* reader = nullptr;
+};
+
+class FastBus final : public Bus {
+ public:
+  explicit FastBus(const BusOptions& options) : domain_(options.domain_id), profile_(options.profile) {
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    if (!profile_.empty()) load_profile(profile_);
+    dds::DomainParticipantQos participant_qos;
+    factory->get_default_participant_qos(participant_qos);
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_), participant_qos);
+    if (participant_ == nullptr) {
+      throw TransportError("[fastdds] cannot create a participant on domain " + std::to_string(domain_));
+    }
+    try {
+      publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+      subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+      if (publisher_ == nullptr || subscriber_ == nullptr) throw TransportError("[fastdds] cannot create publisher");
+      open(run_config_, "RunConfig", kConfigQos);
+      open(tick_, "Tick", kEventQos);
+      open(arrival_, "Arrival", kEventQos);
+      open(completion_, "TaskCompletion", kEventQos);
+      open(failure_, "InspectionFailure", kEventQos);
+      open(vehicle_, "VehicleState", kStateQos);
+      open(station_, "StationStatus", kStateQos);
+    } catch (...) {
+      close();
+      throw;
+    }
+  }
+
+  ~FastBus() override { close(); }
+
+  void publish(const core::RunConfig& s) override {
+    check_bounds(s);
+    write(run_config_, fastdds::to_dds(s), "RunConfig");
+  }
+  void publish(const core::TickMessage& s) override { write(tick_, fastdds::to_dds(s), "Tick"); }
+  void publish(const core::Arrival& s) override { write(arrival_, fastdds::to_dds(s), "Arrival"); }
+  void publish(const core::TaskCompletion& s) override { write(completion_, fastdds::to_dds(s), "TaskCompletion"); }
+  void publish(const core::InspectionFailure& s) override { write(failure_, fastdds::to_dds(s), "InspectionFailure"); }
+  void publish(const core::VehicleState& s) override {
+    check_bounds(s);
+    write(vehicle_, fastdds::to_dds(s), "VehicleState");
+  }
+  void publish(const core::StationStatus& s) override {
+    check_bounds(s);
+    write(station_, fastdds::to_dds(s), "StationStatus");
+  }
+
+  void take(std::vector<core::RunConfig>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
+  void take(std::vector<core::TickMessage>& out) override { take_all<::yard::Tick>(tick_, out); }
+  void take(std::vector<core::Arrival>& out) override { take_all<::yard::Arrival>(arrival_, out); }
+  void take(std::vector<core::TaskCompletion>& out) override { take_all<::yard::TaskCompletion>(completion_, out); }
+  void take(std::vector<core::InspectionFailure>& out) override { take_all<::yard::InspectionFailure>(failure_, out); }
+  void take(std::vector<core::VehicleState>& out) override { take_all<::yard::VehicleState>(vehicle_, out); }
+  void take(std::vector<core::StationStatus>& out) override { take_all<::yard::StationStatus>(station_, out); }
+
+  bool wait(std::chrono::milliseconds timeout) override {
+    for (dds::DataReader* r : readers_) {
+      if (r->get_unread_count() > 0) return true;
+    }
+    dds::ConditionSeq active;
+    const auto seconds = static_cast<std::int32_t>(timeout.count() / 1000);
+    const auto nanos = static_cast<std::uint32_t>((timeout.count() % 1000) * 1'000'000);
+    return waitset_.wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode_t::RETCODE_OK;
+  }
+
+  [[nodiscard]] std::string transport() const override { return "fastdds"; }
+  [[nodiscard]] std::string describe() const override {
+    return "fastdds domain " + std::to_string(domain_) + ", profile " +
+           (profile_.empty() ? std::string("(defaults)") : profile_) + "; state topics " +
+           transport::describe(kStateQos) + "; RunConfig " + transport::describe(kConfigQos) + "; events " +
+           transport::describe(kEventQos) + "; max instances " + std::to_string(kMaxInstances) + ", heartbeat " +
+           std::to_string(kHeartbeatMilliseconds) + " ms";
+  }
+
+ private:
+  template <typename PubSubType>
+  void open(Endpoint<PubSubType>& e, const char* name, const TopicQos& q) {
+    dds::TypeSupport type(new PubSubType());
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw TransportError(std::string("[fastdds] cannot register the type of ") + name);
+    }
+    e.topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    if (e.topic == nullptr) throw TransportError(std::string("[fastdds] cannot create topic ") + name);
+    dds::DataWriterQos writer_qos = publisher_->get_default_datawriter_qos();
+    apply(writer_qos, q);
+    writer_qos.reliable_writer_qos().times.heartbeatPeriod =
+        eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
+    e.writer = publisher_->create_datawriter(e.topic, writer_qos);
+    if (e.writer == nullptr) throw TransportError(std::string("[fastdds] cannot create the writer of ") + name);
+    dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
+    apply(reader_qos, q);
+    e.reader = subscriber_->create_datareader(e.topic, reader_qos);
+    if (e.reader == nullptr) throw TransportError(std::string("[fastdds] cannot create the reader of ") + name);
+    e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
+    waitset_.attach_condition(e.reader->get_statuscondition());
+    readers_.push_back(e.reader);
+    writers_.push_back(e.writer);
+    topics_.push_back(e.topic);
+  }
+
+  template <typename Sample, typename PubSubType>
+  void write(Endpoint<PubSubType>& e, Sample sample, const char* name) {
+    if (!e.writer->write(&sample)) throw TransportError(std::string("[fastdds] cannot write ") + name);
+  }
+
+  template <typename Sample, typename PubSubType, typename Domain>
+  void take_all(Endpoint<PubSubType>& e, std::vector<Domain>& out) {
+    Sample sample;
+    dds::SampleInfo info;
+    while (e.reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) out.push_back(fastdds::from_dds(sample));
+    }
+  }
+
+  // Readers and writers go before their topics, topics before the participant.
+  void close() {
+    if (participant_ == nullptr) return;
+    for (dds::DataReader* r : readers_) {
+      waitset_.detach_condition(r->get_statuscondition());
+      subscriber_->delete_datareader(r);
+    }
+    for (dds::DataWriter* w : writers_) publisher_->delete_datawriter(w);
+    if (subscriber_ != nullptr) participant_->delete_subscriber(subscriber_);
+    if (publisher_ != nullptr) participant_->delete_publisher(publisher_);
+    for (dds::Topic* t : topics_) participant_->delete_topic(t);
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+
+  int domain_;
+  std::string profile_;
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  dds::WaitSet waitset_;
+  std::vector<dds::DataReader*> readers_;
+  std::vector<dds::DataWriter*> writers_;
+  std::vector<dds::Topic*> topics_;
+  Endpoint<::yard::RunConfigPubSubType> run_config_;
+  Endpoint<::yard::TickPubSubType> tick_;
+  Endpoint<::yard::ArrivalPubSubType> arrival_;
+  Endpoint<::yard::TaskCompletionPubSubType> completion_;
+  Endpoint<::yard::InspectionFailurePubSubType> failure_;
+  Endpoint<::yard::VehicleStatePubSubType> vehicle_;
+  Endpoint<::yard::StationStatusPubSubType> station_;
+};
+
+}  // namespace
+
+std::unique_ptr<Bus> make_fastdds_bus(const BusOptions& options) {
+  return std::make_unique<FastBus>(options);
+}
+
+void register_fastdds_transport() {
+  register_transport("fastdds", make_fastdds_bus, TransportFeatures{true, false});
+}
+
+}  // namespace yard::transport

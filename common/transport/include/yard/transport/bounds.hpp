@@ -1,0 +1,24 @@
+#pragma once
+/// The bounds of idl/yard.idl, checked before a sample is sent on any backend, so that an
+/// oversized sample is an error at the sender on every transport alike.
+
+#include <stdexcept>
+
+#include "yard/core/messages.hpp"
+
+namespace yard::transport {
+
+inline constexpr std::size_t kMaxOccupants = 1024;  ///< yard::MAX_OCCUPANTS
+inline constexpr std::size_t kMaxName = 64;         ///< yard::MAX_NAME
+
+class BoundsError : public std::length_error {
+ public:
+  using std::length_error::length_error;
+};
+
+/// Throw BoundsError naming the topic, the field, its size and its bound.
+void check_bounds(const core::VehicleState& sample);
+void check_bounds(const core::StationStatus& sample);
+void check_bounds(const core::RunConfig& sample);
+
+}  // namespace yard::transport

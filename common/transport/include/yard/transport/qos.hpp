@@ -1,0 +1,38 @@
+#pragma once
+/// QoS of every topic, vendor-neutral; each DDS backend maps it to its own QoS objects and
+/// docs/protocol.md explains the choice.
+
+#include <string>
+
+namespace yard::transport {
+
+struct TopicQos {
+  bool reliable = true;
+  bool transient_local = false;  ///< late joiners get the last samples of every instance
+  int depth = 1;                 ///< keep-last depth per instance
+};
+
+/// VehicleState, StationStatus: the newest state per key matters, and a late joiner needs it.
+/// Depth 2, not 1: in lockstep a peer may publish its state of k+1 before a slow reader has
+/// taken its state of k, never further ahead (k+2 needs every state of k+1 first).
+inline constexpr TopicQos kStateQos{true, true, 2};
+/// RunConfig: one sample for the whole run, there for whoever joins later.
+inline constexpr TopicQos kConfigQos{true, true, 1};
+/// Tick, Arrival, TaskCompletion, InspectionFailure: every sample matters, only live readers.
+inline constexpr TopicQos kEventQos{true, false, 64};
+
+inline std::string describe(const TopicQos& q) {
+  return std::string(q.reliable ? "reliable" : "best-effort") + ", " +
+         (q.transient_local ? "transient-local" : "volatile") + ", keep-last " + std::to_string(q.depth);
+}
+
+}  // namespace yard::transport
+
+namespace yard::transport {
+/// Instances (vehicles, stations) one reader or writer may hold. Fast DDS defaults to 10 and
+/// silently drops every key after the 10th, so both DDS backends set it explicitly.
+inline constexpr int kMaxInstances = 4096;
+/// Reliable writers announce new data at least this often (Fast DDS default: 3 s, far too
+/// slow to repair a lost sample within a lockstep tick).
+inline constexpr int kHeartbeatMilliseconds = 50;
+}  // namespace yard::transport

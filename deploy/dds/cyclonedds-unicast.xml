@@ -1,0 +1,20 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Cyclone DDS where multicast is blocked: unicast discovery to a list of peer hosts.
+     YARD_DDS_PEER_1..3 name the hosts (addresses or names); unset ones default to
+     127.0.0.1. Add Peer lines for more hosts. -->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain id="any">
+    <General>
+      <AllowMulticast>false</AllowMulticast>
+    </General>
+    <Discovery>
+      <ParticipantIndex>auto</ParticipantIndex>
+      <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
+      <Peers>
+        <Peer address="${YARD_DDS_PEER_1:-127.0.0.1}"/>
+        <Peer address="${YARD_DDS_PEER_2:-127.0.0.1}"/>
+        <Peer address="${YARD_DDS_PEER_3:-127.0.0.1}"/>
+      </Peers>
+    </Discovery>
+  </Domain>
+</CycloneDDS>

@@ -1,0 +1,134 @@
+#include "conformance.hpp"
+
+#include <cstdlib>
+#include <thread>
+
+#include "yard/transport/builtin.hpp"
+
+namespace yard::test {
+
+Backend backend_from_environment(const std::string& fallback_name) {
+  transport::register_builtin_transports();
+  Backend b;
+  b.name = transport::transport_from_environment(fallback_name);
+  b.domain = transport::domain_from_environment(0);
+  std::string key = "YARD_DDS_PROFILE_" + b.name;
+  if (const char* p = std::getenv(key.c_str())) b.profile = p;
+  if (transport::transport_features(b.name).needs_network) b.network = transport::InprocNetwork::create();
+  return b;
+}
+
+std::unique_ptr<transport::Bus> open(const Backend& backend) {
+  transport::BusOptions options;
+  options.domain_id = backend.domain;
+  options.profile = backend.profile;
+  options.network = backend.network;
+  return transport::make_bus(backend.name, options);
+}
+
+core::RunConfig sample_run_config() {
+  core::RunConfig c;
+  c.run_id = 0x0123456789abcdefULL;
+  c.yard_name = "medium";
+  c.yard_hash = 0xfedcba9876543210ULL;
+  c.seed = 424242;
+  c.policy = core::PolicyKind::orchestrated_metered;
+  c.demand = 225;
+  c.window_ticks = 8050;
+  c.vehicle_capacity = 260;
+  return c;
+}
+
+core::TickMessage sample_tick(core::Tick t) {
+  return core::TickMessage{t, 3, 2, 1, 177, t % 2 == 1};
+}
+
+core::Arrival sample_arrival(core::VehicleId v) {
+  return core::Arrival{v, 1234, 1610, 7'654'321};
+}
+
+core::TaskCompletion sample_completion(core::VehicleId v) {
+  return core::TaskCompletion{v, 17, 4321};
+}
+
+core::InspectionFailure sample_failure(core::VehicleId v) {
+  return core::InspectionFailure{v, 3, 4322};
+}
+
+core::VehicleState sample_vehicle(core::VehicleId v, std::size_t path_length) {
+  core::VehicleState s;
+  s.vehicle = v;
+  s.tick = 5000;
+  s.cell = core::Cell{12, 7};
+  s.status = core::VehicleStatus::at_gate;
+  s.station = 4;
+  s.bay = 9;
+  s.remaining = 0x0A;
+  s.completed = 2;
+  s.charge_remaining = 321;
+  s.entry_tick = 4000;
+  s.trust_micro = 9'999'999;
+  s.status_since = 4990;
+  s.task_done = true;
+  s.failed_inspection = true;
+  s.assignment = core::kToExit;
+  s.entry_request = 4;
+  s.request_since = 4989;
+  s.tried_stations = 0x8000000000000005ULL;
+  for (std::size_t i = 0; i < path_length; ++i) {
+    s.path.push_back(i % 7 == 3 ? core::kOffRoad
+                                : core::Cell{static_cast<std::int16_t>(i % 40), static_cast<std::int16_t>(i / 40)});
+  }
+  s.plan_blocked = true;
+  s.priority_micro = -1'234'567'890'123LL;
+  s.plan_hash = 0xdeadbeefcafef00dULL;
+  return s;
+}
+
+core::StationStatus sample_station(core::StationId id) {
+  core::StationStatus s;
+  s.station = id;
+  s.tick = 777;
+  s.capacity = 30;
+  for (core::VehicleId v = 0; v < 25; ++v) s.occupants.push_back({v * 3, static_cast<std::int16_t>(v)});
+  s.admitted = {{900, 26}, {901, 27}};
+  return s;
+}
+
+bool match_event_topics(transport::Bus& from, transport::Bus& to) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  std::vector<core::TickMessage> ticks;
+  std::vector<core::Arrival> arrivals;
+  std::vector<core::TaskCompletion> completions;
+  std::vector<core::InspectionFailure> failures;
+  constexpr core::VehicleId kProbe = 0xFFFFFF00;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (ticks.empty()) from.publish(core::TickMessage{-1, 0, 0, 0, 0, false});
+    if (arrivals.empty()) from.publish(core::Arrival{kProbe, -1, 0, 0});
+    if (completions.empty()) from.publish(core::TaskCompletion{kProbe, 0, -1});
+    if (failures.empty()) from.publish(core::InspectionFailure{kProbe, 0, -1});
+    to.wait(std::chrono::milliseconds(50));
+    to.take(ticks);
+    to.take(arrivals);
+    to.take(completions);
+    to.take(failures);
+    if (!ticks.empty() && !arrivals.empty() && !completions.empty() && !failures.empty()) {
+      // Let probes still in flight arrive, then drop them on both sides.
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      for (transport::Bus* bus : {&from, &to}) {
+        std::vector<core::TickMessage> a;
+        std::vector<core::Arrival> b;
+        std::vector<core::TaskCompletion> c;
+        std::vector<core::InspectionFailure> d;
+        bus->take(a);
+        bus->take(b);
+        bus->take(c);
+        bus->take(d);
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace yard::test

@@ -1,0 +1,219 @@
+// Transport conformance: the same cases for every backend (YARD_TRANSPORT=inproc|cyclonedds|
+// fastdds), registered once per backend by tests/CMakeLists.txt and run in a private network
+// namespace. Mixed-vendor cases are tagged [mixed] and need both DDS backends.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <set>
+#include <thread>
+
+#include "conformance.hpp"
+#include "yard/transport/bounds.hpp"
+
+extern char** environ;
+
+using namespace yard;
+using test::receive_until;
+
+namespace {
+
+template <typename T>
+bool contains(const std::vector<T>& xs, const T& x) {
+  return std::find(xs.begin(), xs.end(), x) != xs.end();
+}
+
+/// Sends one sample of every topic from `a` and checks `b` gets each, every field equal.
+void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId base) {
+  REQUIRE(test::match_event_topics(a, b));
+  auto config = test::sample_run_config();
+  config.run_id += base;
+  const auto tick = test::sample_tick(static_cast<core::Tick>(base));
+  const auto arrival = test::sample_arrival(base + 1);
+  const auto completion = test::sample_completion(base + 2);
+  const auto failure = test::sample_failure(base + 3);
+  const auto vehicle = test::sample_vehicle(base + 4);
+  const auto station = test::sample_station(static_cast<core::StationId>(base % 1000 + 5));
+  a.publish(config);
+  a.publish(tick);
+  a.publish(arrival);
+  a.publish(completion);
+  a.publish(failure);
+  a.publish(vehicle);
+  a.publish(station);
+  std::vector<core::RunConfig> configs;
+  std::vector<core::TickMessage> ticks;
+  std::vector<core::Arrival> arrivals;
+  std::vector<core::TaskCompletion> completions;
+  std::vector<core::InspectionFailure> failures;
+  std::vector<core::VehicleState> vehicles;
+  std::vector<core::StationStatus> stations;
+  CHECK(receive_until<core::RunConfig>(b, configs, [&](const auto& xs) { return contains(xs, config); }));
+  CHECK(receive_until<core::TickMessage>(b, ticks, [&](const auto& xs) { return contains(xs, tick); }));
+  CHECK(receive_until<core::Arrival>(b, arrivals, [&](const auto& xs) { return contains(xs, arrival); }));
+  CHECK(receive_until<core::TaskCompletion>(b, completions, [&](const auto& xs) { return contains(xs, completion); }));
+  CHECK(receive_until<core::InspectionFailure>(b, failures, [&](const auto& xs) { return contains(xs, failure); }));
+  CHECK(receive_until<core::VehicleState>(b, vehicles, [&](const auto& xs) { return contains(xs, vehicle); }));
+  CHECK(receive_until<core::StationStatus>(b, stations, [&](const auto& xs) { return contains(xs, station); }));
+}
+
+}  // namespace
+
+TEST_CASE("every topic and every field arrive intact, both ways", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  INFO("transport " << backend.name);
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  CHECK(a->transport() == backend.name);
+  CHECK_FALSE(a->describe().empty());
+  exchange_every_topic(*a, *b, 100);
+  exchange_every_topic(*b, *a, 200);
+}
+
+TEST_CASE("keyed instances: hundreds of vehicles, none dropped", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  constexpr core::VehicleId kVehicles = 500;
+  for (core::VehicleId v = 0; v < kVehicles; ++v) a->publish(test::sample_vehicle(v, 3));
+  std::vector<core::VehicleState> got;
+  std::set<core::VehicleId> seen;
+  const bool all = receive_until<core::VehicleState>(*b, got, [&](const auto& xs) {
+    for (const auto& s : xs) seen.insert(s.vehicle);
+    return seen.size() == kVehicles;
+  });
+  CHECK(all);
+  CHECK(seen.size() == kVehicles);
+}
+
+TEST_CASE("a late joiner gets the transient-local state", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  const auto config = test::sample_run_config();
+  a->publish(config);
+  for (core::VehicleId v = 0; v < 20; ++v) a->publish(test::sample_vehicle(v));
+  for (core::StationId s = 0; s < 3; ++s) a->publish(test::sample_station(s));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  auto late = test::open(backend);
+  std::vector<core::RunConfig> configs;
+  std::vector<core::VehicleState> vehicles;
+  std::vector<core::StationStatus> stations;
+  CHECK(receive_until<core::RunConfig>(*late, configs, [&](const auto& xs) { return contains(xs, config); }));
+  CHECK(receive_until<core::VehicleState>(*late, vehicles, [](const auto& xs) {
+    std::set<core::VehicleId> ids;
+    for (const auto& s : xs) ids.insert(s.vehicle);
+    return ids.size() == 20;
+  }));
+  CHECK(receive_until<core::StationStatus>(*late, stations, [](const auto& xs) { return xs.size() >= 3; }));
+}
+
+TEST_CASE("samples of one writer arrive in the order written", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  REQUIRE(test::match_event_topics(*a, *b));
+  constexpr int kTicks = 60;  // within the event topics' keep-last depth
+  for (int t = 0; t < kTicks; ++t) a->publish(test::sample_tick(t));
+  std::vector<core::TickMessage> got;
+  CHECK(receive_until<core::TickMessage>(*b, got, [](const auto& xs) { return xs.size() >= kTicks; }));
+  REQUIRE(got.size() == static_cast<std::size_t>(kTicks));
+  for (int t = 0; t < kTicks; ++t) CHECK(got[static_cast<std::size_t>(t)].tick == t);
+}
+
+TEST_CASE("a path at its bound goes through, one over it is refused", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  const auto at_bound = test::sample_vehicle(7, core::kMaxPathLength);
+  a->publish(at_bound);
+  std::vector<core::VehicleState> got;
+  CHECK(receive_until<core::VehicleState>(*b, got, [&](const auto& xs) { return contains(xs, at_bound); }));
+  CHECK_THROWS_AS(a->publish(test::sample_vehicle(8, core::kMaxPathLength + 1)), transport::BoundsError);
+  auto too_full = test::sample_station(1);
+  too_full.occupants.resize(transport::kMaxOccupants + 1);
+  CHECK_THROWS_AS(a->publish(too_full), transport::BoundsError);
+}
+
+TEST_CASE("three participants in one process all see each other", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  std::vector<std::unique_ptr<transport::Bus>> buses;
+  for (int i = 0; i < 3; ++i) buses.push_back(test::open(backend));
+  for (core::VehicleId i = 0; i < 3; ++i) buses[i]->publish(test::sample_vehicle(1000 + i));
+  for (auto& bus : buses) {
+    std::vector<core::VehicleState> got;
+    CHECK(receive_until<core::VehicleState>(*bus, got, [](const auto& xs) {
+      std::set<core::VehicleId> ids;
+      for (const auto& s : xs) ids.insert(s.vehicle);
+      return ids.count(1000) + ids.count(1001) + ids.count(1002) == 3;
+    }));
+  }
+}
+
+TEST_CASE("participants come and go cleanly", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto steady = test::open(backend);
+  for (int round = 0; round < 4; ++round) {
+    auto transient = test::open(backend);
+    transient->publish(test::sample_vehicle(static_cast<core::VehicleId>(2000 + round)));
+    std::vector<core::VehicleState> got;
+    CHECK(receive_until<core::VehicleState>(*steady, got, [&](const auto& xs) {
+      return std::any_of(xs.begin(), xs.end(),
+                         [&](const auto& s) { return s.vehicle == 2000U + static_cast<unsigned>(round); });
+    }));
+  }
+}
+
+TEST_CASE("two processes exchange samples", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  if (!transport::transport_features(backend.name).crosses_processes) {
+    WARN(backend.name << " does not cross processes; nothing to check");
+    return;
+  }
+  auto bus = test::open(backend);
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  REQUIRE(n > 0);
+  self[n] = '\0';
+  std::vector<std::string> env_strings{"YARD_CONFORMANCE_PEER=1"};
+  for (char** e = environ; *e != nullptr; ++e) env_strings.emplace_back(*e);
+  std::vector<char*> env;
+  for (auto& s : env_strings) env.push_back(s.data());
+  env.push_back(nullptr);
+  char* argv[] = {self, nullptr};
+  pid_t child = 0;
+  REQUIRE(posix_spawn(&child, self, nullptr, nullptr, argv, env.data()) == 0);
+  std::vector<core::VehicleState> got;
+  const bool heard = receive_until<core::VehicleState>(*bus, got, [](const auto& xs) {
+    return std::any_of(xs.begin(), xs.end(), [](const auto& s) { return s.vehicle == 4242; });
+  });
+  CHECK(heard);
+  bus->publish(test::sample_station(4242 % 1000));  // the peer's signal to stop
+  int status = -1;
+  for (int i = 0; i < 300 && waitpid(child, &status, WNOHANG) == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (waitpid(child, &status, WNOHANG) == 0) {
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+    FAIL("the peer process did not stop within 30 s");
+  }
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+}
+
+TEST_CASE("Cyclone DDS and Fast DDS exchange every topic, both ways", "[mixed]") {
+  auto cyclone_backend = test::backend_from_environment("cyclonedds");
+  cyclone_backend.name = "cyclonedds";
+  auto fast_backend = cyclone_backend;
+  fast_backend.name = "fastdds";
+  if (const char* p = std::getenv("YARD_DDS_PROFILE_cyclonedds")) cyclone_backend.profile = p;
+  if (const char* p = std::getenv("YARD_DDS_PROFILE_fastdds")) fast_backend.profile = p;
+  auto cyclone = test::open(cyclone_backend);
+  auto fast = test::open(fast_backend);
+  exchange_every_topic(*cyclone, *fast, 300);
+  exchange_every_topic(*fast, *cyclone, 400);
+}
