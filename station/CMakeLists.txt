@@ -5,3 +5,7 @@ add_library(yard_station STATIC
 add_library(yard::station ALIAS yard_station)
 target_include_directories(yard_station PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(yard_station PUBLIC yard::core yard::transport PRIVATE yard_warnings)
+
+add_executable(yard-station src/main.cpp)
+target_link_libraries(yard-station PRIVATE yard::station yard::config yard::transports CLI11::CLI11 spdlog::spdlog yard_warnings)
+install(TARGETS yard-station RUNTIME DESTINATION bin)

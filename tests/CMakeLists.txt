@@ -49,17 +49,38 @@ endif()
 set(profiles
   "YARD_DDS_PROFILE_cyclonedds=${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml"
   "YARD_DDS_PROFILE_fastdds=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
+# Debian's libfastrtps 2.9 frees a statistics reader with the wrong sized delete; that one
+# ASan check is off in processes that create Fast DDS entities, nothing else is.
+set(vendor_asan "")
+if(YARD_SANITIZE)
+  set(vendor_asan "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=1")
+endif()
 set(domain 11)
 foreach(backend IN LISTS conformance_backends)
   add_test(NAME "transport: ${backend}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_conformance> "~[mixed]")
   set_tests_properties("transport: ${backend}" PROPERTIES
-    ENVIRONMENT "YARD_TRANSPORT=${backend};YARD_DDS_DOMAIN=${domain};${profiles}" TIMEOUT 300 LABELS transport)
+    ENVIRONMENT "YARD_TRANSPORT=${backend};YARD_DDS_DOMAIN=${domain};${profiles};${vendor_asan}" TIMEOUT 300 LABELS transport)
   math(EXPR domain "${domain} + 1")
+endforeach()
+
+# A whole run over each DDS backend gives the in-process trace, byte for byte.
+foreach(backend IN ITEMS cyclonedds fastdds)
+  if((backend STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (backend STREQUAL "fastdds" AND YARD_WITH_FASTDDS))
+    foreach(policy IN ITEMS isolated orchestrated)
+      add_test(NAME "transport: ${backend} run equals in-process run, small ${policy}"
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/equivalence.sh
+                       $<TARGET_FILE:yardsim> ${backend} ${PROJECT_SOURCE_DIR}/deploy/dds/${backend}-loopback.xml
+                       small 60 ${policy} 7)
+      set_tests_properties("transport: ${backend} run equals in-process run, small ${policy}" PROPERTIES
+        ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${vendor_asan}" TIMEOUT 600 LABELS transport)
+      math(EXPR domain "${domain} + 1")
+    endforeach()
+  endif()
 endforeach()
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   add_test(NAME "transport: mixed cyclonedds and fastdds"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_conformance> "[mixed]")
   set_tests_properties("transport: mixed cyclonedds and fastdds" PROPERTIES
-    ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${profiles}" TIMEOUT 300 LABELS transport)
+    ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${profiles};${vendor_asan}" TIMEOUT 300 LABELS transport)
 endif()

@@ -12,9 +12,9 @@ add_library(yard::sim ALIAS yard_sim)
 target_include_directories(yard_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(yard_sim
   PUBLIC yard::core yard::transport nlohmann_json::nlohmann_json
-  PRIVATE yard::agent yard::station yard::config Threads::Threads yard_warnings)
+  PRIVATE yard::agent yard::station yard::config yard::transports Threads::Threads yard_warnings)
 
 add_executable(yardsim src/main.cpp)
-target_link_libraries(yardsim PRIVATE yard::sim yard::config yard::transport CLI11::CLI11 yard_warnings)
+target_link_libraries(yardsim PRIVATE yard::sim yard::config yard::transport yard::transports CLI11::CLI11 yard_warnings)
 install(TARGETS yardsim RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/yards/ DESTINATION share/yardmesh/yards FILES_MATCHING PATTERN "*.yaml")

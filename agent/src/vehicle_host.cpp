@@ -48,11 +48,18 @@ VehicleHost::VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHos
     throw std::invalid_argument("[yard::agent::VehicleHost] empty vehicle range " + std::to_string(config_.first) +
                                 "-" + std::to_string(config_.last));
   }
+  presence_.role = core::ParticipantRole::vehicles;
+  presence_.name = "vehicles " + std::to_string(config_.first) + "-" + std::to_string(config_.last);
+  presence_.first_vehicle = config_.first;
+  presence_.last_vehicle = config_.last;
+  presence_.tick = -1;
+  bus_.publish(presence_);
 }
 
 bool VehicleHost::step(core::Tick k) {
   inbox_.poll();
-  if (!inbox_.has_events_of(k)) return false;
+  if (!inbox_.ready_for(k, yard_.stations().size())) return false;
+  if (!inbox_.run_configs().empty()) presence_.run_id = inbox_.run_configs().back().run_id;
   if (inbox_.tick(k)->final_tick) {
     finished_ = true;
     return true;
@@ -80,6 +87,8 @@ bool VehicleHost::step(core::Tick k) {
   }
   std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
   inbox_.forget_before(k);
+  presence_.tick = k;
+  bus_.publish(presence_);
   return true;
 }
 

@@ -11,6 +11,7 @@
 #include "yard/config/yard_file.hpp"
 #include "yard/sim/experiment.hpp"
 #include "yard/sim/run.hpp"
+#include "yard/transport/builtin.hpp"
 #include "yard/transport/registry.hpp"
 
 namespace {
@@ -68,8 +69,24 @@ int main(int argc, char** argv) {
   run->add_option("--trace", trace_path, "write the JSON-lines trace to this file");
   run->add_flag("--json", json, "print the summary as one JSON object");
   run->add_flag("--no-drain", no_drain, "stop at the end of the window instead of draining the yard");
-  run->add_option("--transport", transport, "bus backend (inproc; DDS backends come with issue 3)")
+  int domain = 0;
+  std::string profile;
+  run->add_option("--transport", transport,
+                  "bus backend: inproc, or cyclonedds / fastdds (all participants in this process, over DDS)")
       ->envname("YARD_TRANSPORT");
+  run->add_option("--domain", domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
+  run->add_option("--profile", profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
+  int external = 0;
+  int start_timeout_s = 60;
+  int tick_timeout_s = 30;
+  run->add_option("--external", external,
+                  "stations and vehicle agents are this many other processes (yard-station, yard-agent); "
+                  "0 runs them in this process")
+      ->check(CLI::Range(0, 1000));
+  run->add_option("--start-timeout", start_timeout_s, "seconds for every participant to join")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--tick-timeout", tick_timeout_s, "seconds a tick may take before the run fails")
+      ->check(CLI::PositiveNumber);
 
   auto* experiment = app.add_subcommand("experiment", "run the paper's grid and write CSV files and plots");
   std::string out_dir;
@@ -102,17 +119,27 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) {
-      if (transport != "inproc") {
-        // Validates the name against the registry so an unknown one lists the known ones.
-        (void)yard::transport::make_bus(transport, {});
-        throw std::runtime_error("transport [" + transport + "] is not wired into yardsim run yet");
-      }
+      yard::transport::register_builtin_transports();
+      (void)yard::transport::transport_features(transport);  // an unknown name lists the known ones
       const auto yard = yard::config::load_yard_file(yard::config::resolve_yard_path(yard_arg));
       yard::sim::RunOptions options;
       options.world.demand = demand;
       options.world.policy = parse_policy(policy_name);
       options.world.seed = seed;
       options.world.drain = !no_drain;
+      options.transport = transport;
+      options.bus.domain_id = domain;
+      options.bus.profile = profile;
+      options.external_participants = external;
+      options.start_timeout = std::chrono::seconds(start_timeout_s);
+      options.tick_timeout = std::chrono::seconds(tick_timeout_s);
+      if (external > 0 && !yard::transport::transport_features(transport).crosses_processes) {
+        throw std::runtime_error("--external needs a transport that reaches other processes, not [" + transport + "]");
+      }
+      if (transport != "inproc" && !json) {
+        std::cerr << "yardsim: " << transport << " domain " << domain << ", profile "
+                  << (profile.empty() ? std::string("(vendor defaults)") : profile) << "\n";
+      }
       std::ofstream trace;
       const std::string partial = trace_path + ".partial";
       if (!trace_path.empty()) {

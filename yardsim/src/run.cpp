@@ -4,15 +4,73 @@
 
 #include "yard/agent/vehicle_host.hpp"
 #include "yard/station/station_host.hpp"
+#include "yard/transport/builtin.hpp"
 #include "yard/transport/inproc_bus.hpp"
 
 namespace yard::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string seconds(std::chrono::milliseconds d) {
+  return std::to_string(static_cast<double>(d.count()) / 1000.0) + " s";
+}
+
+}  // namespace
+
+/// The world alone; stations and agents are other processes on the bus.
+RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
+  auto world_bus = transport::make_bus(options.transport, options.bus);
+  std::optional<TraceWriter> trace;
+  if (options.trace != nullptr) trace.emplace(*options.trace);
+  WorldConfig config = options.world;
+  config.participants = static_cast<std::uint32_t>(options.external_participants);
+  World world(yard, *world_bus, config, trace ? &*trace : nullptr);
+  const auto participants = static_cast<std::size_t>(options.external_participants) + 1;
+  const auto start_deadline = Clock::now() + options.start_timeout;
+  world.start();  // RunConfig is transient-local: processes joining later still get it
+  while (!world.all_joined() || world_bus->matched_readers() < participants) {
+    if (Clock::now() > start_deadline) {
+      throw std::runtime_error("not every station and agent process joined within " + seconds(options.start_timeout) +
+                               " over " + options.transport + ": expected " +
+                               std::to_string(options.external_participants) + ", joined: " + world.participants());
+    }
+    world_bus->wait(std::chrono::milliseconds(10));
+  }
+  core::Tick k = 0;
+  for (;; ++k) {
+    world.begin_tick(k);
+    std::optional<bool> over;
+    const auto deadline = Clock::now() + options.tick_timeout;
+    while (!(over = world.try_end_tick(k))) {
+      if (Clock::now() > deadline) {
+        const auto missing = world.missing_states(k);
+        throw std::runtime_error(
+            "tick " + std::to_string(k) + " did not complete within " + seconds(options.tick_timeout) +
+            (missing.empty() ? std::string() : ": no state from vehicle(s) " + missing) +
+            "; hosts: " + world.participants() + " (is every yard-agent and yard-station process still running?)");
+      }
+      world_bus->wait(std::chrono::milliseconds(1));
+    }
+    if (*over) break;
+  }
+  world.finish(k);
+  return world.summary();
+}
 
 RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
-  auto network = transport::InprocNetwork::create({options.shuffle_seed});
-  auto world_bus = network->join();
-  auto station_bus = network->join();
-  auto vehicle_bus = network->join();
+  if (options.external_participants > 0) {
+    transport::register_builtin_transports();
+    return run_world(yard, options);
+  }
+  transport::register_builtin_transports();
+  transport::BusOptions bus_options = options.bus;
+  if (transport::transport_features(options.transport).needs_network) {
+    bus_options.network = transport::InprocNetwork::create({options.shuffle_seed});
+  }
+  auto world_bus = transport::make_bus(options.transport, bus_options);
+  auto station_bus = transport::make_bus(options.transport, bus_options);
+  auto vehicle_bus = transport::make_bus(options.transport, bus_options);
   std::optional<TraceWriter> trace;
   if (options.trace != nullptr) trace.emplace(*options.trace);
   World world(yard, *world_bus, options.world, trace ? &*trace : nullptr);
@@ -25,20 +83,58 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   host.share_plans = options.share_plans;
   agent::VehicleHost vehicles(yard, *vehicle_bus, host);
 
+  // No event of tick 0 may go out before every participant listens on every topic.
+  constexpr std::size_t kParticipants = 3;
+  const auto start_deadline = Clock::now() + options.start_timeout;
+  while (world_bus->matched_readers() < kParticipants || station_bus->matched_readers() < kParticipants ||
+         vehicle_bus->matched_readers() < kParticipants) {
+    if (Clock::now() > start_deadline) {
+      throw std::runtime_error("participants did not discover each other within " + seconds(options.start_timeout) +
+                               " over " + options.transport + ": matched readers world " +
+                               std::to_string(world_bus->matched_readers()) + ", stations " +
+                               std::to_string(station_bus->matched_readers()) + ", vehicles " +
+                               std::to_string(vehicle_bus->matched_readers()) + " of " + std::to_string(kParticipants));
+    }
+    world_bus->wait(std::chrono::milliseconds(10));
+  }
+
   world.start();
   core::Tick k = 0;
   for (;; ++k) {
     world.begin_tick(k);
-    // In one process every sample is delivered at once, so a participant that cannot step
-    // is a protocol bug, not a slow peer.
-    if (!stations.step(k) || !vehicles.step(k)) {
-      throw std::logic_error("[yard::sim::run_in_process] a participant could not decide tick " + std::to_string(k));
+    bool stations_done = false;
+    bool vehicles_done = false;
+    std::optional<bool> over;
+    const auto deadline = Clock::now() + options.tick_timeout;
+    while (true) {
+      if (!stations_done) stations_done = stations.step(k);
+      if (!vehicles_done) vehicles_done = vehicles.step(k);
+      if (stations_done && vehicles_done) {
+        over = world.try_end_tick(k);
+        if (over) break;
+      }
+      if (Clock::now() > deadline) {
+        throw std::runtime_error(
+            "tick " + std::to_string(k) + " did not complete within " + seconds(options.tick_timeout) + " over " +
+            options.transport + ": stations " + (stations_done ? "done" : "waiting") + ", vehicles " +
+            (vehicles_done ? "done" : "waiting") + ", missing vehicle states: " + world.missing_states(k) +
+            "; hosts: " + world.participants());
+      }
+      transport::Bus& slowest = !stations_done ? *station_bus : !vehicles_done ? *vehicle_bus : *world_bus;
+      slowest.wait(std::chrono::milliseconds(1));
     }
-    if (world.end_tick(k)) break;
+    if (*over) break;
   }
   world.finish(k);
-  stations.step(k + 1);
-  vehicles.step(k + 1);
+  // Let the agents see the final tick; over DDS it may take a moment, never forever.
+  const auto end_deadline = Clock::now() + std::chrono::seconds(5);
+  bool stations_stopped = false;
+  bool vehicles_stopped = false;
+  while (!(stations_stopped && vehicles_stopped) && Clock::now() < end_deadline) {
+    if (!stations_stopped) stations_stopped = stations.step(k + 1);
+    if (!vehicles_stopped) vehicles_stopped = vehicles.step(k + 1);
+    if (!(stations_stopped && vehicles_stopped)) vehicle_bus->wait(std::chrono::milliseconds(1));
+  }
   RunSummary summary = world.summary();
   summary.replans = vehicles.replans();
   return summary;

@@ -109,9 +109,7 @@ void World::begin_tick(core::Tick k) {
     }
     v.task_end = -1;
   }
-  std::uint32_t expected = 0;
-  for (const auto& v : vehicles_) expected += v.has_last && v.active ? 1U : 0U;
-  tick.vehicles_expected = expected;
+  tick.vehicles_expected = states_last_tick_;
   bus_.publish(tick);
 }
 
@@ -210,9 +208,51 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   record.has_last = true;
 }
 
+void World::take_participants() {
+  std::vector<core::ParticipantStatus> statuses;
+  bus_.take(statuses);
+  for (auto& p : statuses) {
+    auto& known = hosts_[p.name];
+    if (p.tick >= known.tick || known.name.empty()) known = p;
+  }
+}
+
+bool World::all_joined() {
+  take_participants();
+  return hosts_.size() >= config_.participants;
+}
+
+std::string World::participants() const {
+  std::string text;
+  for (const auto& [name, p] : hosts_) {
+    text += (text.empty() ? "" : ", ") + name + " at tick " + std::to_string(p.tick);
+  }
+  return text.empty() ? std::string("none") : text;
+}
+
+std::string World::missing_states(core::Tick k) const {
+  std::string missing;
+  auto it = received_.find(k);
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    if (!vehicles_[id].active) continue;
+    if (it != received_.end() && it->second.count(static_cast<core::VehicleId>(id)) != 0U) continue;
+    missing += (missing.empty() ? "" : ", ") + std::to_string(id);
+  }
+  return missing;
+}
+
 bool World::end_tick(core::Tick k) {
-  std::vector<core::VehicleState> states;
-  bus_.take(states);
+  const auto over = try_end_tick(k);
+  if (!over) {
+    throw std::runtime_error("[yard::sim::World::end_tick] tick " + std::to_string(k) + ": no state from vehicle(s) " +
+                             missing_states(k));
+  }
+  return *over;
+}
+
+std::optional<bool> World::try_end_tick(core::Tick k) {
+  std::vector<core::VehicleState> arrived;
+  bus_.take(arrived);
   {  // the world reads only vehicle states; drop the rest of what it received
     std::vector<core::RunConfig> a;
     std::vector<core::TickMessage> b;
@@ -227,26 +267,25 @@ bool World::end_tick(core::Tick k) {
     bus_.take(e);
     bus_.take(f);
   }
-  std::erase_if(states, [k](const core::VehicleState& s) { return s.tick != k; });
-  std::sort(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
-  std::size_t expected = 0;
-  for (const auto& v : vehicles_) expected += v.active ? 1U : 0U;
-  for (std::size_t i = 0; i + 1 < states.size(); ++i) {
-    if (states[i].vehicle == states[i + 1].vehicle) {
-      throw std::runtime_error("[yard::sim::World::end_tick] two states of vehicle " +
-                               std::to_string(states[i].vehicle) + " at tick " + std::to_string(k));
-    }
+  for (auto& s : arrived) {
+    if (s.tick >= k) received_[s.tick][s.vehicle] = std::move(s);
   }
-  if (states.size() != expected) {
-    std::string missing;
-    for (std::size_t id = 0; id < vehicles_.size(); ++id) {
-      if (!vehicles_[id].active) continue;
-      const bool found = std::any_of(states.begin(), states.end(), [&](const auto& s) { return s.vehicle == id; });
-      if (!found) missing += (missing.empty() ? "" : ", ") + std::to_string(id);
-    }
-    throw std::runtime_error("[yard::sim::World::end_tick] tick " + std::to_string(k) + ": no state from vehicle(s) " +
-                             (missing.empty() ? std::string("(unexpected extra states)") : missing));
+  received_.erase(received_.begin(), received_.lower_bound(k));
+  take_participants();
+  // Every host must have decided tick k, those without vehicles yet included, or a host
+  // that falls behind would miss samples that history no longer holds.
+  std::size_t done = 0;
+  for (const auto& [name, p] : hosts_) done += p.tick >= k ? 1U : 0U;
+  if (done < config_.participants) return std::nullopt;
+  auto& at_k = received_[k];
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    if (vehicles_[id].active && at_k.count(static_cast<core::VehicleId>(id)) == 0U) return std::nullopt;
   }
+  std::vector<core::VehicleState> states;
+  states.reserve(at_k.size());
+  for (auto& [id, s] : at_k) states.push_back(std::move(s));
+  received_.erase(k);
+  states_last_tick_ = static_cast<std::uint32_t>(states.size());
   const auto nobody = static_cast<core::VehicleId>(-1);
   const auto cells = static_cast<std::size_t>(yard_.cell_count());
   std::vector<core::VehicleId> road_before(cells, nobody);

@@ -27,4 +27,8 @@ void check_bounds(const core::RunConfig& s) {
   require(s.yard_name.size(), kMaxName, "RunConfig.yard_name");
 }
 
+void check_bounds(const core::ParticipantStatus& s) {
+  require(s.name.size(), kMaxName, "ParticipantStatus.name");
+}
+
 }  // namespace yard::transport

@@ -1,5 +1,6 @@
 #include "yard/transport/inproc_bus.hpp"
 
+#include "yard/core/hash.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
 
@@ -15,9 +16,10 @@ namespace yard::transport {
 
 namespace {
 
-using Inbox = std::tuple<std::vector<core::RunConfig>, std::vector<core::TickMessage>, std::vector<core::Arrival>,
-                         std::vector<core::TaskCompletion>, std::vector<core::InspectionFailure>,
-                         std::vector<core::VehicleState>, std::vector<core::StationStatus>>;
+using Inbox =
+    std::tuple<std::vector<core::RunConfig>, std::vector<core::TickMessage>, std::vector<core::Arrival>,
+               std::vector<core::TaskCompletion>, std::vector<core::InspectionFailure>, std::vector<core::VehicleState>,
+               std::vector<core::StationStatus>, std::vector<core::ParticipantStatus>>;
 
 }  // namespace
 
@@ -41,6 +43,7 @@ struct InprocNetwork::State {
   History<core::RunConfig> run_configs;
   History<core::VehicleState> vehicles;
   History<core::StationStatus> stations;
+  History<core::ParticipantStatus> participants;
   std::mutex mutex;
   std::condition_variable arrived;
   std::vector<std::shared_ptr<Inbox>> inboxes;
@@ -83,6 +86,11 @@ class InprocBus final : public Bus {
   void take(std::vector<core::InspectionFailure>& out) override { collect(out); }
   void take(std::vector<core::VehicleState>& out) override { collect(out); }
   void take(std::vector<core::StationStatus>& out) override { collect(out); }
+  void take(std::vector<core::ParticipantStatus>& out) override { collect(out); }
+  void publish(const core::ParticipantStatus& s) override {
+    check_bounds(s);
+    deliver(s);
+  }
 
   bool wait(std::chrono::milliseconds timeout) override {
     std::unique_lock lock(state_.mutex);
@@ -90,6 +98,10 @@ class InprocBus final : public Bus {
   }
 
   [[nodiscard]] std::string transport() const override { return "inproc"; }
+  [[nodiscard]] std::size_t matched_readers() const override {
+    std::lock_guard lock(state_.mutex);
+    return state_.inboxes.size();
+  }
 
  private:
   template <typename T>
@@ -114,6 +126,11 @@ class InprocBus final : public Bus {
   void remember(const core::RunConfig& s) { state_.run_configs.keep(s.run_id, s, kConfigQos.depth); }
   void remember(const core::VehicleState& s) { state_.vehicles.keep(s.vehicle, s, kStateQos.depth); }
   void remember(const core::StationStatus& s) { state_.stations.keep(s.station, s, kStateQos.depth); }
+  void remember(const core::ParticipantStatus& s) {
+    core::Fnv1a key;
+    key.text(s.name);
+    state_.participants.keep(key.digest(), s, kStateQos.depth);
+  }
   template <typename T>
   void remember(const T&) {}  // events are volatile
 
@@ -146,6 +163,7 @@ std::unique_ptr<Bus> InprocNetwork::join() {
     state_->run_configs.replay(std::get<std::vector<core::RunConfig>>(*inbox));
     state_->vehicles.replay(std::get<std::vector<core::VehicleState>>(*inbox));
     state_->stations.replay(std::get<std::vector<core::StationStatus>>(*inbox));
+    state_->participants.replay(std::get<std::vector<core::ParticipantStatus>>(*inbox));
     state_->inboxes.push_back(inbox);
   }
   return std::make_unique<InprocBus>(shared_from_this(), *state_, std::move(inbox));

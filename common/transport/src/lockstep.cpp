@@ -1,5 +1,7 @@
 #include "yard/transport/lockstep.hpp"
 
+#include <stdexcept>
+
 namespace yard::transport {
 
 void LockstepInbox::poll() {
@@ -24,6 +26,9 @@ void LockstepInbox::poll() {
   std::vector<core::StationStatus> statuses;
   bus_.take(statuses);
   for (auto& s : statuses) stations_[s.tick][s.station] = std::move(s);
+  // Hosts do not use other hosts' presence, but an untaken sample keeps every wait awake.
+  std::vector<core::ParticipantStatus> presence;
+  bus_.take(presence);
 }
 
 std::optional<core::TickMessage> LockstepInbox::tick(core::Tick k) const {
@@ -58,6 +63,23 @@ std::vector<core::StationStatus> LockstepInbox::station_statuses(core::Tick t) c
   return out;
 }
 
+std::size_t LockstepInbox::vehicle_state_count(core::Tick t) const {
+  auto it = vehicles_.find(t);
+  return it == vehicles_.end() ? 0 : it->second.size();
+}
+
+std::size_t LockstepInbox::station_status_count(core::Tick t) const {
+  auto it = stations_.find(t);
+  return it == stations_.end() ? 0 : it->second.size();
+}
+
+bool LockstepInbox::ready_for(core::Tick k, std::size_t stations) const {
+  if (!has_events_of(k)) return false;
+  const auto t = tick(k);
+  if (t->final_tick || k == 0) return true;
+  return vehicle_state_count(k - 1) >= t->vehicles_expected && station_status_count(k - 1) >= stations;
+}
+
 core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) const {
   core::Snapshot s;
   s.tick = k;
@@ -78,6 +100,38 @@ void LockstepInbox::forget_before(core::Tick k) {
   drop(failures_);
   drop(vehicles_);
   drop(stations_);
+}
+
+core::RunConfig await_run_config(Bus& bus, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::vector<core::RunConfig> configs;
+  while (true) {
+    bus.take(configs);
+    if (!configs.empty()) return configs.back();
+    if (std::chrono::steady_clock::now() >= deadline) {
+      throw std::runtime_error("no RunConfig from yardsim on " + bus.transport() + " within " +
+                               std::to_string(timeout.count() / 1000) + " s: is yardsim running on this domain?");
+    }
+    bus.wait(std::chrono::milliseconds(50));
+  }
+}
+
+std::string run_mismatch(const core::RunConfig& run, const core::Yard& yard, std::optional<core::PolicyKind> policy,
+                         std::optional<std::uint64_t> seed) {
+  std::string diff;
+  auto add = [&](const std::string& what) { diff += (diff.empty() ? "" : "; ") + what; };
+  if (run.yard_hash != yard.hash() || run.yard_name != yard.name()) {
+    add("yard: the run uses [" + run.yard_name + "] (hash " + std::to_string(run.yard_hash) + "), this process [" +
+        yard.name() + "] (hash " + std::to_string(yard.hash()) + ")");
+  }
+  if (policy && *policy != run.policy) {
+    add(std::string("policy: the run uses [") + core::to_string(run.policy) + "], this process [" +
+        core::to_string(*policy) + "]");
+  }
+  if (seed && *seed != run.seed) {
+    add("seed: the run uses " + std::to_string(run.seed) + ", this process " + std::to_string(*seed));
+  }
+  return diff;
 }
 
 }  // namespace yard::transport

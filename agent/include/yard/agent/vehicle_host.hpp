@@ -69,6 +69,7 @@ class VehicleHost {
   bool finished_ = false;
   std::uint64_t plan_evaluations_ = 0;
   std::uint64_t replans_ = 0;
+  core::ParticipantStatus presence_;
 };
 
 }  // namespace yard::agent

@@ -168,4 +168,26 @@ core::StationStatus from_c(const yard_StationStatus& in) {
   return out;
 }
 
+yard_ParticipantStatus to_c(const core::ParticipantStatus& in) {
+  yard_ParticipantStatus out{};
+  std::strncpy(out.name, in.name.c_str(), sizeof out.name - 1);
+  out.role = static_cast<std::uint8_t>(in.role);
+  out.first_vehicle = in.first_vehicle;
+  out.last_vehicle = in.last_vehicle;
+  out.tick = in.tick;
+  out.run_id = in.run_id;
+  return out;
+}
+
+core::ParticipantStatus from_c(const yard_ParticipantStatus& in) {
+  core::ParticipantStatus out;
+  out.name = std::string(in.name, strnlen(in.name, sizeof in.name));
+  out.role = static_cast<core::ParticipantRole>(in.role);
+  out.first_vehicle = in.first_vehicle;
+  out.last_vehicle = in.last_vehicle;
+  out.tick = in.tick;
+  out.run_id = in.run_id;
+  return out;
+}
+
 }  // namespace yard::transport::cyclonedds

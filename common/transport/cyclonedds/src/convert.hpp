@@ -23,5 +23,7 @@ core::VehicleState from_c(const yard_VehicleState& in);
 yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant>& occupants,
                         std::vector<yard_Occupant>& admitted);
 core::StationStatus from_c(const yard_StationStatus& in);
+yard_ParticipantStatus to_c(const core::ParticipantStatus& in);
+core::ParticipantStatus from_c(const yard_ParticipantStatus& in);
 
 }  // namespace yard::transport::cyclonedds

@@ -2,6 +2,8 @@
 
 #include <dds/dds.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -101,6 +103,7 @@ class CycloneBus final : public Bus {
       open(failure_, &yard_InspectionFailure_desc, "InspectionFailure", kEventQos);
       open(vehicle_, &yard_VehicleState_desc, "VehicleState", kStateQos);
       open(station_, &yard_StationStatus_desc, "StationStatus", kStateQos);
+      open(participant_status_, &yard_ParticipantStatus_desc, "ParticipantStatus", kStateQos);
     } catch (...) {
       if (participant_ > 0) dds_delete(participant_);
       Domains::instance().release(domain_);
@@ -152,6 +155,14 @@ class CycloneBus final : public Bus {
   void take(std::vector<core::InspectionFailure>& out) override { take_all<yard_InspectionFailure>(failure_, out); }
   void take(std::vector<core::VehicleState>& out) override { take_all<yard_VehicleState>(vehicle_, out); }
   void take(std::vector<core::StationStatus>& out) override { take_all<yard_StationStatus>(station_, out); }
+  void take(std::vector<core::ParticipantStatus>& out) override {
+    take_all<yard_ParticipantStatus>(participant_status_, out);
+  }
+  void publish(const core::ParticipantStatus& s) override {
+    check_bounds(s);
+    const auto c = cyclonedds::to_c(s);
+    write(participant_status_, &c, "ParticipantStatus");
+  }
 
   bool wait(std::chrono::milliseconds timeout) override {
     const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
@@ -160,6 +171,16 @@ class CycloneBus final : public Bus {
   }
 
   [[nodiscard]] std::string transport() const override { return "cyclonedds"; }
+  [[nodiscard]] std::size_t matched_readers() const override {
+    std::size_t least = SIZE_MAX;
+    for (const Endpoint* e :
+         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+      dds_publication_matched_status_t status{};
+      if (dds_get_publication_matched_status(e->writer, &status) < 0) return 0;
+      least = std::min<std::size_t>(least, status.current_count);
+    }
+    return least;
+  }
   [[nodiscard]] std::string describe() const override {
     return "cyclonedds domain " + std::to_string(domain_) + ", profile " +
            (profile_.empty() ? std::string("(CYCLONEDDS_URI or defaults)") : profile_) + "; state topics " +
@@ -208,7 +229,7 @@ class CycloneBus final : public Bus {
   std::string profile_;
   dds_entity_t participant_ = 0;
   dds_entity_t waitset_ = 0;
-  Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_;
+  Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;
   std::vector<yard_Cell> cells_;
   std::vector<yard_Occupant> occupants_, admitted_;
 };

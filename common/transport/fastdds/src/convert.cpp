@@ -189,4 +189,26 @@ core::StationStatus from_dds(const ::yard::StationStatus& in) {
   return out;
 }
 
+::yard::ParticipantStatus to_dds(const core::ParticipantStatus& in) {
+  ::yard::ParticipantStatus out;
+  out.name(in.name);
+  out.role(static_cast<std::uint8_t>(in.role));
+  out.first_vehicle(in.first_vehicle);
+  out.last_vehicle(in.last_vehicle);
+  out.tick(in.tick);
+  out.run_id(in.run_id);
+  return out;
+}
+
+core::ParticipantStatus from_dds(const ::yard::ParticipantStatus& in) {
+  core::ParticipantStatus out;
+  out.name = in.name().to_string();
+  out.role = static_cast<core::ParticipantRole>(in.role());
+  out.first_vehicle = in.first_vehicle();
+  out.last_vehicle = in.last_vehicle();
+  out.tick = in.tick();
+  out.run_id = in.run_id();
+  return out;
+}
+
 }  // namespace yard::transport::fastdds

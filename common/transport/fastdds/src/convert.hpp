@@ -21,5 +21,7 @@ core::InspectionFailure from_dds(const ::yard::InspectionFailure& in);
 core::VehicleState from_dds(const ::yard::VehicleState& in);
 ::yard::StationStatus to_dds(const core::StationStatus& in);
 core::StationStatus from_dds(const ::yard::StationStatus& in);
+::yard::ParticipantStatus to_dds(const core::ParticipantStatus& in);
+core::ParticipantStatus from_dds(const ::yard::ParticipantStatus& in);
 
 }  // namespace yard::transport::fastdds

@@ -12,6 +12,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <mutex>
 
 #include "convert.hpp"
@@ -77,6 +79,7 @@ class FastBus final : public Bus {
       open(failure_, "InspectionFailure", kEventQos);
       open(vehicle_, "VehicleState", kStateQos);
       open(station_, "StationStatus", kStateQos);
+      open(participant_status_, "ParticipantStatus", kStateQos);
     } catch (...) {
       close();
       throw;
@@ -109,6 +112,13 @@ class FastBus final : public Bus {
   void take(std::vector<core::InspectionFailure>& out) override { take_all<::yard::InspectionFailure>(failure_, out); }
   void take(std::vector<core::VehicleState>& out) override { take_all<::yard::VehicleState>(vehicle_, out); }
   void take(std::vector<core::StationStatus>& out) override { take_all<::yard::StationStatus>(station_, out); }
+  void take(std::vector<core::ParticipantStatus>& out) override {
+    take_all<::yard::ParticipantStatus>(participant_status_, out);
+  }
+  void publish(const core::ParticipantStatus& s) override {
+    check_bounds(s);
+    write(participant_status_, fastdds::to_dds(s), "ParticipantStatus");
+  }
 
   bool wait(std::chrono::milliseconds timeout) override {
     for (dds::DataReader* r : readers_) {
@@ -121,6 +131,15 @@ class FastBus final : public Bus {
   }
 
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
+  [[nodiscard]] std::size_t matched_readers() const override {
+    std::size_t least = SIZE_MAX;
+    for (dds::DataWriter* w : writers_) {
+      dds::PublicationMatchedStatus status;
+      if (w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK) return 0;
+      least = std::min<std::size_t>(least, static_cast<std::size_t>(status.current_count));
+    }
+    return writers_.empty() ? 0 : least;
+  }
   [[nodiscard]] std::string describe() const override {
     return "fastdds domain " + std::to_string(domain_) + ", profile " +
            (profile_.empty() ? std::string("(defaults)") : profile_) + "; state topics " +
@@ -200,6 +219,7 @@ class FastBus final : public Bus {
   Endpoint<::yard::InspectionFailurePubSubType> failure_;
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
+  Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
 };
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace yard::station {
 
 class StationHost {
  public:
-  /// `stations` are the ids this host serves; `bus` must outlive the host.
+  /// `stations` are the ids this host serves; `bus` must outlive the host. Announces itself
+  /// on ParticipantStatus at once, and after every tick it decides.
   StationHost(const core::Yard& yard, transport::Bus& bus, std::vector<core::StationId> stations);
 
   /// Decides and publishes tick k if its Tick and events are here. Returns false if not yet.
@@ -26,6 +27,7 @@ class StationHost {
   std::vector<core::StationId> stations_;
   std::vector<core::StationStatus> last_;
   bool finished_ = false;
+  core::ParticipantStatus presence_;
 };
 
 }  // namespace yard::station

@@ -1,24 +1,36 @@
 #pragma once
 /// One five-hour scenario with every participant in this process: the world, the station
-/// agents and the vehicle agents, each on its own participant of an in-memory Bus, under the
-/// lockstep tick protocol. Thread-safe to call from several threads at once.
+/// agents and the vehicle agents, each on its own participant of a Bus, under the lockstep
+/// tick protocol. Over inproc (the default, for experiments) every sample arrives at once;
+/// over a DDS backend the same code waits for each tick's samples, so the run also tests the
+/// transport end to end. Thread-safe to call from several threads at once (inproc).
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <ostream>
+#include <string>
 
 #include "yard/core/orchestrated.hpp"
 #include "yard/sim/summary.hpp"
 #include "yard/sim/world.hpp"
+#include "yard/transport/registry.hpp"
 
 namespace yard::sim {
 
 struct RunOptions {
   WorldConfig world;
   core::OrchestratedConfig orchestrated;
-  std::ostream* trace = nullptr;              ///< JSON-lines trace, if wanted
-  std::optional<std::uint64_t> shuffle_seed;  ///< deliver each batch in a shuffled order
-  bool share_plans = true;                    ///< agents share one plan evaluation per tick
+  std::ostream* trace = nullptr;                    ///< JSON-lines trace, if wanted
+  std::optional<std::uint64_t> shuffle_seed;        ///< deliver each batch in a shuffled order
+  bool share_plans = true;                          ///< agents share one plan evaluation per tick
+  std::string transport = "inproc";                 ///< registry name of the backend
+  transport::BusOptions bus;                        ///< domain and profile for DDS backends
+  std::chrono::milliseconds start_timeout{30'000};  ///< participants must match within this
+  std::chrono::milliseconds tick_timeout{30'000};   ///< a tick must complete within this
+  /// 0: stations and vehicle agents run in this process. N > 0: only the world runs here;
+  /// stations and agents are N other processes (yard-station, yard-agent) on the same bus.
+  int external_participants = 0;
 };
 
 RunSummary run_in_process(const core::Yard& yard, const RunOptions& options);

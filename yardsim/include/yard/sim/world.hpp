@@ -4,6 +4,9 @@
 /// the trace. Just another participant on the Bus. Not thread-safe.
 
 #include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "yard/core/messages.hpp"
@@ -22,6 +25,8 @@ struct WorldConfig {
   core::Tick gridlock_ticks = core::ticks_from_seconds(30 * 60);  ///< no road vehicle moved this long
   core::Tick drain_limit_ticks = 4 * core::kWindowTicks;          ///< give up draining after this
   double inspection_failure_rate = 0.005;
+  /// Station and vehicle-agent hosts that must acknowledge every tick (ParticipantStatus).
+  std::uint32_t participants = 2;
 };
 
 /// Table I service times, minutes (mean, standard deviation), by station kind.
@@ -44,9 +49,18 @@ class World {
   void start();
   /// Publishes the events of tick k, then Tick k.
   void begin_tick(core::Tick k);
-  /// Reads every state of tick k, checks ground truth, records metrics and the trace.
-  /// Returns true when the run is over; then call finish(k).
+  /// Reads the states of tick k that have arrived. Once every vehicle's state of k is here,
+  /// checks ground truth, records metrics and the trace, and returns whether the run is over
+  /// (then call finish(k)); before that, returns nullopt.
+  std::optional<bool> try_end_tick(core::Tick k);
+  /// try_end_tick for a bus that delivers at once (inproc): a missing state is an error.
   bool end_tick(core::Tick k);
+  /// Vehicles whose state of tick k has not arrived yet, for error messages.
+  [[nodiscard]] std::string missing_states(core::Tick k) const;
+  /// Hosts that announced themselves, with the last tick each decided ("vehicles 0-31 at 17").
+  [[nodiscard]] std::string participants() const;
+  /// True once `WorldConfig::participants` hosts have announced themselves.
+  bool all_joined();
   /// Publishes the final Tick k+1 and writes the end of the trace.
   void finish(core::Tick k);
   [[nodiscard]] const RunSummary& summary() const { return summary_; }
@@ -83,6 +97,10 @@ class World {
   core::Tick last_exit_ = -1;
   double time_in_yard_ticks_ = 0.0;
   std::array<double, core::kStationKindCount> busy_bay_ticks_{};
+  std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> received_;
+  std::uint32_t states_last_tick_ = 0;
+  std::map<std::string, core::ParticipantStatus> hosts_;
+  void take_participants();
   core::Tick measured_ticks_ = 0;
 };
 

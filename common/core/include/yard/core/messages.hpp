@@ -122,6 +122,22 @@ struct StationStatus {
   friend bool operator==(const StationStatus&, const StationStatus&) = default;
 };
 
+enum class ParticipantRole : std::uint8_t { world = 0, stations = 1, vehicles = 2 };
+
+/// Published by every station and vehicle-agent host (key: name) when it joins (tick -1) and
+/// after it has decided each tick, so that the world paces the lockstep by every host - also
+/// one whose vehicles have not arrived yet - and can name a host that is missing.
+/// (An addition to DESIGN §5; see docs/protocol.md.)
+struct ParticipantStatus {
+  std::string name;  ///< unique per host, e.g. "vehicles 0-31", "stations"
+  ParticipantRole role = ParticipantRole::vehicles;
+  VehicleId first_vehicle = 0;  ///< vehicles hosts: the ids served
+  VehicleId last_vehicle = 0;
+  Tick tick = -1;  ///< last tick decided; -1 on joining
+  std::uint64_t run_id = 0;
+  friend bool operator==(const ParticipantStatus&, const ParticipantStatus&) = default;
+};
+
 /// Published once by yardsim, transient-local, so that late or mismatched participants can
 /// refuse to start.
 struct RunConfig {

@@ -20,5 +20,6 @@ class BoundsError : public std::length_error {
 void check_bounds(const core::VehicleState& sample);
 void check_bounds(const core::StationStatus& sample);
 void check_bounds(const core::RunConfig& sample);
+void check_bounds(const core::ParticipantStatus& sample);
 
 }  // namespace yard::transport

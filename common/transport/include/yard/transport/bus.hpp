@@ -26,6 +26,7 @@ class Bus {
   virtual void publish(const core::InspectionFailure& sample) = 0;
   virtual void publish(const core::VehicleState& sample) = 0;
   virtual void publish(const core::StationStatus& sample) = 0;
+  virtual void publish(const core::ParticipantStatus& sample) = 0;
 
   /// Appends every sample of the topic received since the last take, in the order this
   /// participant received them (which callers must never let decide an outcome).
@@ -36,6 +37,12 @@ class Bus {
   virtual void take(std::vector<core::InspectionFailure>& out) = 0;
   virtual void take(std::vector<core::VehicleState>& out) = 0;
   virtual void take(std::vector<core::StationStatus>& out) = 0;
+  virtual void take(std::vector<core::ParticipantStatus>& out) = 0;
+
+  /// Readers matched to this participant's writers, the least over its topics (a reader of
+  /// this participant counts too). A run starts once it reaches the participant count, so
+  /// that no volatile event of tick 0 is sent before everyone listens.
+  [[nodiscard]] virtual std::size_t matched_readers() const = 0;
 
   /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
   virtual bool wait(std::chrono::milliseconds timeout) = 0;

@@ -1,0 +1,116 @@
+// yard-agent: vehicle agents as a process. Serves one vehicle (--vehicle ID), a range
+// (--host-range A-B) or a share of the run's ids (--host I/K), all over one DDS participant.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include "yard/agent/vehicle_host.hpp"
+#include "yard/config/yard_file.hpp"
+#include "yard/transport/builtin.hpp"
+#include "yard/transport/lockstep.hpp"
+#include "yard/transport/registry.hpp"
+
+namespace {
+
+std::pair<std::uint32_t, std::uint32_t> parse_pair(const std::string& text, char separator, const char* option) {
+  const auto at = text.find(separator);
+  try {
+    if (at == std::string::npos) throw std::invalid_argument(text);
+    return {static_cast<std::uint32_t>(std::stoul(text.substr(0, at))),
+            static_cast<std::uint32_t>(std::stoul(text.substr(at + 1)))};
+  } catch (const std::exception&) {
+    throw CLI::ValidationError(
+        option, "expected two numbers separated by '" + std::string(1, separator) + "', got [" + text + "]");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"yard-agent: vehicle agents of a marshaling yard, as one process on the DDS bus"};
+  std::string yard_arg;
+  std::optional<std::uint32_t> vehicle;
+  std::string range;
+  std::string share;
+  std::string policy_name;
+  std::optional<std::uint64_t> seed;
+  std::string transport = "cyclonedds";
+  int domain = 0;
+  std::string profile;
+  int join_timeout_s = 60;
+  int idle_timeout_s = 60;
+  app.add_option("--yard", yard_arg, "yard file or preset name; must be the run's yard")->required();
+  auto* one = app.add_option("--vehicle", vehicle, "serve this one vehicle id");
+  auto* many = app.add_option("--host-range", range, "serve vehicle ids A-B (inclusive)");
+  auto* part = app.add_option("--host", share, "serve share I of K of the run's ids (I/K, 0-based)");
+  one->excludes(many)->excludes(part);
+  many->excludes(part);
+  app.add_option("--policy", policy_name, "refuse to run unless the run uses this policy");
+  app.add_option("--seed", seed, "refuse to run unless the run uses this seed");
+  app.add_option("--transport", transport, "cyclonedds or fastdds")->envname("YARD_TRANSPORT");
+  app.add_option("--domain", domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
+  app.add_option("--profile", profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
+  app.add_option("--join-timeout", join_timeout_s, "seconds to wait for yardsim's RunConfig")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--idle-timeout", idle_timeout_s, "seconds a tick may take before giving up")
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  auto log = spdlog::stderr_color_mt("agent");
+  try {
+    if (!vehicle && range.empty() && share.empty()) {
+      throw CLI::ValidationError("--vehicle/--host-range/--host", "say which vehicles this process serves");
+    }
+    std::optional<yard::core::PolicyKind> policy;
+    if (!policy_name.empty()) {
+      policy = yard::core::policy_from_string(policy_name);
+      if (!policy) throw CLI::ValidationError("--policy", "unknown policy [" + policy_name + "]");
+    }
+    yard::transport::register_builtin_transports();
+    const auto yard = yard::config::load_yard_file(yard::config::resolve_yard_path(yard_arg));
+    if (!yard::transport::transport_features(transport).crosses_processes) {
+      throw std::runtime_error("transport [" + transport + "] cannot reach other processes");
+    }
+    yard::transport::BusOptions options;
+    options.domain_id = domain;
+    options.profile = profile;
+    auto bus = yard::transport::make_bus(transport, options);
+    log->info("{}", bus->describe());
+    const auto run = yard::transport::await_run_config(*bus, std::chrono::seconds(join_timeout_s));
+    if (const auto diff = yard::transport::run_mismatch(run, yard, policy, seed); !diff.empty()) {
+      log->error("refusing to run: {}", diff);
+      return 2;
+    }
+    yard::agent::VehicleHostConfig config;
+    config.policy.policy = run.policy;
+    if (vehicle) {
+      config.first = config.last = *vehicle;
+    } else if (!range.empty()) {
+      std::tie(config.first, config.last) = parse_pair(range, '-', "--host-range");
+    } else {
+      const auto [index, count] = parse_pair(share, '/', "--host");
+      if (count == 0 || index >= count) throw CLI::ValidationError("--host", "I/K needs 0 <= I < K");
+      const std::uint32_t chunk = (run.vehicle_capacity + count - 1) / count;
+      config.first = index * chunk;
+      if (chunk == 0 || config.first >= run.vehicle_capacity) {
+        // A share past the last id serves none but still takes part in the lockstep.
+        config.first = config.last = run.vehicle_capacity + index;
+      } else {
+        config.last = std::min(run.vehicle_capacity, (index + 1) * chunk) - 1;
+      }
+    }
+    if (config.first > config.last) throw CLI::ValidationError("--host-range", "A must not be above B");
+    log->info("run {} on yard {}, policy {}: serving vehicles {}-{}", run.run_id, run.yard_name,
+              yard::core::to_string(run.policy), config.first, config.last);
+    yard::agent::VehicleHost host(yard, *bus, config);
+    yard::transport::drive_ticks(
+        *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
+        std::chrono::seconds(idle_timeout_s));
+    log->info("run over: {} plan evaluations, {} re-plans", host.plan_evaluations(), host.replans());
+    return 0;
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+}

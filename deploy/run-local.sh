@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Runs one scenario as separate processes on this machine over DDS on loopback: yardsim (the
+# world), one yard-station process with every station, and K yard-agent hosts. Prints
+# yardsim's summary; keeps one log per process; stops every process on exit, error or Ctrl-C.
+#
+#   deploy/run-local.sh [--yard medium] [--demand 160] [--policy orchestrated] [--seed 1]
+#                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
+#                       [--logs DIR] [--trace FILE] [--json]
+# --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
+# YARD_BIN names the build directory (default: build).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+bin=${YARD_BIN:-$here/../build}
+yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
+logs="" trace="" json=""
+while (($#)); do
+  case $1 in
+    --yard) yard=$2; shift 2 ;;
+    --demand) demand=$2; shift 2 ;;
+    --policy) policy=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --vendor) vendor=$2; shift 2 ;;
+    --hosts) hosts=$2; shift 2 ;;
+    --domain) domain=$2; shift 2 ;;
+    --logs) logs=$2; shift 2 ;;
+    --trace) trace=$2; shift 2 ;;
+    --json) json=--json; shift ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    *) echo "run-local: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+case $vendor in cyclonedds|fastdds|mixed) ;; *) echo "run-local: --vendor is cyclonedds, fastdds or mixed" >&2; exit 2 ;; esac
+[[ $hosts =~ ^[1-9][0-9]*$ ]] || { echo "run-local: --hosts must be a positive number" >&2; exit 2; }
+for exe in yardsim/yardsim station/yard-station agent/yard-agent; do
+  [ -x "$bin/$exe" ] || { echo "run-local: $bin/$exe not built (run deploy/setup.sh)" >&2; exit 2; }
+done
+[ -n "$logs" ] || logs=$(mktemp -d -t yardmesh-logs.XXXXXX)
+mkdir -p "$logs"
+
+pids=()
+cleanup() {
+  local code=$?
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  exit "$code"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+vendor_of() {  # participant index -> transport
+  if [ "$vendor" = mixed ]; then (( $1 % 2 == 0 )) && echo cyclonedds || echo fastdds; else echo "$vendor"; fi
+}
+profile_of() { echo "$here/dds/$1-loopback.xml"; }
+
+v=$(vendor_of 0)
+"$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" \
+  >"$logs/stations.log" 2>&1 &
+pids+=($!)
+for ((i = 0; i < hosts; i++)); do
+  v=$(vendor_of "$i")
+  "$bin/agent/yard-agent" --yard "$yard" --host "$i/$hosts" --policy "$policy" --seed "$seed" --transport "$v" \
+    --profile "$(profile_of "$v")" --domain "$domain" >"$logs/agent-$i.log" 2>&1 &
+  pids+=($!)
+done
+v=$(vendor_of 0)
+args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
+      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1)))
+[ -n "$trace" ] && args+=(--trace "$trace")
+[ -n "$json" ] && args+=("$json")
+status=0
+"$bin/yardsim/yardsim" "${args[@]}" 2>"$logs/yardsim.log" || status=$?
+if ((status != 0)); then
+  echo "run-local: yardsim failed (exit $status); logs in $logs:" >&2
+  tail -n 5 "$logs"/*.log >&2
+  exit "$status"
+fi
+# The other processes end by themselves after the final tick; give them a moment.
+for pid in "${pids[@]}"; do
+  for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+done
+[ -z "$json" ] && echo "logs: $logs"
