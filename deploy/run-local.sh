@@ -7,7 +7,8 @@
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
 #                       [--logs DIR] [--trace FILE] [--json]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
-# YARD_BIN names the build directory (default: build).
+# YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
+# take before yardsim gives up (default 30).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
@@ -64,7 +65,8 @@ for ((i = 0; i < hosts; i++)); do
 done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
-      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1)))
+      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
+      --tick-timeout "${YARD_TICK_TIMEOUT:-30}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 status=0
@@ -78,4 +80,4 @@ fi
 for pid in "${pids[@]}"; do
   for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
 done
-[ -z "$json" ] && echo "logs: $logs"
+if [ -z "$json" ]; then echo "logs: $logs"; fi

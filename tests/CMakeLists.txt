@@ -84,3 +84,13 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   set_tests_properties("transport: mixed cyclonedds and fastdds" PROPERTIES
     ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${profiles};${vendor_asan}" TIMEOUT 300 LABELS transport)
 endif()
+
+# Separate processes through deploy/run-local.sh, each case in its own network namespace.
+if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
+  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed killed mismatch)
+    add_test(NAME "processes: ${process_case}"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
+                     ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties("processes: ${process_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
+  endforeach()
+endif()

@@ -136,9 +136,12 @@ int main(int argc, char** argv) {
       if (external > 0 && !yard::transport::transport_features(transport).crosses_processes) {
         throw std::runtime_error("--external needs a transport that reaches other processes, not [" + transport + "]");
       }
-      if (transport != "inproc" && !json) {
-        std::cerr << "yardsim: " << transport << " domain " << domain << ", profile "
-                  << (profile.empty() ? std::string("(vendor defaults)") : profile) << "\n";
+      if (transport != "inproc") {
+        // The same description every process logs: profile, domain and QoS of its participant.
+        yard::transport::BusOptions probe;
+        probe.domain_id = domain;
+        probe.profile = profile;
+        std::cerr << "yardsim: " << yard::transport::make_bus(transport, probe)->describe() << "\n";
       }
       std::ofstream trace;
       const std::string partial = trace_path + ".partial";

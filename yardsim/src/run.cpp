@@ -12,9 +12,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string seconds(std::chrono::milliseconds d) {
-  return std::to_string(static_cast<double>(d.count()) / 1000.0) + " s";
-}
+std::string seconds(std::chrono::milliseconds d) { return std::to_string(d.count() / 1000) + " s"; }
 
 }  // namespace
 
@@ -45,10 +43,12 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
     while (!(over = world.try_end_tick(k))) {
       if (Clock::now() > deadline) {
         const auto missing = world.missing_states(k);
-        throw std::runtime_error(
-            "tick " + std::to_string(k) + " did not complete within " + seconds(options.tick_timeout) +
-            (missing.empty() ? std::string() : ": no state from vehicle(s) " + missing) +
-            "; hosts: " + world.participants() + " (is every yard-agent and yard-station process still running?)");
+        const auto behind = world.hosts_behind(k);
+        throw std::runtime_error("tick " + std::to_string(k) + " did not complete within " +
+                                 seconds(options.tick_timeout) +
+                                 (behind.empty() ? std::string() : "; no word from " + behind) +
+                                 (missing.empty() ? std::string() : "; no state from vehicle(s) " + missing) +
+                                 " (is every yard-agent and yard-station process still running?)");
       }
       world_bus->wait(std::chrono::milliseconds(1));
     }

@@ -230,6 +230,14 @@ std::string World::participants() const {
   return text.empty() ? std::string("none") : text;
 }
 
+std::string World::hosts_behind(core::Tick k) const {
+  std::string text;
+  for (const auto& [name, p] : hosts_) {
+    if (p.tick < k) text += (text.empty() ? "" : ", ") + name + " (last decided tick " + std::to_string(p.tick) + ")";
+  }
+  return text;
+}
+
 std::string World::missing_states(core::Tick k) const {
   std::string missing;
   auto it = received_.find(k);

@@ -59,6 +59,8 @@ class World {
   [[nodiscard]] std::string missing_states(core::Tick k) const;
   /// Hosts that announced themselves, with the last tick each decided ("vehicles 0-31 at 17").
   [[nodiscard]] std::string participants() const;
+  /// Hosts that have not decided tick k yet.
+  [[nodiscard]] std::string hosts_behind(core::Tick k) const;
   /// True once `WorldConfig::participants` hosts have announced themselves.
   bool all_joined();
   /// Publishes the final Tick k+1 and writes the end of the trace.

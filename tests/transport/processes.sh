@@ -1,0 +1,54 @@
+#!/bin/bash
+# processes.sh CASE BUILD_DIR SOURCE_DIR: multi-process runs through deploy/run-local.sh,
+# inside the caller's network namespace.
+#   equal-<vendor>  the trace of a run in processes equals the in-process trace
+#   killed          an agent host killed midway: yardsim fails within its tick timeout,
+#                   naming the vehicles, and nothing is left running
+#   mismatch        an agent started with another seed refuses to run, saying so
+set -euo pipefail
+case_name=$1 build=$2 src=$3
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"; pkill -P $$ 2>/dev/null || true' EXIT
+export YARD_BIN=$build
+case $case_name in
+  equal-*)
+    vendor=${case_name#equal-}
+    for policy in isolated orchestrated; do
+      "$build/yardsim/yardsim" run --yard small --demand 60 --policy $policy --seed 5 --trace "$dir/in.jsonl" --json >/dev/null
+      "$src/deploy/run-local.sh" --yard small --demand 60 --policy $policy --seed 5 --hosts 3 --vendor "$vendor" \
+        --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >/dev/null
+      cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+      echo "$policy over $vendor in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines)"
+    done
+    ;;
+  killed)
+    start=$(date +%s)
+    YARD_TICK_TIMEOUT=5 "$src/deploy/run-local.sh" --yard medium --demand 160 --seed 2 --hosts 2 --logs "$dir/logs" \
+      >"$dir/out" 2>"$dir/err" &
+    launcher=$!
+    for _ in $(seq 100); do pgrep -f "yard-agent.*--host 1/2" >/dev/null && break; sleep 0.1; done
+    sleep 2
+    pkill -KILL -f "yard-agent.*--host 1/2"
+    status=0
+    wait $launcher || status=$?
+    elapsed=$(( $(date +%s) - start ))
+    cat "$dir/logs/yardsim.log"
+    [ $status -ne 0 ] || { echo "yardsim did not fail" >&2; exit 1; }
+    grep -q "no word from vehicles 88-175" "$dir/logs/yardsim.log" || { echo "no clear message" >&2; exit 1; }
+    [ $elapsed -lt 60 ] || { echo "took $elapsed s" >&2; exit 1; }
+    if pgrep -f "yard-(agent|station).*--logs|yardsim run --yard medium" >/dev/null; then echo "processes left" >&2; exit 1; fi
+    echo "failed after $elapsed s as it should"
+    ;;
+  mismatch)
+    "$build/yardsim/yardsim" run --yard small --demand 60 --seed 1 --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" --external 2 --start-timeout 20 >/dev/null 2>&1 &
+    world=$!
+    status=0
+    "$build/agent/yard-agent" --yard small --host 0/1 --seed 2 --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/err" || status=$?
+    kill $world 2>/dev/null || true
+    cat "$dir/err"
+    [ $status -eq 2 ] && grep -q "seed: the run uses 1, this process 2" "$dir/err"
+    ;;
+  *) echo "unknown case $case_name" >&2; exit 2 ;;
+esac
