@@ -93,4 +93,20 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties("processes: ${process_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
   endforeach()
+  add_test(NAME "processes: equivalence matrix"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
+                   matrix ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("processes: equivalence matrix" PROPERTIES TIMEOUT 1800 LABELS "transport;processes;slow")
 endif()
+
+# Across machines: four hosts made of network namespaces joined by veth, per vendor and profile.
+foreach(vendor IN ITEMS cyclonedds fastdds)
+  if((vendor STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (vendor STREQUAL "fastdds" AND YARD_WITH_FASTDDS))
+    foreach(kind IN ITEMS lan unicast)
+      add_test(NAME "hosts: ${vendor} ${kind} profile across namespace hosts"
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/hosts.sh ${vendor} ${kind} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+      set_tests_properties("hosts: ${vendor} ${kind} profile across namespace hosts" PROPERTIES
+        ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;hosts" RUN_SERIAL TRUE)
+    endforeach()
+  endif()
+endforeach()

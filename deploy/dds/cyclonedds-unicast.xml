@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Cyclone DDS where multicast is blocked: unicast discovery to a list of peer hosts.
-     YARD_DDS_PEER_1..3 name the hosts (addresses or names); unset ones default to
+     YARD_DDS_PEER_1..6 name the hosts (addresses or names); unset ones default to
      127.0.0.1. Add Peer lines for more hosts. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
@@ -14,6 +14,9 @@
         <Peer address="${YARD_DDS_PEER_1:-127.0.0.1}"/>
         <Peer address="${YARD_DDS_PEER_2:-127.0.0.1}"/>
         <Peer address="${YARD_DDS_PEER_3:-127.0.0.1}"/>
+        <Peer address="${YARD_DDS_PEER_4:-127.0.0.1}"/>
+        <Peer address="${YARD_DDS_PEER_5:-127.0.0.1}"/>
+        <Peer address="${YARD_DDS_PEER_6:-127.0.0.1}"/>
       </Peers>
     </Discovery>
   </Domain>

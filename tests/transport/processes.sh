@@ -5,6 +5,8 @@
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
+#   matrix          every preset at its middle demand, both policies, over Cyclone DDS and a
+#                   Cyclone/Fast DDS mix, 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -19,6 +21,21 @@ case $case_name in
         --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >/dev/null
       cmp "$dir/in.jsonl" "$dir/dds.jsonl"
       echo "$policy over $vendor in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines)"
+    done
+    ;;
+  matrix)
+    for spec in small:80 medium:160 large:225; do
+      yard=${spec%:*} demand=${spec#*:}
+      for policy in isolated orchestrated; do
+        "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
+        for vendor in cyclonedds mixed; do
+          start=$(date +%s)
+          "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \
+            --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >/dev/null
+          cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+          echo "$yard $demand $policy over $vendor: identical, $(( $(date +%s) - start )) s"
+        done
+      done
     done
     ;;
   killed)

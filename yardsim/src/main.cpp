@@ -79,12 +79,15 @@ int main(int argc, char** argv) {
   int external = 0;
   int start_timeout_s = 60;
   int tick_timeout_s = 30;
+  double pace = 0.0;
   run->add_option("--external", external,
                   "stations and vehicle agents are this many other processes (yard-station, yard-agent); "
                   "0 runs them in this process")
       ->check(CLI::Range(0, 1000));
   run->add_option("--start-timeout", start_timeout_s, "seconds for every participant to join")
       ->check(CLI::PositiveNumber);
+  run->add_option("--pace", pace, "pace ticks at this many times real time (1 = 2.236 s a tick); 0 = unpaced")
+      ->check(CLI::Range(0.0, 1e6));
   run->add_option("--tick-timeout", tick_timeout_s, "seconds a tick may take before the run fails")
       ->check(CLI::PositiveNumber);
 
@@ -136,12 +139,10 @@ int main(int argc, char** argv) {
       if (external > 0 && !yard::transport::transport_features(transport).crosses_processes) {
         throw std::runtime_error("--external needs a transport that reaches other processes, not [" + transport + "]");
       }
+      options.pace = pace;
       if (transport != "inproc") {
         // The same description every process logs: profile, domain and QoS of its participant.
-        yard::transport::BusOptions probe;
-        probe.domain_id = domain;
-        probe.profile = profile;
-        std::cerr << "yardsim: " << yard::transport::make_bus(transport, probe)->describe() << "\n";
+        options.on_transport = [](const std::string& text) { std::cerr << "yardsim: " << text << "\n"; };
       }
       std::ofstream trace;
       const std::string partial = trace_path + ".partial";

@@ -1,6 +1,7 @@
 #include "yard/sim/run.hpp"
 
 #include <stdexcept>
+#include <thread>
 
 #include "yard/agent/vehicle_host.hpp"
 #include "yard/station/station_host.hpp"
@@ -12,13 +13,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string seconds(std::chrono::milliseconds d) { return std::to_string(d.count() / 1000) + " s"; }
+std::string seconds(std::chrono::milliseconds d) {
+  return std::to_string(d.count() / 1000) + " s";
+}
+
+/// Sleeps until tick k is due when pacing at `pace` x real time.
+void pace_tick(double pace, Clock::time_point start, core::Tick k) {
+  if (pace <= 0.0) return;
+  const auto due = start + std::chrono::microseconds(static_cast<std::int64_t>(
+                               static_cast<double>(k) * static_cast<double>(core::kTickMilliseconds) * 1000.0 / pace));
+  std::this_thread::sleep_until(due);
+}
 
 }  // namespace
 
 /// The world alone; stations and agents are other processes on the bus.
 RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   auto world_bus = transport::make_bus(options.transport, options.bus);
+  if (options.on_transport) options.on_transport(world_bus->describe());
   std::optional<TraceWriter> trace;
   if (options.trace != nullptr) trace.emplace(*options.trace);
   WorldConfig config = options.world;
@@ -36,7 +48,9 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
     world_bus->wait(std::chrono::milliseconds(10));
   }
   core::Tick k = 0;
+  const auto started = Clock::now();
   for (;; ++k) {
+    pace_tick(options.pace, started, k);
     world.begin_tick(k);
     std::optional<bool> over;
     const auto deadline = Clock::now() + options.tick_timeout;
@@ -71,6 +85,7 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   auto world_bus = transport::make_bus(options.transport, bus_options);
   auto station_bus = transport::make_bus(options.transport, bus_options);
   auto vehicle_bus = transport::make_bus(options.transport, bus_options);
+  if (options.on_transport) options.on_transport(world_bus->describe());
   std::optional<TraceWriter> trace;
   if (options.trace != nullptr) trace.emplace(*options.trace);
   World world(yard, *world_bus, options.world, trace ? &*trace : nullptr);
@@ -100,7 +115,9 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
 
   world.start();
   core::Tick k = 0;
+  const auto started = Clock::now();
   for (;; ++k) {
+    pace_tick(options.pace, started, k);
     world.begin_tick(k);
     bool stations_done = false;
     bool vehicles_done = false;

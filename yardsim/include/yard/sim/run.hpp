@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -31,6 +32,11 @@ struct RunOptions {
   /// 0: stations and vehicle agents run in this process. N > 0: only the world runs here;
   /// stations and agents are N other processes (yard-station, yard-agent) on the same bus.
   int external_participants = 0;
+  /// > 0: ticks are paced at `pace` times real time (1 = 2.236 s a tick) for deployment and
+  /// hardware-in-the-loop; 0: as fast as the participants go.
+  double pace = 0.0;
+  /// Called once with the world participant's description (profile, domain, QoS), if set.
+  std::function<void(const std::string&)> on_transport;
 };
 
 RunSummary run_in_process(const core::Yard& yard, const RunOptions& options);
