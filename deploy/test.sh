@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the default and the slow (label "slow") sets in build/, then
-# the same suite under AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/.
+# under AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ everything but the slow
+# set and the runs of separate processes (those stay timing-bound integration tests; the
+# library, the transport conformance suite and in-process DDS runs are all covered there).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -9,4 +11,4 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DYARD_SANITIZE=ON -D
   -DYARD_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j2 -LE slow
+  ctest --test-dir build-asan --output-on-failure -j2 -LE "slow|processes|hosts"

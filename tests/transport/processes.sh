@@ -5,8 +5,8 @@
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
-#   matrix          every preset at its middle demand, both policies, over Cyclone DDS and a
-#                   Cyclone/Fast DDS mix, 4 agent hosts: traces equal the in-process ones
+#   matrix          every preset at its middle demand, both policies, over Cyclone DDS with 4
+#                   agent hosts: traces equal the in-process ones
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -28,7 +28,7 @@ case $case_name in
       yard=${spec%:*} demand=${spec#*:}
       for policy in isolated orchestrated; do
         "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
-        for vendor in cyclonedds mixed; do
+        for vendor in cyclonedds; do  # mixed and Fast DDS: the equal-* cases, to keep CI short
           start=$(date +%s)
           "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \
             --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >/dev/null
