@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries also go into the shared yardmesh::agent a vehicle embeds.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(YARD_WITH_CYCLONEDDS "Build the Eclipse Cyclone DDS transport backend" ON)
 option(YARD_WITH_FASTDDS "Build the eProsima Fast DDS transport backend" ON)
@@ -53,6 +55,15 @@ add_subdirectory(common/transports)
 add_subdirectory(station)
 add_subdirectory(agent)
 add_subdirectory(yardsim)
+
+# find_package(yardmesh) for software that embeds the vehicle agent (deploy/examples/embed).
+install(EXPORT yardmesh-targets NAMESPACE yardmesh:: FILE yardmesh-targets.cmake DESTINATION lib/cmake/yardmesh)
+file(WRITE ${PROJECT_BINARY_DIR}/yardmesh-config.cmake "include(\"\${CMAKE_CURRENT_LIST_DIR}/yardmesh-targets.cmake\")\n")
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/yardmesh-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/yardmesh-config.cmake ${PROJECT_BINARY_DIR}/yardmesh-config-version.cmake
+        DESTINATION lib/cmake/yardmesh)
+add_subdirectory(deploy/examples/embed)
 
 if(YARD_BUILD_TESTS)
   enable_testing()

@@ -9,3 +9,19 @@ target_link_libraries(yard_agent PUBLIC yard::core yard::transport PRIVATE yard_
 add_executable(yard-agent src/main.cpp)
 target_link_libraries(yard-agent PRIVATE yard::agent yard::config yard::transports CLI11::CLI11 spdlog::spdlog yard_warnings)
 install(TARGETS yard-agent RUNTIME DESTINATION bin)
+
+# yardmesh::agent: what a vehicle's own software links to embed its agent. One shared library
+# with the planner and the DDS backends inside; only the public headers show.
+add_library(yardmesh_agent SHARED src/embedded_vehicle.cpp)
+add_library(yardmesh::agent ALIAS yardmesh_agent)
+target_link_libraries(yardmesh_agent PRIVATE yard::agent yard::config yard::transports yard_warnings)
+target_include_directories(yardmesh_agent PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common/core/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(yardmesh_agent PUBLIC cxx_std_20)
+set_target_properties(yardmesh_agent PROPERTIES OUTPUT_NAME yardmesh-agent EXPORT_NAME agent
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS yardmesh_agent EXPORT yardmesh-targets LIBRARY DESTINATION lib)
+install(FILES include/yard/agent/embedded_vehicle.hpp DESTINATION include/yard/agent)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/core/include/yard/core DESTINATION include/yard)

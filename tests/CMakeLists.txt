@@ -110,3 +110,12 @@ foreach(vendor IN ITEMS cyclonedds fastdds)
     endforeach()
   endif()
 endforeach()
+
+# The embedding example builds against the installed package and drives vehicle 0 of a run.
+if(YARD_WITH_CYCLONEDDS)
+  add_test(NAME "embed: example built against the installed package drives a vehicle"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/embed.sh
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("embed: example built against the installed package drives a vehicle" PROPERTIES
+    TIMEOUT 600 LABELS "transport;processes")
+endif()

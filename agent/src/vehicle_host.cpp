@@ -56,6 +56,12 @@ VehicleHost::VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHos
   bus_.publish(presence_);
 }
 
+std::optional<core::VehicleState> VehicleHost::state_of(core::VehicleId vehicle) const {
+  auto it = agents_.find(vehicle);
+  if (it == agents_.end()) return last_exited_ && last_exited_->vehicle == vehicle ? last_exited_ : std::nullopt;
+  return it->second.state();
+}
+
 bool VehicleHost::step(core::Tick k) {
   inbox_.poll();
   if (!inbox_.ready_for(k, yard_.stations().size())) return false;
@@ -84,6 +90,9 @@ bool VehicleHost::step(core::Tick k) {
         agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr);
     if (!config_.share_plans) ++plan_evaluations_;
     bus_.publish(state);
+  }
+  for (const auto& [id, agent] : agents_) {
+    if (agent.exited()) last_exited_ = agent.state();
   }
   std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
   inbox_.forget_before(k);

@@ -57,6 +57,8 @@ class VehicleHost {
   /// Plan evaluations so far (one per tick when shared, one per agent and tick otherwise).
   [[nodiscard]] std::uint64_t plan_evaluations() const { return plan_evaluations_; }
   [[nodiscard]] std::uint64_t replans() const { return replans_; }
+  /// The last state decided for `vehicle`, if this host serves it and it is in the yard.
+  [[nodiscard]] std::optional<core::VehicleState> state_of(core::VehicleId vehicle) const;
 
  private:
   [[nodiscard]] bool serves(core::VehicleId id) const { return id >= config_.first && id <= config_.last; }
@@ -70,6 +72,7 @@ class VehicleHost {
   std::uint64_t plan_evaluations_ = 0;
   std::uint64_t replans_ = 0;
   core::ParticipantStatus presence_;
+  std::optional<core::VehicleState> last_exited_;
 };
 
 }  // namespace yard::agent

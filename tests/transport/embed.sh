@@ -1,0 +1,23 @@
+#!/bin/bash
+# embed.sh BUILD_DIR SOURCE_DIR: installs yardmesh into a fresh prefix, builds the embedding
+# example against the installed package only, and runs it as vehicle 0 of a live run over
+# Cyclone DDS (inside the caller's network namespace).
+set -euo pipefail
+build=$1 src=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"; pkill -P $$ 2>/dev/null || true' EXIT
+cmake --install "$build" --prefix "$dir/prefix" >/dev/null
+cmake -S "$src/deploy/examples/embed" -B "$dir/example" -DCMAKE_PREFIX_PATH="$dir/prefix" >/dev/null
+cmake --build "$dir/example" >/dev/null
+profile="$src/deploy/dds/cyclonedds-loopback.xml"
+common=(--transport cyclonedds --profile "$profile")
+"$build/station/yard-station" --yard small --all "${common[@]}" 2>/dev/null &
+"$build/agent/yard-agent" --yard small --host-range 1-1000 "${common[@]}" 2>/dev/null &
+"$dir/example/vehicle-main" small 0 cyclonedds "$profile" >"$dir/vehicle.out" 2>"$dir/vehicle.err" &
+vehicle=$!
+"$build/yardsim/yardsim" run --yard small --demand 40 --seed 4 "${common[@]}" --external 3 --json >"$dir/summary.json"
+wait $vehicle
+cat "$dir/vehicle.out"
+grep -q '"result":"completed"' "$dir/summary.json"
+grep -q "exited" "$dir/vehicle.out"
+grep -q "run over" "$dir/vehicle.out"
