@@ -1,5 +1,6 @@
 #include "yard/sim/run.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -15,6 +16,14 @@ using Clock = std::chrono::steady_clock;
 
 std::string seconds(std::chrono::milliseconds d) {
   return std::to_string(d.count() / 1000) + " s";
+}
+
+/// Fills the tick-time percentiles of `summary` from per-tick wall times (microseconds).
+void tick_percentiles(std::vector<double> micros, RunSummary& summary) {
+  if (micros.empty()) return;
+  std::sort(micros.begin(), micros.end());
+  summary.tick_p50_ms = micros[micros.size() / 2] / 1000.0;
+  summary.tick_p99_ms = micros[static_cast<std::size_t>(0.99 * static_cast<double>(micros.size() - 1))] / 1000.0;
 }
 
 /// Sleeps until tick k is due when pacing at `pace` x real time.
@@ -49,8 +58,10 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   }
   core::Tick k = 0;
   const auto started = Clock::now();
+  std::vector<double> tick_micros;
   for (;; ++k) {
     pace_tick(options.pace, started, k);
+    const auto tick_start = Clock::now();
     world.begin_tick(k);
     std::optional<bool> over;
     const auto deadline = Clock::now() + options.tick_timeout;
@@ -66,10 +77,13 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
       }
       world_bus->wait(std::chrono::milliseconds(1));
     }
+    tick_micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - tick_start).count());
     if (*over) break;
   }
   world.finish(k);
-  return world.summary();
+  RunSummary summary = world.summary();
+  tick_percentiles(std::move(tick_micros), summary);
+  return summary;
 }
 
 RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {

@@ -294,6 +294,11 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
   for (auto& [id, s] : at_k) states.push_back(std::move(s));
   received_.erase(k);
   states_last_tick_ = static_cast<std::uint32_t>(states.size());
+  // Estimated XCDR1 payload of yard::VehicleState from its field layout: about 80 bytes of
+  // fixed fields with alignment (56 before the path, 24 after), 4 bytes a path cell; RTPS
+  // headers come on top. An estimate for sizing, not a measurement of the wire.
+  for (const auto& s : states) state_bytes_ += 80.0 + 4.0 * static_cast<double>(s.path.size());
+  state_samples_ += static_cast<double>(states.size());
   const auto nobody = static_cast<core::VehicleId>(-1);
   const auto cells = static_cast<std::size_t>(yard_.cell_count());
   std::vector<core::VehicleId> road_before(cells, nobody);
@@ -376,6 +381,7 @@ void World::finish(core::Tick k) {
           busy_bay_ticks_[static_cast<std::size_t>(kind)] / (static_cast<double>(capacity) * measured_ticks_);
     }
   }
+  if (state_samples_ > 0) summary_.state_bytes_per_vehicle_tick = state_bytes_ / state_samples_;
   if (trace_ != nullptr) trace_->end(summary_);
 }
 

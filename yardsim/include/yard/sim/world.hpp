@@ -101,6 +101,8 @@ class World {
   std::array<double, core::kStationKindCount> busy_bay_ticks_{};
   std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> received_;
   std::uint32_t states_last_tick_ = 0;
+  double state_bytes_ = 0.0;
+  double state_samples_ = 0.0;
   std::map<std::string, core::ParticipantStatus> hosts_;
   void take_participants();
   core::Tick measured_ticks_ = 0;
