@@ -7,14 +7,14 @@ target_include_directories(yard_agent PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(yard_agent PUBLIC yard::core yard::transport PRIVATE yard_warnings)
 
 add_executable(yard-agent src/main.cpp)
-target_link_libraries(yard-agent PRIVATE yard::agent yard::config yard::transports CLI11::CLI11 spdlog::spdlog yard_warnings)
+target_link_libraries(yard-agent PRIVATE yard::agent yard::config yard::process yard_warnings)
 install(TARGETS yard-agent RUNTIME DESTINATION bin)
 
 # yardmesh::agent: what a vehicle's own software links to embed its agent. One shared library
 # with the planner and the DDS backends inside; only the public headers show.
 add_library(yardmesh_agent SHARED src/embedded_vehicle.cpp)
 add_library(yardmesh::agent ALIAS yardmesh_agent)
-target_link_libraries(yardmesh_agent PRIVATE yard::agent yard::config yard::transports yard_warnings)
+target_link_libraries(yardmesh_agent PRIVATE yard::agent yard::config yard::process yard_warnings)
 target_include_directories(yardmesh_agent PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common/core/include>

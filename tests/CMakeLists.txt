@@ -87,11 +87,7 @@ endif()
 
 # Separate processes through deploy/run-local.sh, each case in its own network namespace.
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
-  # equal-mixed (Cyclone and Fast DDS hosts in separate processes) is left out: it stalls at
-  # start-up now and then (a host's writers are not yet matched by the other vendor's readers
-  # when tick 0 opens; docs/protocol.md, "Known defects"). Run it by hand with
-  # tests/transport/processes.sh equal-mixed BUILD SOURCE inside unshare -n.
-  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds killed mismatch)
+  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed killed mismatch)
     add_test(NAME "processes: ${process_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

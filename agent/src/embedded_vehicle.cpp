@@ -4,30 +4,26 @@
 
 #include "yard/agent/vehicle_host.hpp"
 #include "yard/config/yard_file.hpp"
-#include "yard/transport/builtin.hpp"
-#include "yard/transport/lockstep.hpp"
-#include "yard/transport/registry.hpp"
+#include "yard/process/participant.hpp"
 
 namespace yard::agent {
 
 struct EmbeddedVehicle::Impl {
   Options options;
+  process::ParticipantOptions participant;
   core::Yard yard;
   std::unique_ptr<transport::Bus> bus;
   std::unique_ptr<VehicleHost> host;
   core::Tick next = 0;
   std::optional<core::VehicleState> last;
+  std::chrono::steady_clock::time_point progressed = std::chrono::steady_clock::now();
 
   explicit Impl(Options o)
       : options(std::move(o)), yard(config::load_yard_file(config::resolve_yard_path(options.yard_file))) {
-    transport::register_builtin_transports();
-    if (!transport::transport_features(options.transport).crosses_processes) {
-      throw std::runtime_error("transport [" + options.transport + "] cannot reach other processes");
-    }
-    transport::BusOptions bus_options;
-    bus_options.domain_id = options.domain;
-    bus_options.profile = options.profile;
-    bus = transport::make_bus(options.transport, bus_options);
+    participant.transport = options.transport;
+    participant.domain = options.domain;
+    participant.profile = options.profile;
+    bus = process::open_participant(participant);
   }
 };
 
@@ -35,10 +31,8 @@ EmbeddedVehicle::EmbeddedVehicle(Options options) : impl_(std::make_unique<Impl>
 EmbeddedVehicle::~EmbeddedVehicle() = default;
 
 void EmbeddedVehicle::join(std::chrono::milliseconds timeout) {
-  const auto run = transport::await_run_config(*impl_->bus, timeout);
-  if (const auto diff = transport::run_mismatch(run, impl_->yard, std::nullopt, std::nullopt); !diff.empty()) {
-    throw std::runtime_error("refusing to run: " + diff);
-  }
+  impl_->participant.join_timeout = timeout;
+  const auto run = process::join_run(*impl_->bus, impl_->participant, impl_->yard);
   VehicleHostConfig config;
   config.first = config.last = impl_->options.vehicle;
   config.policy.policy = run.policy;
@@ -47,7 +41,18 @@ void EmbeddedVehicle::join(std::chrono::milliseconds timeout) {
 
 bool EmbeddedVehicle::poll() {
   if (!impl_->host) throw std::logic_error("[yard::agent::EmbeddedVehicle::poll] join() first");
-  if (impl_->host->finished() || !impl_->host->step(impl_->next)) return false;
+  if (impl_->host->finished()) return false;
+  if (!impl_->host->step(impl_->next)) {
+    // As yard-agent does (transport::DriveOptions::resend): a stalled tick may be waiting for
+    // a sample of ours that a peer lost.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - impl_->progressed > transport::DriveOptions{}.resend_after) {
+      impl_->progressed = now;
+      impl_->host->resend();
+    }
+    return false;
+  }
+  impl_->progressed = std::chrono::steady_clock::now();
   ++impl_->next;
   if (auto s = impl_->host->state_of(impl_->options.vehicle)) impl_->last = s;
   return true;

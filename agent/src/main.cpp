@@ -6,9 +6,7 @@
 
 #include "yard/agent/vehicle_host.hpp"
 #include "yard/config/yard_file.hpp"
-#include "yard/transport/builtin.hpp"
-#include "yard/transport/lockstep.hpp"
-#include "yard/transport/registry.hpp"
+#include "yard/process/participant.hpp"
 
 namespace {
 
@@ -34,11 +32,7 @@ int main(int argc, char** argv) {
   std::string share;
   std::string policy_name;
   std::optional<std::uint64_t> seed;
-  std::string transport = "cyclonedds";
-  int domain = 0;
-  std::string profile;
-  int join_timeout_s = 60;
-  int idle_timeout_s = 60;
+  yard::process::ParticipantOptions participant;
   app.add_option("--yard", yard_arg, "yard file or preset name; must be the run's yard")->required();
   auto* one = app.add_option("--vehicle", vehicle, "serve this one vehicle id");
   auto* many = app.add_option("--host-range", range, "serve vehicle ids A-B (inclusive)");
@@ -47,13 +41,7 @@ int main(int argc, char** argv) {
   many->excludes(part);
   app.add_option("--policy", policy_name, "refuse to run unless the run uses this policy");
   app.add_option("--seed", seed, "refuse to run unless the run uses this seed");
-  app.add_option("--transport", transport, "cyclonedds or fastdds")->envname("YARD_TRANSPORT");
-  app.add_option("--domain", domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
-  app.add_option("--profile", profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
-  app.add_option("--join-timeout", join_timeout_s, "seconds to wait for yardsim's RunConfig")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--idle-timeout", idle_timeout_s, "seconds a tick may take before giving up")
-      ->check(CLI::PositiveNumber);
+  yard::process::add_participant_options(app, participant);
   CLI11_PARSE(app, argc, argv);
   auto log = spdlog::stderr_color_mt("agent");
   try {
@@ -65,21 +53,10 @@ int main(int argc, char** argv) {
       policy = yard::core::policy_from_string(policy_name);
       if (!policy) throw CLI::ValidationError("--policy", "unknown policy [" + policy_name + "]");
     }
-    yard::transport::register_builtin_transports();
     const auto yard = yard::config::load_yard_file(yard::config::resolve_yard_path(yard_arg));
-    if (!yard::transport::transport_features(transport).crosses_processes) {
-      throw std::runtime_error("transport [" + transport + "] cannot reach other processes");
-    }
-    yard::transport::BusOptions options;
-    options.domain_id = domain;
-    options.profile = profile;
-    auto bus = yard::transport::make_bus(transport, options);
+    auto bus = yard::process::open_participant(participant);
     log->info("{}", bus->describe());
-    const auto run = yard::transport::await_run_config(*bus, std::chrono::seconds(join_timeout_s));
-    if (const auto diff = yard::transport::run_mismatch(run, yard, policy, seed); !diff.empty()) {
-      log->error("refusing to run: {}", diff);
-      return 2;
-    }
+    const auto run = yard::process::join_run(*bus, participant, yard, policy, seed);
     yard::agent::VehicleHostConfig config;
     config.policy.policy = run.policy;
     if (vehicle) {
@@ -104,11 +81,16 @@ int main(int argc, char** argv) {
     yard::agent::VehicleHost host(yard, *bus, config);
     yard::transport::drive_ticks(
         *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
-        std::chrono::seconds(idle_timeout_s));
-    log->info("run over: {} plan evaluations, {} re-plans", host.plan_evaluations(), host.replans());
+        yard::process::drive_options(
+            participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
+    log->info("run over: {} plan evaluations, {} re-plans, {} resends after a stall", host.plan_evaluations(),
+              host.replans(), host.resends());
     return 0;
   } catch (const CLI::Error& e) {
     return app.exit(e);
+  } catch (const yard::process::RunMismatch& e) {
+    log->error("{}", e.what());
+    return 2;
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 1;

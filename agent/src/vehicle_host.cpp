@@ -48,12 +48,12 @@ VehicleHost::VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHos
     throw std::invalid_argument("[yard::agent::VehicleHost] empty vehicle range " + std::to_string(config_.first) +
                                 "-" + std::to_string(config_.last));
   }
-  presence_.role = core::ParticipantRole::vehicles;
-  presence_.name = "vehicles " + std::to_string(config_.first) + "-" + std::to_string(config_.last);
-  presence_.first_vehicle = config_.first;
-  presence_.last_vehicle = config_.last;
-  presence_.tick = -1;
-  bus_.publish(presence_);
+  core::ParticipantStatus status;
+  status.role = core::ParticipantRole::vehicles;
+  status.name = "vehicles " + std::to_string(config_.first) + "-" + std::to_string(config_.last);
+  status.first_vehicle = config_.first;
+  status.last_vehicle = config_.last;
+  presence_.emplace(bus_, std::move(status));
 }
 
 std::optional<core::VehicleState> VehicleHost::state_of(core::VehicleId vehicle) const {
@@ -64,10 +64,13 @@ std::optional<core::VehicleState> VehicleHost::state_of(core::VehicleId vehicle)
 
 bool VehicleHost::step(core::Tick k) {
   inbox_.poll();
-  if (!inbox_.ready_for(k, yard_.stations().size())) return false;
-  if (!inbox_.run_configs().empty()) presence_.run_id = inbox_.run_configs().back().run_id;
+  if (!inbox_.ready_for(k, yard_.stations().size())) {
+    presence_->report_discovery();
+    return false;
+  }
   if (inbox_.tick(k)->final_tick) {
     finished_ = true;
+    presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
     return true;
   }
   const core::Snapshot snapshot = inbox_.snapshot(yard_, k);
@@ -85,20 +88,28 @@ bool VehicleHost::step(core::Tick k) {
     }
     ++plan_evaluations_;
   }
+  std::vector<core::VehicleState> decided;
+  decided.reserve(agents_.size());
   for (auto& [id, agent] : agents_) {
-    const core::VehicleState state =
-        agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr);
+    decided.push_back(
+        agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr));
     if (!config_.share_plans) ++plan_evaluations_;
-    bus_.publish(state);
+    bus_.publish(decided.back());
   }
+  sent_.record(std::move(decided));
   for (const auto& [id, agent] : agents_) {
     if (agent.exited()) last_exited_ = agent.state();
   }
   std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
   inbox_.forget_before(k);
-  presence_.tick = k;
-  bus_.publish(presence_);
+  presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
   return true;
+}
+
+void VehicleHost::resend() {
+  ++resends_;
+  sent_.resend(bus_);
+  presence_->resend();
 }
 
 }  // namespace yard::agent

@@ -9,5 +9,10 @@
       </Interfaces>
       <AllowMulticast>default</AllowMulticast>
     </General>
+    <Discovery>
+      <!-- Re-announce often (default 30 s): a participant announcement lost under load
+           otherwise delays the whole run's start by half a minute. -->
+      <SPDPInterval>2s</SPDPInterval>
+    </Discovery>
   </Domain>
 </CycloneDDS>

@@ -8,6 +8,8 @@
       <AllowMulticast>false</AllowMulticast>
     </General>
     <Discovery>
+      <!-- Re-announce often (default 30 s): a lost announcement otherwise delays the start. -->
+      <SPDPInterval>2s</SPDPInterval>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
       <Peers>

@@ -11,23 +11,26 @@ StationHost::StationHost(const core::Yard& yard, transport::Bus& bus, std::vecto
     empty.capacity = static_cast<std::uint16_t>(yard.station(id).capacity);
     last_.push_back(empty);
   }
-  presence_.role = core::ParticipantRole::stations;
-  presence_.name = "stations";
+  core::ParticipantStatus status;
+  status.role = core::ParticipantRole::stations;
+  status.name = "stations";
   if (stations_.size() != yard.stations().size()) {
-    for (core::StationId id : stations_) presence_.name += " " + yard.station(id).name;
-    if (presence_.name.size() > 64) presence_.name = presence_.name.substr(0, 64);
+    for (core::StationId id : stations_) status.name += " " + yard.station(id).name;
+    if (status.name.size() > 64) status.name = status.name.substr(0, 64);
   }
-  presence_.tick = -1;
-  bus_.publish(presence_);
+  presence_.emplace(bus_, std::move(status));
 }
 
 bool StationHost::step(core::Tick k) {
   inbox_.poll();
-  if (!inbox_.ready_for(k, 0)) return false;
+  if (!inbox_.ready_for(k, 0)) {
+    presence_->report_discovery();
+    return false;
+  }
   const auto tick = inbox_.tick(k);
-  if (!inbox_.run_configs().empty()) presence_.run_id = inbox_.run_configs().back().run_id;
   if (tick->final_tick) {
     finished_ = true;
+    presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
     return true;
   }
   const auto vehicles = inbox_.vehicle_states(k - 1);
@@ -35,10 +38,15 @@ bool StationHost::step(core::Tick k) {
     status = core::next_station_status(yard_, status.station, status, vehicles, k);
     bus_.publish(status);
   }
+  sent_.record(last_);
   inbox_.forget_before(k);
-  presence_.tick = k;
-  bus_.publish(presence_);
+  presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
   return true;
+}
+
+void StationHost::resend() {
+  sent_.resend(bus_);
+  presence_->resend();
 }
 
 }  // namespace yard::station

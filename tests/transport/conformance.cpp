@@ -95,6 +95,19 @@ core::StationStatus sample_station(core::StationId id) {
   return s;
 }
 
+core::ParticipantStatus sample_participant(std::uint32_t n) {
+  core::ParticipantStatus p;
+  p.name = "vehicles " + std::to_string(n) + "-" + std::to_string(n + 99) + std::string(40, 'x');
+  p.role = core::ParticipantRole::stations;
+  p.first_vehicle = n;
+  p.last_vehicle = 0xFFFFFFF0U - n;
+  p.tick = -123456;
+  p.run_id = 0xFEDCBA9876543210ULL + n;
+  p.matched_readers = 0x7FFFFFFFU - n;
+  p.matched_writers = 17;
+  return p;
+}
+
 bool match_event_topics(transport::Bus& from, transport::Bus& to) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   std::vector<core::TickMessage> ticks;

@@ -29,6 +29,7 @@ core::TaskCompletion sample_completion(core::VehicleId v);
 core::InspectionFailure sample_failure(core::VehicleId v);
 core::VehicleState sample_vehicle(core::VehicleId v, std::size_t path_length = 5);
 core::StationStatus sample_station(core::StationId s);
+core::ParticipantStatus sample_participant(std::uint32_t n);
 
 /// Takes from `bus` into `out` until `done(out)` or `timeout`; true if done.
 template <typename T>

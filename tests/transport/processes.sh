@@ -5,22 +5,23 @@
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
-#   matrix          every preset at its middle demand, both policies, over Cyclone DDS with 4
-#                   agent hosts: traces equal the in-process ones
+#   matrix          every preset at its middle demand, both policies, over Cyclone DDS, Fast DDS
+#                   and both mixed, with 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"; pkill -P $$ 2>/dev/null || true' EXIT
 export YARD_BIN=$build
+stalls() { grep -o '"stalled_ticks":[0-9]*' "$dir/summary.json" | cut -d: -f2; }
 case $case_name in
   equal-*)
     vendor=${case_name#equal-}
     for policy in isolated orchestrated; do
       "$build/yardsim/yardsim" run --yard small --demand 60 --policy $policy --seed 5 --trace "$dir/in.jsonl" --json >/dev/null
       "$src/deploy/run-local.sh" --yard small --demand 60 --policy $policy --seed 5 --hosts 3 --vendor "$vendor" \
-        --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >/dev/null
+        --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
       cmp "$dir/in.jsonl" "$dir/dds.jsonl"
-      echo "$policy over $vendor in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines)"
+      echo "$policy over $vendor in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines, $(stalls) stalled ticks)"
     done
     ;;
   matrix)
@@ -28,12 +29,12 @@ case $case_name in
       yard=${spec%:*} demand=${spec#*:}
       for policy in isolated orchestrated; do
         "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
-        for vendor in cyclonedds; do  # mixed and Fast DDS: the equal-* cases, to keep CI short
+        for vendor in cyclonedds fastdds mixed; do
           start=$(date +%s)
           "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \
-            --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >/dev/null
+            --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
           cmp "$dir/in.jsonl" "$dir/dds.jsonl"
-          echo "$yard $demand $policy over $vendor: identical, $(( $(date +%s) - start )) s"
+          echo "$yard $demand $policy over $vendor: identical, $(( $(date +%s) - start )) s, $(stalls) stalled ticks"
         done
       done
     done

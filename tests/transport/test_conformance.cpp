@@ -38,6 +38,7 @@ void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId 
   const auto failure = test::sample_failure(base + 3);
   const auto vehicle = test::sample_vehicle(base + 4);
   const auto station = test::sample_station(static_cast<core::StationId>(base % 1000 + 5));
+  const auto participant = test::sample_participant(base + 6);
   a.publish(config);
   a.publish(tick);
   a.publish(arrival);
@@ -45,6 +46,7 @@ void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId 
   a.publish(failure);
   a.publish(vehicle);
   a.publish(station);
+  a.publish(participant);
   std::vector<core::RunConfig> configs;
   std::vector<core::TickMessage> ticks;
   std::vector<core::Arrival> arrivals;
@@ -52,6 +54,7 @@ void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId 
   std::vector<core::InspectionFailure> failures;
   std::vector<core::VehicleState> vehicles;
   std::vector<core::StationStatus> stations;
+  std::vector<core::ParticipantStatus> participants;
   CHECK(receive_until<core::RunConfig>(b, configs, [&](const auto& xs) { return contains(xs, config); }));
   CHECK(receive_until<core::TickMessage>(b, ticks, [&](const auto& xs) { return contains(xs, tick); }));
   CHECK(receive_until<core::Arrival>(b, arrivals, [&](const auto& xs) { return contains(xs, arrival); }));
@@ -59,6 +62,8 @@ void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId 
   CHECK(receive_until<core::InspectionFailure>(b, failures, [&](const auto& xs) { return contains(xs, failure); }));
   CHECK(receive_until<core::VehicleState>(b, vehicles, [&](const auto& xs) { return contains(xs, vehicle); }));
   CHECK(receive_until<core::StationStatus>(b, stations, [&](const auto& xs) { return contains(xs, station); }));
+  CHECK(receive_until<core::ParticipantStatus>(b, participants,
+                                               [&](const auto& xs) { return contains(xs, participant); }));
 }
 
 }  // namespace
@@ -150,6 +155,19 @@ TEST_CASE("three participants in one process all see each other", "[transport]")
       for (const auto& s : xs) ids.insert(s.vehicle);
       return ids.count(1000) + ids.count(1001) + ids.count(1002) == 3;
     }));
+  }
+  // Every participant counts itself and the other two, as reader and as writer, on every topic.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  auto all_matched = [&] {
+    return std::all_of(buses.begin(), buses.end(),
+                       [](const auto& bus) { return bus->matched_readers() == 3 && bus->matched_writers() == 3; });
+  };
+  while (!all_matched() && std::chrono::steady_clock::now() < deadline) {
+    buses[0]->wait(std::chrono::milliseconds(20));
+  }
+  for (const auto& bus : buses) {
+    CHECK(bus->matched_readers() == 3);
+    CHECK(bus->matched_writers() == 3);
   }
 }
 

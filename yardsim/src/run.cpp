@@ -13,6 +13,9 @@ namespace yard::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+/// How long a tick may stall before the world sends its events again (as hosts do, see
+/// transport::DriveOptions::resend_after).
+constexpr std::chrono::milliseconds kResendAfter{500};
 
 std::string seconds(std::chrono::milliseconds d) {
   return std::to_string(d.count() / 1000) + " s";
@@ -45,27 +48,36 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   WorldConfig config = options.world;
   config.participants = static_cast<std::uint32_t>(options.external_participants);
   World world(yard, *world_bus, config, trace ? &*trace : nullptr);
-  const auto participants = static_cast<std::size_t>(options.external_participants) + 1;
   const auto start_deadline = Clock::now() + options.start_timeout;
   world.start();  // RunConfig is transient-local: processes joining later still get it
-  while (!world.all_joined() || world_bus->matched_readers() < participants) {
+  while (!world.all_joined()) {
     if (Clock::now() > start_deadline) {
       throw std::runtime_error("not every station and agent process joined within " + seconds(options.start_timeout) +
                                " over " + options.transport + ": expected " +
-                               std::to_string(options.external_participants) + ", joined: " + world.participants());
+                               std::to_string(options.external_participants) + " and all matched both ways, joined: " +
+                               world.participants());
     }
     world_bus->wait(std::chrono::milliseconds(10));
   }
   core::Tick k = 0;
   const auto started = Clock::now();
   std::vector<double> tick_micros;
+  std::uint64_t stalled_ticks = 0;
   for (;; ++k) {
     pace_tick(options.pace, started, k);
     const auto tick_start = Clock::now();
     world.begin_tick(k);
     std::optional<bool> over;
     const auto deadline = Clock::now() + options.tick_timeout;
+    auto resent_at = tick_start;
     while (!(over = world.try_end_tick(k))) {
+      // A host still deciding k lacks an event or Tick k itself; one that has decided it is
+      // resending its own states meanwhile (transport::DriveOptions::resend).
+      if (Clock::now() - resent_at > kResendAfter) {
+        if (resent_at == tick_start) ++stalled_ticks;
+        resent_at = Clock::now();
+        world.resend();
+      }
       if (Clock::now() > deadline) {
         const auto missing = world.missing_states(k);
         const auto behind = world.hosts_behind(k);
@@ -81,7 +93,19 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
     if (*over) break;
   }
   world.finish(k);
+  // Every host should see the end, or it would wait for a tick that never comes; a lost final
+  // Tick is sent again. A host that already left does not hold the result back.
+  const auto end_deadline = Clock::now() + std::chrono::seconds(5);
+  auto resent_at = Clock::now();
+  while (!world.all_finished() && Clock::now() < end_deadline) {
+    if (Clock::now() - resent_at > kResendAfter) {
+      resent_at = Clock::now();
+      world.resend();
+    }
+    world_bus->wait(std::chrono::milliseconds(5));
+  }
   RunSummary summary = world.summary();
+  summary.stalled_ticks = stalled_ticks;
   tick_percentiles(std::move(tick_micros), summary);
   return summary;
 }
@@ -112,17 +136,22 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   host.share_plans = options.share_plans;
   agent::VehicleHost vehicles(yard, *vehicle_bus, host);
 
-  // No event of tick 0 may go out before every participant listens on every topic.
+  // No event of tick 0 may go out before every participant listens on every topic, and no
+  // reader may still be unaware of a writer it will hear from.
   constexpr std::size_t kParticipants = 3;
+  auto matched = [&](const transport::Bus& bus) {
+    return bus.matched_readers() >= kParticipants && bus.matched_writers() >= kParticipants;
+  };
+  auto counts = [](const transport::Bus& bus) {
+    return std::to_string(bus.matched_readers()) + "/" + std::to_string(bus.matched_writers());
+  };
   const auto start_deadline = Clock::now() + options.start_timeout;
-  while (world_bus->matched_readers() < kParticipants || station_bus->matched_readers() < kParticipants ||
-         vehicle_bus->matched_readers() < kParticipants) {
+  while (!matched(*world_bus) || !matched(*station_bus) || !matched(*vehicle_bus)) {
     if (Clock::now() > start_deadline) {
       throw std::runtime_error("participants did not discover each other within " + seconds(options.start_timeout) +
-                               " over " + options.transport + ": matched readers world " +
-                               std::to_string(world_bus->matched_readers()) + ", stations " +
-                               std::to_string(station_bus->matched_readers()) + ", vehicles " +
-                               std::to_string(vehicle_bus->matched_readers()) + " of " + std::to_string(kParticipants));
+                               " over " + options.transport + ": matched readers/writers world " +
+                               counts(*world_bus) + ", stations " + counts(*station_bus) + ", vehicles " +
+                               counts(*vehicle_bus) + " of " + std::to_string(kParticipants));
     }
     world_bus->wait(std::chrono::milliseconds(10));
   }
@@ -137,7 +166,14 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
     bool vehicles_done = false;
     std::optional<bool> over;
     const auto deadline = Clock::now() + options.tick_timeout;
+    auto resent_at = Clock::now();
     while (true) {
+      if (Clock::now() - resent_at > kResendAfter) {  // as between processes
+        resent_at = Clock::now();
+        world.resend();
+        stations.resend();
+        vehicles.resend();
+      }
       if (!stations_done) stations_done = stations.step(k);
       if (!vehicles_done) vehicles_done = vehicles.step(k);
       if (stations_done && vehicles_done) {

@@ -44,6 +44,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["capacity_violations"] = s.capacity_violations;
   j["illegal_moves"] = s.illegal_moves;
   j["replans"] = s.replans;
+  j["stalled_ticks"] = s.stalled_ticks;
   j["tick_p50_ms"] = s.tick_p50_ms;
   j["tick_p99_ms"] = s.tick_p99_ms;
   j["state_bytes_per_vehicle_tick"] = s.state_bytes_per_vehicle_tick;
@@ -75,7 +76,8 @@ void print_text(std::ostream& out, const RunSummary& s) {
   out << "\n";
   if (s.tick_p50_ms > 0.0) {
     out << "  lockstep tick       p50 " << s.tick_p50_ms << " ms, p99 " << s.tick_p99_ms << " ms; "
-        << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick\n";
+        << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks
+        << " stalled tick(s) recovered by sending again\n";
   }
   out << "  collisions          " << s.collisions << ", capacity violations " << s.capacity_violations
       << ", illegal moves " << s.illegal_moves << "\n";

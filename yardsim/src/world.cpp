@@ -80,11 +80,13 @@ void World::start() {
 }
 
 void World::begin_tick(core::Tick k) {
-  core::TickMessage tick;
+  sent_ = SentEvents{};
+  core::TickMessage& tick = sent_.tick;
   tick.tick = k;
   while (next_arrival_ < schedule_.size() && schedule_[next_arrival_].tick == k) {
     const auto& a = schedule_[next_arrival_++];
     bus_.publish(a);
+    sent_.arrivals.push_back(a);
     auto& v = vehicles_[a.vehicle];
     v.arrived = true;
     v.active = true;
@@ -96,13 +98,15 @@ void World::begin_tick(core::Tick k) {
     auto& v = vehicles_[id];
     if (!v.active || v.task_end != k) continue;
     const auto vehicle = static_cast<core::VehicleId>(id);
-    bus_.publish(core::TaskCompletion{vehicle, v.task_station, k});
+    sent_.completions.push_back(core::TaskCompletion{vehicle, v.task_station, k});
+    bus_.publish(sent_.completions.back());
     ++tick.completions;
     if (trace_ != nullptr) trace_->task(yard_, k, vehicle, v.task_station, false);
     if (yard_.station(v.task_station).kind == core::StationKind::inspection) {
       Random draw(config_.seed, Stream::inspection_failure, vehicle);
       if (draw.uniform() < config_.inspection_failure_rate) {
-        bus_.publish(core::InspectionFailure{vehicle, v.task_station, k});
+        sent_.failures.push_back(core::InspectionFailure{vehicle, v.task_station, k});
+        bus_.publish(sent_.failures.back());
         ++tick.failures;
         ++summary_.failed_inspections;
       }
@@ -111,6 +115,19 @@ void World::begin_tick(core::Tick k) {
   }
   tick.vehicles_expected = states_last_tick_;
   bus_.publish(tick);
+}
+
+void World::resend() {
+  for (const auto& a : sent_.arrivals) bus_.publish(a);
+  for (const auto& c : sent_.completions) bus_.publish(c);
+  for (const auto& f : sent_.failures) bus_.publish(f);
+  bus_.publish(sent_.tick);
+}
+
+bool World::all_finished() {
+  take_participants();
+  return std::all_of(hosts_.begin(), hosts_.end(),
+                     [this](const auto& entry) { return entry.second.tick >= sent_.tick.tick; });
 }
 
 void World::start_task(core::Tick k, const core::VehicleState& state, Vehicle& record) {
@@ -163,7 +180,6 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
       last_road_move_ = k;
     } else if (prev.status == core::VehicleStatus::waiting_outside && on_road_now) {
       if (s.cell != yard_.entrance()) ++summary_.illegal_moves;
-      record.entered = k;
       if (k > schedule_[s.vehicle].tick + 1) ++summary_.waited_outside;
       last_road_move_ = k;
     } else if (on_road_before && s.status == core::VehicleStatus::exited) {
@@ -179,7 +195,6 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   } else {
     // A new vehicle waits outside or, when the entrance is free, drives straight onto it.
     if (on_road_now && s.cell == yard_.entrance()) {
-      record.entered = k;
       last_road_move_ = k;
     } else if (s.status != core::VehicleStatus::waiting_outside) {
       ++summary_.illegal_moves;
@@ -188,7 +203,6 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   }
   if (s.status == core::VehicleStatus::exited) {
     record.active = false;
-    record.exited = k;
     ++summary_.exited;
     if (k < config_.window_ticks) ++summary_.exited_in_window;
     time_in_yard_ticks_ += static_cast<double>(k - schedule_[s.vehicle].tick);
@@ -219,15 +233,26 @@ void World::take_participants() {
 
 bool World::all_joined() {
   take_participants();
-  return hosts_.size() >= config_.participants;
+  if (hosts_.size() < config_.participants) return false;
+  const std::size_t everyone = std::size_t{config_.participants} + 1;
+  if (bus_.matched_readers() < everyone || bus_.matched_writers() < everyone) return false;
+  return std::all_of(hosts_.begin(), hosts_.end(), [everyone](const auto& entry) {
+    return entry.second.matched_readers >= everyone && entry.second.matched_writers >= everyone;
+  });
 }
 
 std::string World::participants() const {
-  std::string text;
+  const std::size_t everyone = std::size_t{config_.participants} + 1;
+  auto matches = [everyone](std::size_t readers, std::size_t writers) {
+    if (readers >= everyone && writers >= everyone) return std::string();
+    return " (matched " + std::to_string(readers) + " readers and " + std::to_string(writers) + " writers of " +
+           std::to_string(everyone) + ")";
+  };
+  std::string text = "yardsim" + matches(bus_.matched_readers(), bus_.matched_writers());
   for (const auto& [name, p] : hosts_) {
-    text += (text.empty() ? "" : ", ") + name + " at tick " + std::to_string(p.tick);
+    text += ", " + name + " at tick " + std::to_string(p.tick) + matches(p.matched_readers, p.matched_writers);
   }
-  return text.empty() ? std::string("none") : text;
+  return text;
 }
 
 std::string World::hosts_behind(core::Tick k) const {
@@ -362,10 +387,10 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
 }
 
 void World::finish(core::Tick k) {
-  core::TickMessage final_tick;
-  final_tick.tick = k + 1;
-  final_tick.final_tick = true;
-  bus_.publish(final_tick);
+  sent_ = SentEvents{};
+  sent_.tick.tick = k + 1;
+  sent_.tick.final_tick = true;
+  bus_.publish(sent_.tick);
   summary_.end_tick = k;
   const double window_hours = core::seconds_from_ticks(config_.window_ticks) / 3600.0;
   summary_.throughput_window = static_cast<double>(summary_.exited_in_window) / window_hours;

@@ -102,6 +102,7 @@ class InprocBus final : public Bus {
     std::lock_guard lock(state_.mutex);
     return state_.inboxes.size();
   }
+  [[nodiscard]] std::size_t matched_writers() const override { return matched_readers(); }
 
  private:
   template <typename T>

@@ -1,5 +1,7 @@
 #include "yard/transport/lockstep.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 namespace yard::transport {
@@ -13,13 +15,13 @@ void LockstepInbox::poll() {
   for (auto& t : ticks) ticks_[t.tick] = t;
   std::vector<core::Arrival> arrivals;
   bus_.take(arrivals);
-  for (auto& a : arrivals) arrivals_[a.tick].push_back(a);
+  for (auto& a : arrivals) arrivals_[a.tick][a.vehicle] = a;
   std::vector<core::TaskCompletion> completions;
   bus_.take(completions);
-  for (auto& c : completions) completions_[c.tick].push_back(c);
+  for (auto& c : completions) completions_[c.tick][c.vehicle] = c;
   std::vector<core::InspectionFailure> failures;
   bus_.take(failures);
-  for (auto& f : failures) failures_[f.tick].push_back(f);
+  for (auto& f : failures) failures_[f.tick][f.vehicle] = f;
   std::vector<core::VehicleState> states;
   bus_.take(states);
   for (auto& v : states) vehicles_[v.tick][v.vehicle] = std::move(v);
@@ -80,14 +82,41 @@ bool LockstepInbox::ready_for(core::Tick k, std::size_t stations) const {
   return vehicle_state_count(k - 1) >= t->vehicles_expected && station_status_count(k - 1) >= stations;
 }
 
+std::string LockstepInbox::missing_for(core::Tick k, std::size_t stations) const {
+  const auto t = tick(k);
+  if (!t) return "Tick " + std::to_string(k) + " itself";
+  std::string missing;
+  auto add = [&](const std::string& what, std::size_t have, std::size_t want) {
+    if (have >= want) return;
+    missing += (missing.empty() ? "" : "; ") + what + ": " + std::to_string(have) + " of " + std::to_string(want);
+  };
+  auto count = [k](const auto& by_tick) {
+    auto it = by_tick.find(k);
+    return it == by_tick.end() ? std::size_t{0} : it->second.size();
+  };
+  add("arrivals of tick " + std::to_string(k), count(arrivals_), t->arrivals);
+  add("task completions of tick " + std::to_string(k), count(completions_), t->completions);
+  add("inspection failures of tick " + std::to_string(k), count(failures_), t->failures);
+  if (!t->final_tick && k > 0) {
+    add("vehicle states of tick " + std::to_string(k - 1), vehicle_state_count(k - 1), t->vehicles_expected);
+    add("station statuses of tick " + std::to_string(k - 1), station_status_count(k - 1), stations);
+  }
+  return missing;
+}
+
 core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) const {
   core::Snapshot s;
   s.tick = k;
   s.vehicles = vehicle_states(k - 1);
   s.stations = station_statuses(k - 1);
-  if (auto it = arrivals_.find(k); it != arrivals_.end()) s.arrivals = it->second;
-  if (auto it = completions_.find(k); it != completions_.end()) s.completions = it->second;
-  if (auto it = failures_.find(k); it != failures_.end()) s.failures = it->second;
+  auto events_of = [k](const auto& by_tick, auto& out) {
+    if (auto it = by_tick.find(k); it != by_tick.end()) {
+      for (const auto& [vehicle, event] : it->second) out.push_back(event);
+    }
+  };
+  events_of(arrivals_, s.arrivals);
+  events_of(completions_, s.completions);
+  events_of(failures_, s.failures);
   core::canonicalize(s, yard);
   return s;
 }
@@ -100,6 +129,32 @@ void LockstepInbox::forget_before(core::Tick k) {
   drop(failures_);
   drop(vehicles_);
   drop(stations_);
+}
+
+Presence::Presence(Bus& bus, core::ParticipantStatus status) : bus_(bus), status_(std::move(status)) {
+  status_.tick = -1;
+  refresh_matches();
+  bus_.publish(status_);
+}
+
+bool Presence::refresh_matches() {
+  const auto readers = static_cast<std::uint32_t>(std::min<std::size_t>(bus_.matched_readers(), UINT32_MAX));
+  const auto writers = static_cast<std::uint32_t>(std::min<std::size_t>(bus_.matched_writers(), UINT32_MAX));
+  const bool changed = readers != status_.matched_readers || writers != status_.matched_writers;
+  status_.matched_readers = readers;
+  status_.matched_writers = writers;
+  return changed;
+}
+
+void Presence::report_discovery() {
+  if (status_.tick < 0 && refresh_matches()) bus_.publish(status_);
+}
+
+void Presence::decided(core::Tick k, std::uint64_t run_id) {
+  refresh_matches();
+  status_.tick = k;
+  status_.run_id = run_id;
+  bus_.publish(status_);
 }
 
 core::RunConfig await_run_config(Bus& bus, std::chrono::milliseconds timeout) {

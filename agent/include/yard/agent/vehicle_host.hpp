@@ -53,10 +53,19 @@ class VehicleHost {
   /// Decides and publishes tick k for every active agent if Tick k and its events are here.
   bool step(core::Tick k);
   [[nodiscard]] bool finished() const { return finished_; }
+  /// Publishes this host's states of its last two decided ticks and its status again, for a
+  /// peer or the world that lost one (see transport::DriveOptions::resend).
+  void resend();
+  /// What deciding tick k still lacks, in words (for a stalled tick's log line).
+  [[nodiscard]] std::string waiting_for(core::Tick k) const {
+    return inbox_.missing_for(k, yard_.stations().size());
+  }
   [[nodiscard]] std::size_t active_agents() const { return agents_.size(); }
   /// Plan evaluations so far (one per tick when shared, one per agent and tick otherwise).
   [[nodiscard]] std::uint64_t plan_evaluations() const { return plan_evaluations_; }
   [[nodiscard]] std::uint64_t replans() const { return replans_; }
+  /// Times resend() was called: ticks that stalled for a lost sample, roughly.
+  [[nodiscard]] std::uint64_t resends() const { return resends_; }
   /// The last state decided for `vehicle`, if this host serves it and it is in the yard.
   [[nodiscard]] std::optional<core::VehicleState> state_of(core::VehicleId vehicle) const;
 
@@ -71,7 +80,9 @@ class VehicleHost {
   bool finished_ = false;
   std::uint64_t plan_evaluations_ = 0;
   std::uint64_t replans_ = 0;
-  core::ParticipantStatus presence_;
+  std::uint64_t resends_ = 0;
+  std::optional<transport::Presence> presence_;
+  transport::RecentSamples<core::VehicleState> sent_;
   std::optional<core::VehicleState> last_exited_;
 };
 

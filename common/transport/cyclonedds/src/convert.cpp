@@ -176,6 +176,8 @@ yard_ParticipantStatus to_c(const core::ParticipantStatus& in) {
   out.last_vehicle = in.last_vehicle;
   out.tick = in.tick;
   out.run_id = in.run_id;
+  out.matched_readers = in.matched_readers;
+  out.matched_writers = in.matched_writers;
   return out;
 }
 
@@ -187,6 +189,8 @@ core::ParticipantStatus from_c(const yard_ParticipantStatus& in) {
   out.last_vehicle = in.last_vehicle;
   out.tick = in.tick;
   out.run_id = in.run_id;
+  out.matched_readers = in.matched_readers;
+  out.matched_writers = in.matched_writers;
   return out;
 }
 

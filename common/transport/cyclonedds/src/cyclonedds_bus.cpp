@@ -181,6 +181,16 @@ class CycloneBus final : public Bus {
     }
     return least;
   }
+  [[nodiscard]] std::size_t matched_writers() const override {
+    std::size_t least = SIZE_MAX;
+    for (const Endpoint* e :
+         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+      dds_subscription_matched_status_t status{};
+      if (dds_get_subscription_matched_status(e->reader, &status) < 0) return 0;
+      least = std::min<std::size_t>(least, status.current_count);
+    }
+    return least;
+  }
   [[nodiscard]] std::string describe() const override {
     return "cyclonedds domain " + std::to_string(domain_) + ", profile " +
            (profile_.empty() ? std::string("(CYCLONEDDS_URI or defaults)") : profile_) + "; state topics " +

@@ -197,6 +197,8 @@ core::StationStatus from_dds(const ::yard::StationStatus& in) {
   out.last_vehicle(in.last_vehicle);
   out.tick(in.tick);
   out.run_id(in.run_id);
+  out.matched_readers(in.matched_readers);
+  out.matched_writers(in.matched_writers);
   return out;
 }
 
@@ -208,6 +210,8 @@ core::ParticipantStatus from_dds(const ::yard::ParticipantStatus& in) {
   out.last_vehicle = in.last_vehicle();
   out.tick = in.tick();
   out.run_id = in.run_id();
+  out.matched_readers = in.matched_readers();
+  out.matched_writers = in.matched_writers();
   return out;
 }
 

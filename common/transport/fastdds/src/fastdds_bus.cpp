@@ -140,6 +140,15 @@ class FastBus final : public Bus {
     }
     return writers_.empty() ? 0 : least;
   }
+  [[nodiscard]] std::size_t matched_writers() const override {
+    std::size_t least = SIZE_MAX;
+    for (dds::DataReader* r : readers_) {
+      dds::SubscriptionMatchedStatus status;
+      if (r->get_subscription_matched_status(status) != ReturnCode_t::RETCODE_OK) return 0;
+      least = std::min<std::size_t>(least, static_cast<std::size_t>(status.current_count));
+    }
+    return readers_.empty() ? 0 : least;
+  }
   [[nodiscard]] std::string describe() const override {
     return "fastdds domain " + std::to_string(domain_) + ", profile " +
            (profile_.empty() ? std::string("(defaults)") : profile_) + "; state topics " +

@@ -3,6 +3,7 @@
 /// broadcasts its utilization. One host serves one station or all of a yard's, over one Bus.
 /// Not thread-safe; drive it from one thread.
 
+#include <optional>
 #include <vector>
 
 #include "yard/core/station_rules.hpp"
@@ -19,6 +20,11 @@ class StationHost {
   /// Decides and publishes tick k if its Tick and events are here. Returns false if not yet.
   bool step(core::Tick k);
   [[nodiscard]] bool finished() const { return finished_; }
+  /// Publishes the statuses of the last two decided ticks and the host's status again, for a
+  /// participant that lost one (see transport::DriveOptions::resend).
+  void resend();
+  /// What deciding tick k still lacks, in words (for a stalled tick's log line).
+  [[nodiscard]] std::string waiting_for(core::Tick k) const { return inbox_.missing_for(k, 0); }
 
  private:
   const core::Yard& yard_;
@@ -27,7 +33,8 @@ class StationHost {
   std::vector<core::StationId> stations_;
   std::vector<core::StationStatus> last_;
   bool finished_ = false;
-  core::ParticipantStatus presence_;
+  std::optional<transport::Presence> presence_;
+  transport::RecentSamples<core::StationStatus> sent_;
 };
 
 }  // namespace yard::station

@@ -38,6 +38,9 @@ struct RunSummary {
   std::uint32_t capacity_violations = 0;
   std::uint32_t illegal_moves = 0;
   std::uint64_t replans = 0;  ///< ticks on which the plan was recomputed
+  /// Ticks that stalled until the world sent their events again (a sample lost below the
+  /// Bus; see transport::DriveOptions::resend). Runs in processes only.
+  std::uint64_t stalled_ticks = 0;
   double tick_p50_ms = 0.0;   ///< wall time of one lockstep tick at the world (runs in processes)
   double tick_p99_ms = 0.0;
   double state_bytes_per_vehicle_tick = 0.0;  ///< VehicleState payload, estimated from the XCDR1 layout

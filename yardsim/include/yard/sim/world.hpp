@@ -57,14 +57,23 @@ class World {
   bool end_tick(core::Tick k);
   /// Vehicles whose state of tick k has not arrived yet, for error messages.
   [[nodiscard]] std::string missing_states(core::Tick k) const;
-  /// Hosts that announced themselves, with the last tick each decided ("vehicles 0-31 at 17").
+  /// Hosts that announced themselves, with the last tick each decided ("vehicles 0-31 at
+  /// tick 17") and, where discovery is incomplete, what each has matched.
   [[nodiscard]] std::string participants() const;
   /// Hosts that have not decided tick k yet.
   [[nodiscard]] std::string hosts_behind(core::Tick k) const;
-  /// True once `WorldConfig::participants` hosts have announced themselves.
+  /// True once `WorldConfig::participants` hosts have announced themselves and every one of
+  /// them, the world included, has matched every participant's readers and writers on every
+  /// topic: before that a sample of tick 0 could be dropped by a reader that does not yet
+  /// know its writer.
   bool all_joined();
   /// Publishes the final Tick k+1 and writes the end of the trace.
   void finish(core::Tick k);
+  /// Publishes the events and the Tick last sent (by begin_tick or finish) again, for a
+  /// participant that lost one; copies are idempotent.
+  void resend();
+  /// True once every host has acknowledged the last Tick sent (after finish: the end).
+  bool all_finished();
   [[nodiscard]] const RunSummary& summary() const { return summary_; }
   /// Ids 0..vehicle_capacity()-1 may arrive in this run.
   [[nodiscard]] std::uint32_t vehicle_capacity() const { return static_cast<std::uint32_t>(schedule_.size()); }
@@ -78,8 +87,6 @@ class World {
     core::Tick task_end = -1;
     core::StationId task_station = core::kNoStation;
     std::uint32_t parking_visits = 0;
-    core::Tick entered = -1;
-    core::Tick exited = -1;
   };
   void check_vehicle(core::Tick k, const core::VehicleState& state, Vehicle& record);
   void start_task(core::Tick k, const core::VehicleState& state, Vehicle& record);
@@ -105,6 +112,13 @@ class World {
   double state_samples_ = 0.0;
   std::map<std::string, core::ParticipantStatus> hosts_;
   void take_participants();
+  struct SentEvents {
+    core::TickMessage tick;
+    std::vector<core::Arrival> arrivals;
+    std::vector<core::TaskCompletion> completions;
+    std::vector<core::InspectionFailure> failures;
+  };
+  SentEvents sent_;
   core::Tick measured_ticks_ = 0;
 };
 

@@ -135,6 +135,11 @@ struct ParticipantStatus {
   VehicleId last_vehicle = 0;
   Tick tick = -1;  ///< last tick decided; -1 on joining
   std::uint64_t run_id = 0;
+  /// Discovery as this host sees it: the least, over topics, of readers matched to its
+  /// writers and of writers matched to its readers (its own included). The world starts
+  /// tick 0 only when every host sees every participant both ways.
+  std::uint32_t matched_readers = 0;
+  std::uint32_t matched_writers = 0;
   friend bool operator==(const ParticipantStatus&, const ParticipantStatus&) = default;
 };
 

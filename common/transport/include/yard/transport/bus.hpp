@@ -43,6 +43,10 @@ class Bus {
   /// this participant counts too). A run starts once it reaches the participant count, so
   /// that no volatile event of tick 0 is sent before everyone listens.
   [[nodiscard]] virtual std::size_t matched_readers() const = 0;
+  /// Writers matched to this participant's readers, the least over its topics. Discovery is
+  /// two one-way matches: a writer may know a reader that does not yet know the writer, and a
+  /// reader drops samples from writers it has not matched.
+  [[nodiscard]] virtual std::size_t matched_writers() const = 0;
 
   /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
   virtual bool wait(std::chrono::milliseconds timeout) = 0;

@@ -4,6 +4,7 @@
 /// events of k, whatever order they arrived in. Not thread-safe; one per participant.
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -33,6 +34,8 @@ class LockstepInbox {
   /// True when everything deciding tick k needs is here: Tick k with all its events, the
   /// `vehicles_expected` vehicle states of k-1 and, if `stations` > 0, that many statuses.
   [[nodiscard]] bool ready_for(core::Tick k, std::size_t stations) const;
+  /// What ready_for(k, stations) still lacks, in words; empty when ready.
+  [[nodiscard]] std::string missing_for(core::Tick k, std::size_t stations) const;
   /// The canonical snapshot for deciding tick k: states of k-1 and events of k.
   [[nodiscard]] core::Snapshot snapshot(const core::Yard& yard, core::Tick k) const;
   /// Drops everything older than tick k-1.
@@ -42,28 +45,105 @@ class LockstepInbox {
   Bus& bus_;
   std::vector<core::RunConfig> run_configs_;
   std::map<core::Tick, core::TickMessage> ticks_;
-  std::map<core::Tick, std::vector<core::Arrival>> arrivals_;
-  std::map<core::Tick, std::vector<core::TaskCompletion>> completions_;
-  std::map<core::Tick, std::vector<core::InspectionFailure>> failures_;
+  // Keyed by vehicle: a sample sent again after a stall (see DriveOptions::resend) replaces
+  // its first copy instead of counting twice.
+  std::map<core::Tick, std::map<core::VehicleId, core::Arrival>> arrivals_;
+  std::map<core::Tick, std::map<core::VehicleId, core::TaskCompletion>> completions_;
+  std::map<core::Tick, std::map<core::VehicleId, core::InspectionFailure>> failures_;
   std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> vehicles_;
   std::map<core::Tick, std::map<core::StationId, core::StationStatus>> stations_;
 };
 
+/// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined
+/// (tick -1) and how far its discovery has got, again whenever that changes before its first
+/// tick, and every tick it decides. Not thread-safe; one per host, sharing the host's Bus.
+class Presence {
+ public:
+  /// Publishes `status` (its tick set to -1) at once.
+  Presence(Bus& bus, core::ParticipantStatus status);
+  /// Before the first decided tick: publishes again if the matched counts changed. Cheap
+  /// enough to call on every poll.
+  void report_discovery();
+  /// Tick k is decided (for the run `run_id`).
+  void decided(core::Tick k, std::uint64_t run_id);
+  /// Publishes the current status again (after a stall).
+  void resend() { bus_.publish(status_); }
+  [[nodiscard]] const core::ParticipantStatus& status() const { return status_; }
+
+ private:
+  bool refresh_matches();
+  Bus& bus_;
+  core::ParticipantStatus status_;
+};
+
+/// What a host published for its last two decided ticks, to send again after a stall: a
+/// peer still deciding tick k needs the samples of k-1, the world those of k. Older first, so
+/// that keep-last-2 history ends up holding both.
+template <typename Sample>
+class RecentSamples {
+ public:
+  void record(std::vector<Sample> latest) {
+    previous_ = std::move(latest_);
+    latest_ = std::move(latest);
+  }
+  void resend(Bus& bus) const {
+    for (const auto& s : previous_) bus.publish(s);
+    for (const auto& s : latest_) bus.publish(s);
+  }
+
+ private:
+  std::vector<Sample> previous_;
+  std::vector<Sample> latest_;
+};
+
+/// How drive_ticks waits and what it says while it does.
+struct DriveOptions {
+  std::chrono::milliseconds idle{std::chrono::seconds(60)};  ///< give up when a tick takes this long
+  std::chrono::milliseconds warn_after{std::chrono::seconds(5)};  ///< then say once what is missing
+  /// What tick k still lacks ("Tick 5 itself; ..."), for the warning and the error.
+  std::function<std::string(core::Tick)> explain;
+  std::function<void(const std::string&)> warn;
+  /// While a tick stalls, call `resend` this often. Everyone who stalls sends its part of the
+  /// current and the previous tick again, so a sample a transport lost for good (it happens
+  /// between DDS vendors, and under fault injection) is replaced; copies are idempotent.
+  std::chrono::milliseconds resend_after{500};
+  std::function<void()> resend;
+};
+
 /// Calls step(k) for k = 0, 1, ... (each until it returns true) until finished(); waits on
-/// `bus` between tries. Throws std::runtime_error when tick k has not come for `idle`.
+/// `bus` between tries. Warns once per tick after `warn_after`; throws std::runtime_error
+/// when tick k has not come for `idle`, naming what it lacks.
 template <typename Step, typename Finished>
-void drive_ticks(Bus& bus, Step step, Finished finished, std::chrono::milliseconds idle) {
+void drive_ticks(Bus& bus, Step step, Finished finished, const DriveOptions& options) {
+  using Clock = std::chrono::steady_clock;
   core::Tick k = 0;
-  auto deadline = std::chrono::steady_clock::now() + idle;
+  auto waiting_since = Clock::now();
+  auto resent_at = waiting_since;
+  bool warned = false;
+  auto lacking = [&] { return options.explain ? "; still missing: " + options.explain(k) : std::string(); };
   while (!finished()) {
     if (step(k)) {
       ++k;
-      deadline = std::chrono::steady_clock::now() + idle;
+      waiting_since = resent_at = Clock::now();
+      warned = false;
       continue;
     }
-    if (std::chrono::steady_clock::now() > deadline) {
+    const auto now = Clock::now();
+    const auto waited = now - waiting_since;
+    if (options.resend && now - resent_at > options.resend_after) {
+      resent_at = now;
+      options.resend();
+    }
+    if (waited > options.idle) {
       throw std::runtime_error("tick " + std::to_string(k) + " did not come (or not all of its samples) within " +
-                               std::to_string(idle.count() / 1000) + " s: is yardsim still running?");
+                               std::to_string(options.idle.count() / 1000) + " s" + lacking() +
+                               " (is yardsim still running?)");
+    }
+    if (!warned && waited > options.warn_after && options.warn) {
+      warned = true;
+      options.warn("tick " + std::to_string(k) + " waiting for " +
+                   std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(waited).count() / 1000) +
+                   " s" + lacking());
     }
     bus.wait(std::chrono::milliseconds(5));
   }

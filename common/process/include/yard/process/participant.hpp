@@ -1,0 +1,56 @@
+#pragma once
+/// What every agent process (yard-agent, yard-station, an embedded vehicle) does around its
+/// host: read the transport options, open its one DDS participant, join the run yardsim
+/// publishes, and drive the lockstep ticks with a log line when a tick stalls.
+
+#include <spdlog/logger.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "yard/core/yard.hpp"
+#include "yard/transport/lockstep.hpp"
+
+namespace yard::process {
+
+struct ParticipantOptions {
+  std::string transport = "cyclonedds";
+  int domain = 0;
+  std::string profile;  ///< DDS XML profile; empty: the vendor's defaults or its own variable
+  std::chrono::milliseconds join_timeout{std::chrono::seconds(60)};  ///< wait this long for RunConfig
+  std::chrono::milliseconds idle_timeout{std::chrono::seconds(60)};  ///< one tick may take this long
+};
+
+/// Adds --transport, --domain, --profile (with YARD_TRANSPORT, YARD_DDS_DOMAIN and
+/// YARD_DDS_PROFILE), --join-timeout and --idle-timeout to `app`. `options` must outlive
+/// parsing.
+void add_participant_options(CLI::App& app, ParticipantOptions& options);
+
+/// Opens this process's participant. Throws std::runtime_error for a transport that is
+/// unknown, not built, or cannot reach other processes.
+std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& options);
+
+/// The run differs from what this process was started for (yard, policy or seed).
+class RunMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Waits for yardsim's RunConfig and checks it against `yard` and, when given, the policy
+/// and seed this process was started with. Throws RunMismatch saying what differs, or
+/// std::runtime_error after the join timeout.
+core::RunConfig join_run(transport::Bus& bus, const ParticipantOptions& options, const core::Yard& yard,
+                         std::optional<core::PolicyKind> policy = std::nullopt,
+                         std::optional<std::uint64_t> seed = std::nullopt);
+
+/// Drive options with the idle timeout of `options`, warnings to `log`, `explain` saying
+/// what a stalled tick lacks and `resend` sending the host's recent samples again. `log`
+/// must outlive the returned options.
+transport::DriveOptions drive_options(const ParticipantOptions& options, spdlog::logger& log,
+                                      std::function<std::string(core::Tick)> explain, std::function<void()> resend);
+
+}  // namespace yard::process

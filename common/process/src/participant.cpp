@@ -1,0 +1,55 @@
+#include "yard/process/participant.hpp"
+
+#include "yard/transport/builtin.hpp"
+#include "yard/transport/registry.hpp"
+
+namespace yard::process {
+
+void add_participant_options(CLI::App& app, ParticipantOptions& options) {
+  app.add_option("--transport", options.transport, "cyclonedds or fastdds")
+      ->envname("YARD_TRANSPORT")
+      ->capture_default_str();
+  app.add_option("--domain", options.domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
+  app.add_option("--profile", options.profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
+  auto seconds_of = [](std::chrono::milliseconds& into) {
+    return [&into](int seconds) { into = std::chrono::seconds(seconds); };
+  };
+  app.add_option_function<int>("--join-timeout", seconds_of(options.join_timeout),
+                               "seconds to wait for yardsim's RunConfig (default 60)")
+      ->check(CLI::PositiveNumber);
+  app.add_option_function<int>("--idle-timeout", seconds_of(options.idle_timeout),
+                               "seconds a tick may take before giving up (default 60)")
+      ->check(CLI::PositiveNumber);
+}
+
+std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& options) {
+  transport::register_builtin_transports();
+  if (!transport::transport_features(options.transport).crosses_processes) {
+    throw std::runtime_error("transport [" + options.transport + "] cannot reach other processes");
+  }
+  transport::BusOptions bus;
+  bus.domain_id = options.domain;
+  bus.profile = options.profile;
+  return transport::make_bus(options.transport, bus);
+}
+
+core::RunConfig join_run(transport::Bus& bus, const ParticipantOptions& options, const core::Yard& yard,
+                         std::optional<core::PolicyKind> policy, std::optional<std::uint64_t> seed) {
+  auto run = transport::await_run_config(bus, options.join_timeout);
+  if (const auto diff = transport::run_mismatch(run, yard, policy, seed); !diff.empty()) {
+    throw RunMismatch("refusing to run: " + diff);
+  }
+  return run;
+}
+
+transport::DriveOptions drive_options(const ParticipantOptions& options, spdlog::logger& log,
+                                      std::function<std::string(core::Tick)> explain, std::function<void()> resend) {
+  transport::DriveOptions drive;
+  drive.idle = options.idle_timeout;
+  drive.explain = std::move(explain);
+  drive.resend = std::move(resend);
+  drive.warn = [&log](const std::string& text) { log.warn("{}", text); };
+  return drive;
+}
+
+}  // namespace yard::process
