@@ -5,15 +5,16 @@
 #
 #   deploy/run-local.sh [--yard medium] [--demand 160] [--policy orchestrated] [--seed 1]
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
-#                       [--logs DIR] [--trace FILE] [--json]
+#                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
+# --faults passes fault-injection options (yardsim run --help) to every process.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
 # take before yardsim gives up (default 30).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
 yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
-logs="" trace="" json=""
+logs="" trace="" json="" faults=()
 while (($#)); do
   case $1 in
     --yard) yard=$2; shift 2 ;;
@@ -26,7 +27,8 @@ while (($#)); do
     --logs) logs=$2; shift 2 ;;
     --trace) trace=$2; shift 2 ;;
     --json) json=--json; shift ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --faults) read -r -a faults <<<"$2"; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "run-local: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -54,19 +56,19 @@ vendor_of() {  # participant index -> transport
 profile_of() { echo "$here/dds/$1-loopback.xml"; }
 
 v=$(vendor_of 0)
-"$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" \
+"$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \
   >"$logs/stations.log" 2>&1 &
 pids+=($!)
 for ((i = 0; i < hosts; i++)); do
   v=$(vendor_of "$i")
   "$bin/agent/yard-agent" --yard "$yard" --host "$i/$hosts" --policy "$policy" --seed "$seed" --transport "$v" \
-    --profile "$(profile_of "$v")" --domain "$domain" >"$logs/agent-$i.log" 2>&1 &
+    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" >"$logs/agent-$i.log" 2>&1 &
   pids+=($!)
 done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
       --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
-      --tick-timeout "${YARD_TICK_TIMEOUT:-30}")
+      --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 status=0

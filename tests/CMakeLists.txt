@@ -14,6 +14,7 @@ add_executable(yard_tests
   core/test_priority.cpp
   core/test_space_time_astar.cpp
   sim/test_determinism.cpp
+  sim/test_faults.cpp
   sim/test_invariants.cpp
   sim/test_outcomes.cpp
 )
@@ -87,7 +88,7 @@ endif()
 
 # Separate processes through deploy/run-local.sh, each case in its own network namespace.
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
-  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed killed mismatch)
+  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed lossy-cyclonedds killed mismatch)
     add_test(NAME "processes: ${process_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

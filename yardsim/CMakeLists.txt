@@ -15,7 +15,7 @@ target_link_libraries(yard_sim
   PRIVATE yard::agent yard::station yard::config yard::transports Threads::Threads yard_warnings)
 
 add_executable(yardsim src/main.cpp)
-target_link_libraries(yardsim PRIVATE yard::sim yard::config yard::transport yard::transports CLI11::CLI11 yard_warnings)
+target_link_libraries(yardsim PRIVATE yard::sim yard::config yard::process yard::transport yard::transports CLI11::CLI11 yard_warnings)
 install(TARGETS yardsim RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/yards/ DESTINATION share/yardmesh/yards FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/dds/ DESTINATION share/yardmesh/dds FILES_MATCHING PATTERN "*.xml")

@@ -43,6 +43,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "refuse to run unless the run uses this seed");
   yard::process::add_participant_options(app, participant);
   CLI11_PARSE(app, argc, argv);
+  try {
+    yard::process::finish_fault_options(participant.faults);
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  }
   auto log = spdlog::stderr_color_mt("agent");
   try {
     if (!vehicle && range.empty() && share.empty()) {
@@ -54,6 +59,9 @@ int main(int argc, char** argv) {
       if (!policy) throw CLI::ValidationError("--policy", "unknown policy [" + policy_name + "]");
     }
     const auto yard = yard::config::load_yard_file(yard::config::resolve_yard_path(yard_arg));
+    participant.label = vehicle          ? "vehicle " + std::to_string(*vehicle)
+                        : !range.empty() ? "vehicles " + range
+                                         : "host " + share;
     auto bus = yard::process::open_participant(participant);
     log->info("{}", bus->describe());
     const auto run = yard::process::join_run(*bus, participant, yard, policy, seed);

@@ -91,8 +91,7 @@ bool VehicleHost::step(core::Tick k) {
   std::vector<core::VehicleState> decided;
   decided.reserve(agents_.size());
   for (auto& [id, agent] : agents_) {
-    decided.push_back(
-        agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr));
+    decided.push_back(agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr));
     if (!config_.share_plans) ++plan_evaluations_;
     bus_.publish(decided.back());
   }

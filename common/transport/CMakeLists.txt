@@ -1,6 +1,7 @@
 # yard::transport: the Bus interface, the in-memory backend and the backend registry.
 add_library(yard_transport STATIC
   src/bounds.cpp
+  src/fault_bus.cpp
   src/inproc_bus.cpp
   src/lockstep.cpp
   src/registry.cpp

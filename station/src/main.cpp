@@ -20,6 +20,11 @@ int main(int argc, char** argv) {
   one->excludes(every);
   yard::process::add_participant_options(app, participant);
   CLI11_PARSE(app, argc, argv);
+  try {
+    yard::process::finish_fault_options(participant.faults);
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  }
   auto log = spdlog::stderr_color_mt("station");
   try {
     if (!all && names.empty())
@@ -31,6 +36,8 @@ int main(int argc, char** argv) {
     } else {
       for (const auto& name : names) ids.push_back(yard.station_id(name));
     }
+    participant.label = "stations";
+    for (const auto& name : names) participant.label += " " + name;
     auto bus = yard::process::open_participant(participant);
     log->info("{}", bus->describe());
     const auto run = yard::process::join_run(*bus, participant, yard);

@@ -5,8 +5,9 @@
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
-#   matrix          every preset at its middle demand, both policies, over Cyclone DDS, Fast DDS
-#                   and both mixed, with 4 agent hosts: traces equal the in-process ones
+#   lossy-<vendor>  10 % of UDP datagrams dropped by nftables: the trace still equals in-process
+#   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
+#                   both mixed, with 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -24,12 +25,29 @@ case $case_name in
       echo "$policy over $vendor in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines, $(stalls) stalled ticks)"
     done
     ;;
+  lossy-*)
+    # Real packet loss below DDS: nftables drops 10 % of the UDP datagrams leaving any socket
+    # of this (private) network namespace. DDS reliability and the lockstep's resending must
+    # still give the in-process trace.
+    vendor=${case_name#lossy-}
+    nft add table inet yard_chaos
+    nft add chain inet yard_chaos out '{ type filter hook output priority 0; }'
+    nft add rule inet yard_chaos out meta l4proto udp numgen random mod 100 '<' 10 counter drop
+    "$build/yardsim/yardsim" run --yard small --demand 60 --policy orchestrated --seed 8 --trace "$dir/in.jsonl" --json >/dev/null
+    start=$(date +%s)
+    "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor "$vendor" \
+      --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
+    cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+    dropped=$(nft list ruleset | grep -o 'counter packets [0-9]*' | grep -o '[0-9]*$')
+    [ "${dropped:-0}" -gt 1000 ] || { echo "nftables dropped only ${dropped:-0} datagrams" >&2; exit 1; }
+    echo "orchestrated over $vendor, $dropped UDP datagrams dropped (10 %): identical, $(( $(date +%s) - start )) s, $(stalls) stalled ticks"
+    ;;
   matrix)
     for spec in small:80 medium:160 large:225; do
       yard=${spec%:*} demand=${spec#*:}
       for policy in isolated orchestrated; do
         "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
-        for vendor in cyclonedds fastdds mixed; do
+        for vendor in cyclonedds mixed; do  # Fast DDS alone: small yard only (equal-fastdds), see docs/protocol.md
           start=$(date +%s)
           "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \
             --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"

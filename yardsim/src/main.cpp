@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "yard/config/yard_file.hpp"
+#include "yard/process/participant.hpp"
 #include "yard/sim/experiment.hpp"
 #include "yard/sim/run.hpp"
 #include "yard/transport/builtin.hpp"
@@ -90,6 +91,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e6));
   run->add_option("--tick-timeout", tick_timeout_s, "seconds a tick may take before the run fails")
       ->check(CLI::PositiveNumber);
+  yard::transport::FaultPlan faults;
+  yard::process::add_fault_options(*run, faults);
 
   auto* experiment = app.add_subcommand("experiment", "run the paper's grid and write CSV files and plots");
   std::string out_dir;
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) {
+      yard::process::finish_fault_options(faults);
       yard::transport::register_builtin_transports();
       (void)yard::transport::transport_features(transport);  // an unknown name lists the known ones
       const auto yard = yard::config::load_yard_file(yard::config::resolve_yard_path(yard_arg));
@@ -133,6 +137,7 @@ int main(int argc, char** argv) {
       options.transport = transport;
       options.bus.domain_id = domain;
       options.bus.profile = profile;
+      options.bus.faults = faults;
       options.external_participants = external;
       options.start_timeout = std::chrono::seconds(start_timeout_s);
       options.tick_timeout = std::chrono::seconds(tick_timeout_s);

@@ -29,6 +29,15 @@ void tick_percentiles(std::vector<double> micros, RunSummary& summary) {
   summary.tick_p99_ms = micros[static_cast<std::size_t>(0.99 * static_cast<double>(micros.size() - 1))] / 1000.0;
 }
 
+void add_faults(transport::FaultCounts& total, const transport::Bus& bus) {
+  const auto c = transport::fault_counts(bus);
+  total.received += c.received;
+  total.dropped += c.dropped;
+  total.duplicated += c.duplicated;
+  total.reordered += c.reordered;
+  total.delayed += c.delayed;
+}
+
 /// Sleeps until tick k is due when pacing at `pace` x real time.
 void pace_tick(double pace, Clock::time_point start, core::Tick k) {
   if (pace <= 0.0) return;
@@ -41,7 +50,9 @@ void pace_tick(double pace, Clock::time_point start, core::Tick k) {
 
 /// The world alone; stations and agents are other processes on the bus.
 RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
-  auto world_bus = transport::make_bus(options.transport, options.bus);
+  transport::BusOptions bus_options = options.bus;
+  bus_options.label = "world";
+  auto world_bus = transport::make_bus(options.transport, bus_options);
   if (options.on_transport) options.on_transport(world_bus->describe());
   std::optional<TraceWriter> trace;
   if (options.trace != nullptr) trace.emplace(*options.trace);
@@ -50,12 +61,17 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   World world(yard, *world_bus, config, trace ? &*trace : nullptr);
   const auto start_deadline = Clock::now() + options.start_timeout;
   world.start();  // RunConfig is transient-local: processes joining later still get it
+  auto announced_at = Clock::now();
   while (!world.all_joined()) {
+    if (Clock::now() - announced_at > kResendAfter) {  // in case a participant lost it
+      announced_at = Clock::now();
+      world_bus->publish(world.run_config());
+    }
     if (Clock::now() > start_deadline) {
       throw std::runtime_error("not every station and agent process joined within " + seconds(options.start_timeout) +
                                " over " + options.transport + ": expected " +
-                               std::to_string(options.external_participants) + " and all matched both ways, joined: " +
-                               world.participants());
+                               std::to_string(options.external_participants) +
+                               " and all matched both ways, joined: " + world.participants());
     }
     world_bus->wait(std::chrono::milliseconds(10));
   }
@@ -106,6 +122,7 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   }
   RunSummary summary = world.summary();
   summary.stalled_ticks = stalled_ticks;
+  add_faults(summary.faults, *world_bus);
   tick_percentiles(std::move(tick_micros), summary);
   return summary;
 }
@@ -120,9 +137,18 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   if (transport::transport_features(options.transport).needs_network) {
     bus_options.network = transport::InprocNetwork::create({options.shuffle_seed});
   }
-  auto world_bus = transport::make_bus(options.transport, bus_options);
-  auto station_bus = transport::make_bus(options.transport, bus_options);
-  auto vehicle_bus = transport::make_bus(options.transport, bus_options);
+  auto labelled = [&](const char* label) {
+    transport::BusOptions o = bus_options;
+    o.label = label;
+    return transport::make_bus(options.transport, o);
+  };
+  auto world_bus = labelled("world");
+  auto station_bus = labelled("stations");
+  auto vehicle_bus = labelled("vehicles");
+  // In one process over inproc, a round without progress means a sample is lost for good (only
+  // fault injection does that): send again at once. Over DDS it may still be on its way.
+  const auto resend_after =
+      transport::transport_features(options.transport).needs_network ? std::chrono::milliseconds(0) : kResendAfter;
   if (options.on_transport) options.on_transport(world_bus->describe());
   std::optional<TraceWriter> trace;
   if (options.trace != nullptr) trace.emplace(*options.trace);
@@ -149,9 +175,9 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   while (!matched(*world_bus) || !matched(*station_bus) || !matched(*vehicle_bus)) {
     if (Clock::now() > start_deadline) {
       throw std::runtime_error("participants did not discover each other within " + seconds(options.start_timeout) +
-                               " over " + options.transport + ": matched readers/writers world " +
-                               counts(*world_bus) + ", stations " + counts(*station_bus) + ", vehicles " +
-                               counts(*vehicle_bus) + " of " + std::to_string(kParticipants));
+                               " over " + options.transport + ": matched readers/writers world " + counts(*world_bus) +
+                               ", stations " + counts(*station_bus) + ", vehicles " + counts(*vehicle_bus) + " of " +
+                               std::to_string(kParticipants));
     }
     world_bus->wait(std::chrono::milliseconds(10));
   }
@@ -159,6 +185,7 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   world.start();
   core::Tick k = 0;
   const auto started = Clock::now();
+  std::uint64_t stalled_ticks = 0;
   for (;; ++k) {
     pace_tick(options.pace, started, k);
     world.begin_tick(k);
@@ -167,13 +194,8 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
     std::optional<bool> over;
     const auto deadline = Clock::now() + options.tick_timeout;
     auto resent_at = Clock::now();
+    bool stalled = false;
     while (true) {
-      if (Clock::now() - resent_at > kResendAfter) {  // as between processes
-        resent_at = Clock::now();
-        world.resend();
-        stations.resend();
-        vehicles.resend();
-      }
       if (!stations_done) stations_done = stations.step(k);
       if (!vehicles_done) vehicles_done = vehicles.step(k);
       if (stations_done && vehicles_done) {
@@ -186,6 +208,14 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
             options.transport + ": stations " + (stations_done ? "done" : "waiting") + ", vehicles " +
             (vehicles_done ? "done" : "waiting") + ", missing vehicle states: " + world.missing_states(k) +
             "; hosts: " + world.participants());
+      }
+      if (Clock::now() - resent_at >= resend_after) {  // a round without progress, as between processes
+        if (!stalled) ++stalled_ticks;
+        stalled = true;
+        resent_at = Clock::now();
+        world.resend();
+        stations.resend();
+        vehicles.resend();
       }
       transport::Bus& slowest = !stations_done ? *station_bus : !vehicles_done ? *vehicle_bus : *world_bus;
       slowest.wait(std::chrono::milliseconds(1));
@@ -200,10 +230,15 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   while (!(stations_stopped && vehicles_stopped) && Clock::now() < end_deadline) {
     if (!stations_stopped) stations_stopped = stations.step(k + 1);
     if (!vehicles_stopped) vehicles_stopped = vehicles.step(k + 1);
-    if (!(stations_stopped && vehicles_stopped)) vehicle_bus->wait(std::chrono::milliseconds(1));
+    if (!(stations_stopped && vehicles_stopped)) {
+      world.resend();  // the final Tick, in case a participant lost it
+      vehicle_bus->wait(std::chrono::milliseconds(1));
+    }
   }
   RunSummary summary = world.summary();
   summary.replans = vehicles.replans();
+  summary.stalled_ticks = stalled_ticks;
+  for (const auto* bus : {world_bus.get(), station_bus.get(), vehicle_bus.get()}) add_faults(summary.faults, *bus);
   return summary;
 }
 

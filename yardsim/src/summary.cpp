@@ -45,6 +45,13 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["illegal_moves"] = s.illegal_moves;
   j["replans"] = s.replans;
   j["stalled_ticks"] = s.stalled_ticks;
+  if (s.faults.received > 0) {
+    j["faults"] = {{"received", s.faults.received},
+                   {"dropped", s.faults.dropped},
+                   {"duplicated", s.faults.duplicated},
+                   {"reordered", s.faults.reordered},
+                   {"delayed", s.faults.delayed}};
+  }
   j["tick_p50_ms"] = s.tick_p50_ms;
   j["tick_p99_ms"] = s.tick_p99_ms;
   j["state_bytes_per_vehicle_tick"] = s.state_bytes_per_vehicle_tick;
@@ -78,6 +85,11 @@ void print_text(std::ostream& out, const RunSummary& s) {
     out << "  lockstep tick       p50 " << s.tick_p50_ms << " ms, p99 " << s.tick_p99_ms << " ms; "
         << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks
         << " stalled tick(s) recovered by sending again\n";
+  }
+  if (s.faults.dropped + s.faults.duplicated + s.faults.reordered + s.faults.delayed > 0) {
+    out << "  injected faults     " << s.faults.dropped << " dropped, " << s.faults.duplicated << " duplicated, "
+        << s.faults.reordered << " reordered, " << s.faults.delayed << " delayed of " << s.faults.received
+        << " samples received; " << s.stalled_ticks << " stalled tick(s)\n";
   }
   out << "  collisions          " << s.collisions << ", capacity violations " << s.capacity_violations
       << ", illegal moves " << s.illegal_moves << "\n";

@@ -20,6 +20,45 @@ void add_participant_options(CLI::App& app, ParticipantOptions& options) {
   app.add_option_function<int>("--idle-timeout", seconds_of(options.idle_timeout),
                                "seconds a tick may take before giving up (default 60)")
       ->check(CLI::PositiveNumber);
+  add_fault_options(app, options.faults);
+}
+
+void add_fault_options(CLI::App& app, transport::FaultPlan& faults) {
+  const std::string group = "Fault injection (what this participant receives)";
+  app.add_option("--drop", faults.drop, "share of received samples dropped, every topic (0-1)")->group(group);
+  app.add_option_function<std::vector<std::string>>(
+         "--drop-topic",
+         [&faults](const std::vector<std::string>& items) {
+           for (const auto& item : items) {
+             const auto at = item.find('=');
+             if (at == std::string::npos) {
+               throw CLI::ValidationError("--drop-topic", "expected TOPIC=SHARE, got [" + item + "]");
+             }
+             try {
+               faults.drop_by_topic[item.substr(0, at)] = std::stod(item.substr(at + 1));
+             } catch (const std::exception&) {
+               throw CLI::ValidationError("--drop-topic", "expected a number after '=' in [" + item + "]");
+             }
+           }
+         },
+         "TOPIC=SHARE: drop this share of one topic (VehicleState=0.3), repeatable")
+      ->group(group);
+  app.add_option("--duplicate", faults.duplicate, "share of received samples delivered twice (0-1)")->group(group);
+  app.add_option("--reorder", faults.reorder, "share held back behind later samples (0-1)")->group(group);
+  app.add_option("--delay", faults.delay_ticks,
+                 "delay a share of samples (--delay-share, default 0.1) by this many ticks")
+      ->group(group);
+  app.add_option("--delay-share", faults.delay_share, "share of samples --delay applies to (0-1)")->group(group);
+  app.add_option("--fault-seed", faults.seed, "seed of the fault draws")->group(group)->capture_default_str();
+}
+
+void finish_fault_options(transport::FaultPlan& faults) {
+  if (faults.delay_ticks > 0 && faults.delay_share == 0.0) faults.delay_share = 0.1;
+  try {
+    transport::validate(faults);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("fault injection", e.what());
+  }
 }
 
 std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& options) {
@@ -30,6 +69,8 @@ std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& optio
   transport::BusOptions bus;
   bus.domain_id = options.domain;
   bus.profile = options.profile;
+  bus.faults = options.faults;
+  bus.label = options.label;
   return transport::make_bus(options.transport, bus);
 }
 

@@ -47,7 +47,9 @@ std::unique_ptr<Bus> make_bus(const std::string& name, const BusOptions& options
     for (const auto& known : available_transports()) list += (list.empty() ? "" : ", ") + known;
     throw TransportError("unknown transport [" + name + "]; available: " + list);
   }
-  return factory(options);
+  auto bus = factory(options);
+  if (options.faults.any()) return with_faults(std::move(bus), options.faults, options.label);
+  return bus;
 }
 
 void register_transport(const std::string& name, BusFactory factory, TransportFeatures features) {

@@ -57,9 +57,7 @@ class VehicleHost {
   /// peer or the world that lost one (see transport::DriveOptions::resend).
   void resend();
   /// What deciding tick k still lacks, in words (for a stalled tick's log line).
-  [[nodiscard]] std::string waiting_for(core::Tick k) const {
-    return inbox_.missing_for(k, yard_.stations().size());
-  }
+  [[nodiscard]] std::string waiting_for(core::Tick k) const { return inbox_.missing_for(k, yard_.stations().size()); }
   [[nodiscard]] std::size_t active_agents() const { return agents_.size(); }
   /// Plan evaluations so far (one per tick when shared, one per agent and tick otherwise).
   [[nodiscard]] std::uint64_t plan_evaluations() const { return plan_evaluations_; }

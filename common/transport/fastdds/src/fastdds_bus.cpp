@@ -47,6 +47,10 @@ void apply(Qos& qos, const TopicQos& q) {
   qos.resource_limits().max_instances = kMaxInstances;
   qos.resource_limits().max_samples_per_instance = q.depth;
   qos.resource_limits().max_samples = kMaxInstances * q.depth;
+  // Data sharing (Fast DDS's shared-memory delivery between processes of one host, on by
+  // default for bounded types) goes around the network: packet loss injected below DDS never
+  // reaches it, and with it medium-yard runs in processes stalled. Every sample goes by UDP.
+  qos.data_sharing().off();
 }
 
 /// One topic with its writer and reader.
@@ -62,6 +66,10 @@ class FastBus final : public Bus {
   explicit FastBus(const BusOptions& options) : domain_(options.domain_id), profile_(options.profile) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     if (!profile_.empty()) load_profile(profile_);
+    // Until load_profiles() runs, the default participant QoS is the built-in one whatever
+    // XML was loaded: the profile's transports were silently ignored (shared memory carried
+    // every sample) before this call was added.
+    if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) throw TransportError("[fastdds] cannot load profiles");
     dds::DomainParticipantQos participant_qos;
     factory->get_default_participant_qos(participant_qos);
     participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_), participant_qos);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "yard/core/messages.hpp"
+#include "yard/transport/fault_bus.hpp"
 
 namespace yard::sim {
 
@@ -41,7 +42,10 @@ struct RunSummary {
   /// Ticks that stalled until the world sent their events again (a sample lost below the
   /// Bus; see transport::DriveOptions::resend). Runs in processes only.
   std::uint64_t stalled_ticks = 0;
-  double tick_p50_ms = 0.0;   ///< wall time of one lockstep tick at the world (runs in processes)
+  /// Injected faults (--drop ...) on the participants of this process: samples received,
+  /// and how many of them were dropped, duplicated, reordered, delayed.
+  transport::FaultCounts faults;
+  double tick_p50_ms = 0.0;  ///< wall time of one lockstep tick at the world (runs in processes)
   double tick_p99_ms = 0.0;
   double state_bytes_per_vehicle_tick = 0.0;  ///< VehicleState payload, estimated from the XCDR1 layout
 };

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "yard/core/yard.hpp"
+#include "yard/transport/fault_bus.hpp"
 #include "yard/transport/lockstep.hpp"
 
 namespace yard::process {
@@ -23,10 +24,19 @@ struct ParticipantOptions {
   std::string profile;  ///< DDS XML profile; empty: the vendor's defaults or its own variable
   std::chrono::milliseconds join_timeout{std::chrono::seconds(60)};  ///< wait this long for RunConfig
   std::chrono::milliseconds idle_timeout{std::chrono::seconds(60)};  ///< one tick may take this long
+  transport::FaultPlan faults;        ///< injected into what this participant receives (chaos tests)
+  std::string label = "participant";  ///< names the participant for its fault draws
 };
 
+/// Adds the fault-injection options (--drop, --drop-topic, --duplicate, --reorder, --delay,
+/// --delay-share, --fault-seed) to `app`; call finish_fault_options after parsing.
+void add_fault_options(CLI::App& app, transport::FaultPlan& faults);
+/// Fills in defaults (--delay alone delays 10 % of samples) and throws CLI::ValidationError
+/// saying what is wrong when the plan is not valid.
+void finish_fault_options(transport::FaultPlan& faults);
+
 /// Adds --transport, --domain, --profile (with YARD_TRANSPORT, YARD_DDS_DOMAIN and
-/// YARD_DDS_PROFILE), --join-timeout and --idle-timeout to `app`. `options` must outlive
+/// YARD_DDS_PROFILE), --join-timeout, --idle-timeout and the fault options to `app`. `options` must outlive
 /// parsing.
 void add_participant_options(CLI::App& app, ParticipantOptions& options);
 

@@ -98,7 +98,7 @@ class RecentSamples {
 
 /// How drive_ticks waits and what it says while it does.
 struct DriveOptions {
-  std::chrono::milliseconds idle{std::chrono::seconds(60)};  ///< give up when a tick takes this long
+  std::chrono::milliseconds idle{std::chrono::seconds(60)};       ///< give up when a tick takes this long
   std::chrono::milliseconds warn_after{std::chrono::seconds(5)};  ///< then say once what is missing
   /// What tick k still lacks ("Tick 5 itself; ..."), for the warning and the error.
   std::function<std::string(core::Tick)> explain;
@@ -142,8 +142,8 @@ void drive_ticks(Bus& bus, Step step, Finished finished, const DriveOptions& opt
     if (!warned && waited > options.warn_after && options.warn) {
       warned = true;
       options.warn("tick " + std::to_string(k) + " waiting for " +
-                   std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(waited).count() / 1000) +
-                   " s" + lacking());
+                   std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(waited).count() / 1000) + " s" +
+                   lacking());
     }
     bus.wait(std::chrono::milliseconds(5));
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "yard/transport/bus.hpp"
+#include "yard/transport/fault_bus.hpp"
 #include "yard/transport/inproc_bus.hpp"
 
 namespace yard::transport {
@@ -17,6 +18,10 @@ struct BusOptions {
   int domain_id = 0;                       ///< DDS domain; ignored by inproc
   std::string profile;                     ///< DDS profile file; ignored by inproc
   std::shared_ptr<InprocNetwork> network;  ///< inproc: the network to join (required)
+  /// Faults injected into what this participant receives (none by default); `label` names
+  /// the participant so that each draws its own. See fault_bus.hpp.
+  FaultPlan faults;
+  std::string label = "participant";
 };
 
 class TransportError : public std::runtime_error {
@@ -34,7 +39,8 @@ struct TransportFeatures {
 
 /// Names of every backend built into this binary, sorted.
 std::vector<std::string> available_transports();
-/// Throws TransportError("unknown transport [x]; available: a, b") for other names.
+/// Throws TransportError("unknown transport [x]; available: a, b") for other names. Wraps
+/// the bus in fault injection when `options.faults` asks for any.
 std::unique_ptr<Bus> make_bus(const std::string& name, const BusOptions& options);
 /// Backends register themselves here (the DDS ones from their own libraries).
 void register_transport(const std::string& name, BusFactory factory, TransportFeatures features);

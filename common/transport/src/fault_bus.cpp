@@ -1,0 +1,251 @@
+#include "yard/transport/fault_bus.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+#include <type_traits>
+#include <vector>
+
+namespace yard::transport {
+namespace {
+
+constexpr const char* kTopics[] = {"RunConfig",         "Tick",         "Arrival",       "TaskCompletion",
+                                   "InspectionFailure", "VehicleState", "StationStatus", "ParticipantStatus"};
+
+template <typename T>
+struct Topic;
+template <>
+struct Topic<core::RunConfig> {
+  static constexpr const char* name = "RunConfig";
+};
+template <>
+struct Topic<core::TickMessage> {
+  static constexpr const char* name = "Tick";
+};
+template <>
+struct Topic<core::Arrival> {
+  static constexpr const char* name = "Arrival";
+};
+template <>
+struct Topic<core::TaskCompletion> {
+  static constexpr const char* name = "TaskCompletion";
+};
+template <>
+struct Topic<core::InspectionFailure> {
+  static constexpr const char* name = "InspectionFailure";
+};
+template <>
+struct Topic<core::VehicleState> {
+  static constexpr const char* name = "VehicleState";
+};
+template <>
+struct Topic<core::StationStatus> {
+  static constexpr const char* name = "StationStatus";
+};
+template <>
+struct Topic<core::ParticipantStatus> {
+  static constexpr const char* name = "ParticipantStatus";
+};
+
+std::string percent(double share) {
+  std::ostringstream out;
+  out << share * 100.0 << "%";
+  return out.str();
+}
+
+/// FNV-1a: a stable hash of the label, the same on every machine and compiler.
+std::uint64_t stable_hash(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+/// A sample held back: released on the next take (reorder) or once `release_tick` was seen.
+template <typename T>
+struct Held {
+  T sample;
+  core::Tick release_tick;  ///< -1: release on the next take
+};
+
+class FaultBus final : public Bus {
+ public:
+  FaultBus(std::unique_ptr<Bus> inner, FaultPlan plan, const std::string& label)
+      : inner_(std::move(inner)), plan_(std::move(plan)), random_(plan_.seed ^ stable_hash(label)) {}
+
+  void publish(const core::RunConfig& s) override { inner_->publish(s); }
+  void publish(const core::TickMessage& s) override { inner_->publish(s); }
+  void publish(const core::Arrival& s) override { inner_->publish(s); }
+  void publish(const core::TaskCompletion& s) override { inner_->publish(s); }
+  void publish(const core::InspectionFailure& s) override { inner_->publish(s); }
+  void publish(const core::VehicleState& s) override { inner_->publish(s); }
+  void publish(const core::StationStatus& s) override { inner_->publish(s); }
+  void publish(const core::ParticipantStatus& s) override { inner_->publish(s); }
+
+  void take(std::vector<core::RunConfig>& out) override { take_with_faults(out, std::get<0>(held_)); }
+  void take(std::vector<core::TickMessage>& out) override { take_with_faults(out, std::get<1>(held_)); }
+  void take(std::vector<core::Arrival>& out) override { take_with_faults(out, std::get<2>(held_)); }
+  void take(std::vector<core::TaskCompletion>& out) override { take_with_faults(out, std::get<3>(held_)); }
+  void take(std::vector<core::InspectionFailure>& out) override { take_with_faults(out, std::get<4>(held_)); }
+  void take(std::vector<core::VehicleState>& out) override { take_with_faults(out, std::get<5>(held_)); }
+  void take(std::vector<core::StationStatus>& out) override { take_with_faults(out, std::get<6>(held_)); }
+  void take(std::vector<core::ParticipantStatus>& out) override { take_with_faults(out, std::get<7>(held_)); }
+
+  [[nodiscard]] std::size_t matched_readers() const override { return inner_->matched_readers(); }
+  [[nodiscard]] std::size_t matched_writers() const override { return inner_->matched_writers(); }
+
+  bool wait(std::chrono::milliseconds timeout) override {
+    // A sample held for the next take is waiting too; without this every reordered sample
+    // would cost a whole wait.
+    if (releasable()) return true;
+    return inner_->wait(timeout);
+  }
+
+  [[nodiscard]] std::string transport() const override { return inner_->transport(); }
+  [[nodiscard]] std::string describe() const override {
+    return inner_->describe() + "; injected faults: " + plan_.describe();
+  }
+
+  FaultCounts counts;
+
+ private:
+  double draw() { return static_cast<double>(random_() >> 11) * 0x1.0p-53; }
+
+  template <typename T>
+  void take_with_faults(std::vector<T>& out, std::deque<Held<T>>& held) {
+    std::vector<T> fresh;
+    inner_->take(fresh);
+    if constexpr (std::is_same_v<T, core::TickMessage>) {
+      // Time is the newest Tick on the wire, faults or not: a delayed Tick must not stop it.
+      for (const auto& t : fresh) newest_tick_ = std::max(newest_tick_, t.tick);
+    }
+    // Held samples due now go after this take's fresh ones: they arrive late.
+    std::vector<T> due;
+    std::erase_if(held, [&](Held<T>& h) {
+      if (h.release_tick >= 0 && newest_tick_ < h.release_tick) return false;
+      due.push_back(std::move(h.sample));
+      return true;
+    });
+    const double drop_share = drop_of(Topic<T>::name);
+    for (auto& sample : fresh) {
+      ++counts.received;
+      if (draw() < drop_share) {
+        ++counts.dropped;
+        continue;
+      }
+      if (draw() < plan_.duplicate) {
+        ++counts.duplicated;
+        out.push_back(sample);
+      }
+      if (plan_.delay_ticks > 0 && draw() < plan_.delay_share) {
+        ++counts.delayed;
+        held.push_back({std::move(sample), newest_tick_ + plan_.delay_ticks});
+        continue;
+      }
+      if (draw() < plan_.reorder) {
+        ++counts.reordered;
+        held.push_back({std::move(sample), -1});
+        continue;
+      }
+      out.push_back(std::move(sample));
+    }
+    for (auto& sample : due) out.push_back(std::move(sample));
+  }
+
+  [[nodiscard]] double drop_of(const std::string& topic) const {
+    auto it = plan_.drop_by_topic.find(topic);
+    return it == plan_.drop_by_topic.end() ? plan_.drop : it->second;
+  }
+
+  [[nodiscard]] bool releasable() const {
+    bool any = false;
+    std::apply(
+        [&](const auto&... queues) {
+          auto check = [&](const auto& queue) {
+            for (const auto& h : queue) any = any || h.release_tick < 0 || newest_tick_ >= h.release_tick;
+          };
+          (check(queues), ...);
+        },
+        held_);
+    return any;
+  }
+
+  std::unique_ptr<Bus> inner_;
+  FaultPlan plan_;
+  std::mt19937_64 random_;
+  core::Tick newest_tick_ = -1;
+  std::tuple<std::deque<Held<core::RunConfig>>, std::deque<Held<core::TickMessage>>, std::deque<Held<core::Arrival>>,
+             std::deque<Held<core::TaskCompletion>>, std::deque<Held<core::InspectionFailure>>,
+             std::deque<Held<core::VehicleState>>, std::deque<Held<core::StationStatus>>,
+             std::deque<Held<core::ParticipantStatus>>>
+      held_;
+};
+
+}  // namespace
+
+bool FaultPlan::any() const {
+  return drop > 0.0 || duplicate > 0.0 || reorder > 0.0 || (delay_ticks > 0 && delay_share > 0.0) ||
+         std::any_of(drop_by_topic.begin(), drop_by_topic.end(), [](const auto& e) { return e.second > 0.0; });
+}
+
+std::string FaultPlan::describe() const {
+  if (!any()) return "none";
+  std::string text = "drop " + percent(drop);
+  if (!drop_by_topic.empty()) {
+    text += " (";
+    bool first = true;
+    for (const auto& [topic, share] : drop_by_topic) {
+      text += (first ? "" : ", ") + topic + " " + percent(share);
+      first = false;
+    }
+    text += ")";
+  }
+  text += ", duplicate " + percent(duplicate) + ", reorder " + percent(reorder);
+  if (delay_ticks > 0) text += ", delay " + percent(delay_share) + " by " + std::to_string(delay_ticks) + " ticks";
+  return text + ", seed " + std::to_string(seed);
+}
+
+void validate(const FaultPlan& plan) {
+  auto rate = [](const std::string& field, double value, bool one_allowed) {
+    if (!std::isfinite(value) || value < 0.0 || value > 1.0 || (!one_allowed && value == 1.0)) {
+      std::ostringstream out;
+      out << field << ": " << value << " is not a share in [0, 1" << (one_allowed ? "]" : ")")
+          << (one_allowed ? "" : " (a link that drops everything never delivers)");
+      throw std::invalid_argument(out.str());
+    }
+  };
+  rate("drop", plan.drop, false);
+  for (const auto& [topic, share] : plan.drop_by_topic) {
+    if (std::find(std::begin(kTopics), std::end(kTopics), topic) == std::end(kTopics)) {
+      std::string known;
+      for (const char* t : kTopics) known += (known.empty() ? "" : ", ") + std::string(t);
+      throw std::invalid_argument("drop: unknown topic [" + topic + "]; topics: " + known);
+    }
+    rate("drop " + topic, share, false);
+  }
+  rate("duplicate", plan.duplicate, true);
+  rate("reorder", plan.reorder, true);
+  rate("delay share", plan.delay_share, false);
+  if (plan.delay_ticks < 0) throw std::invalid_argument("delay: " + std::to_string(plan.delay_ticks) + " ticks < 0");
+  if (plan.delay_share > 0.0 && plan.delay_ticks == 0) {
+    throw std::invalid_argument("delay share: " + percent(plan.delay_share) + " of samples delayed by 0 ticks");
+  }
+}
+
+std::unique_ptr<Bus> with_faults(std::unique_ptr<Bus> inner, FaultPlan plan, const std::string& label) {
+  validate(plan);
+  return std::make_unique<FaultBus>(std::move(inner), std::move(plan), label);
+}
+
+FaultCounts fault_counts(const Bus& bus) {
+  const auto* faulty = dynamic_cast<const FaultBus*>(&bus);
+  return faulty == nullptr ? FaultCounts{} : faulty->counts;
+}
+
+}  // namespace yard::transport
