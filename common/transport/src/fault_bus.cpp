@@ -16,40 +16,31 @@ namespace {
 constexpr const char* kTopics[] = {"RunConfig",         "Tick",         "Arrival",       "TaskCompletion",
                                    "InspectionFailure", "VehicleState", "StationStatus", "ParticipantStatus"};
 
-template <typename T>
-struct Topic;
-template <>
-struct Topic<core::RunConfig> {
-  static constexpr const char* name = "RunConfig";
-};
-template <>
-struct Topic<core::TickMessage> {
-  static constexpr const char* name = "Tick";
-};
-template <>
-struct Topic<core::Arrival> {
-  static constexpr const char* name = "Arrival";
-};
-template <>
-struct Topic<core::TaskCompletion> {
-  static constexpr const char* name = "TaskCompletion";
-};
-template <>
-struct Topic<core::InspectionFailure> {
-  static constexpr const char* name = "InspectionFailure";
-};
-template <>
-struct Topic<core::VehicleState> {
-  static constexpr const char* name = "VehicleState";
-};
-template <>
-struct Topic<core::StationStatus> {
-  static constexpr const char* name = "StationStatus";
-};
-template <>
-struct Topic<core::ParticipantStatus> {
-  static constexpr const char* name = "ParticipantStatus";
-};
+// The wire name of each sample type, for per-topic drop rates.
+constexpr const char* topic_name(const core::RunConfig*) {
+  return "RunConfig";
+}
+constexpr const char* topic_name(const core::TickMessage*) {
+  return "Tick";
+}
+constexpr const char* topic_name(const core::Arrival*) {
+  return "Arrival";
+}
+constexpr const char* topic_name(const core::TaskCompletion*) {
+  return "TaskCompletion";
+}
+constexpr const char* topic_name(const core::InspectionFailure*) {
+  return "InspectionFailure";
+}
+constexpr const char* topic_name(const core::VehicleState*) {
+  return "VehicleState";
+}
+constexpr const char* topic_name(const core::StationStatus*) {
+  return "StationStatus";
+}
+constexpr const char* topic_name(const core::ParticipantStatus*) {
+  return "ParticipantStatus";
+}
 
 std::string percent(double share) {
   std::ostringstream out;
@@ -132,7 +123,7 @@ class FaultBus final : public Bus {
       due.push_back(std::move(h.sample));
       return true;
     });
-    const double drop_share = drop_of(Topic<T>::name);
+    const double drop_share = drop_of(topic_name(static_cast<const T*>(nullptr)));
     for (auto& sample : fresh) {
       ++counts.received;
       if (draw() < drop_share) {

@@ -172,24 +172,16 @@ class CycloneBus final : public Bus {
 
   [[nodiscard]] std::string transport() const override { return "cyclonedds"; }
   [[nodiscard]] std::size_t matched_readers() const override {
-    std::size_t least = SIZE_MAX;
-    for (const Endpoint* e :
-         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+    return least_over_topics([](const Endpoint& e) -> std::int64_t {
       dds_publication_matched_status_t status{};
-      if (dds_get_publication_matched_status(e->writer, &status) < 0) return 0;
-      least = std::min<std::size_t>(least, status.current_count);
-    }
-    return least;
+      return dds_get_publication_matched_status(e.writer, &status) < 0 ? -1 : status.current_count;
+    });
   }
   [[nodiscard]] std::size_t matched_writers() const override {
-    std::size_t least = SIZE_MAX;
-    for (const Endpoint* e :
-         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+    return least_over_topics([](const Endpoint& e) -> std::int64_t {
       dds_subscription_matched_status_t status{};
-      if (dds_get_subscription_matched_status(e->reader, &status) < 0) return 0;
-      least = std::min<std::size_t>(least, status.current_count);
-    }
-    return least;
+      return dds_get_subscription_matched_status(e.reader, &status) < 0 ? -1 : status.current_count;
+    });
   }
   [[nodiscard]] std::string describe() const override {
     return "cyclonedds domain " + std::to_string(domain_) + ", profile " +
@@ -199,6 +191,19 @@ class CycloneBus final : public Bus {
   }
 
  private:
+  /// The least over topics of `count(endpoint)`; 0 when a query fails (-1).
+  template <typename Count>
+  [[nodiscard]] std::size_t least_over_topics(Count count) const {
+    std::size_t least = SIZE_MAX;
+    for (const Endpoint* e :
+         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+      const std::int64_t n = count(*e);
+      if (n < 0) return 0;
+      least = std::min(least, static_cast<std::size_t>(n));
+    }
+    return least;
+  }
+
   void open(Endpoint& e, const dds_topic_descriptor_t* descriptor, const char* name, const TopicQos& q) {
     dds_qos_t* qos = make_qos(q);
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);

@@ -140,22 +140,16 @@ class FastBus final : public Bus {
 
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
   [[nodiscard]] std::size_t matched_readers() const override {
-    std::size_t least = SIZE_MAX;
-    for (dds::DataWriter* w : writers_) {
+    return least_over(writers_, [](dds::DataWriter* w) -> std::int64_t {
       dds::PublicationMatchedStatus status;
-      if (w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK) return 0;
-      least = std::min<std::size_t>(least, static_cast<std::size_t>(status.current_count));
-    }
-    return writers_.empty() ? 0 : least;
+      return w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
+    });
   }
   [[nodiscard]] std::size_t matched_writers() const override {
-    std::size_t least = SIZE_MAX;
-    for (dds::DataReader* r : readers_) {
+    return least_over(readers_, [](dds::DataReader* r) -> std::int64_t {
       dds::SubscriptionMatchedStatus status;
-      if (r->get_subscription_matched_status(status) != ReturnCode_t::RETCODE_OK) return 0;
-      least = std::min<std::size_t>(least, static_cast<std::size_t>(status.current_count));
-    }
-    return readers_.empty() ? 0 : least;
+      return r->get_subscription_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
+    });
   }
   [[nodiscard]] std::string describe() const override {
     return "fastdds domain " + std::to_string(domain_) + ", profile " +
@@ -166,6 +160,19 @@ class FastBus final : public Bus {
   }
 
  private:
+  /// The least of `count(entity)` over `entities`; 0 when there are none or a query fails (-1).
+  template <typename Entity, typename Count>
+  [[nodiscard]] static std::size_t least_over(const std::vector<Entity*>& entities, Count count) {
+    if (entities.empty()) return 0;
+    std::size_t least = SIZE_MAX;
+    for (Entity* entity : entities) {
+      const std::int64_t n = count(entity);
+      if (n < 0) return 0;
+      least = std::min(least, static_cast<std::size_t>(n));
+    }
+    return least;
+  }
+
   template <typename PubSubType>
   void open(Endpoint<PubSubType>& e, const char* name, const TopicQos& q) {
     dds::TypeSupport type(new PubSubType());
