@@ -2,7 +2,8 @@
 # Builds and runs every test: the default and the slow (label "slow") sets in build/, then
 # under AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ everything but the slow
 # set and the runs of separate processes (those stay timing-bound integration tests; the
-# library, the transport conformance suite and in-process DDS runs are all covered there).
+# library, the transport conformance suite and in-process DDS runs are all covered there), and
+# last the libFuzzer targets for a bounded time each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -12,3 +13,9 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DYARD_SANITIZE=ON -D
 cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -LE "slow|processes|hosts"
+# libFuzzer targets (clang, ASan+UBSan), each fuzzing for YARD_FUZZ_SECONDS (default 30).
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DYARD_FUZZ=ON -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON -DYARD_WITH_CYCLONEDDS=OFF -DYARD_WITH_FASTDDS=OFF \
+  -DYARD_BUILD_TESTS=OFF -DYARD_BUILD_BENCHMARKS=OFF -DYARD_FUZZ_SECONDS="${YARD_FUZZ_SECONDS:-30}" >/dev/null
+cmake --build build-fuzz -j2 --target fuzz-yard-file fuzz-messages
+ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz

@@ -2,10 +2,11 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_library(yard_test_support STATIC
+  support/rogue.cpp
   support/trace_checker.cpp
 )
 target_include_directories(yard_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(yard_test_support PUBLIC nlohmann_json::nlohmann_json yard::config PRIVATE yard_warnings)
+target_link_libraries(yard_test_support PUBLIC nlohmann_json::nlohmann_json yard::config yard::transport PRIVATE yard_warnings)
 
 add_executable(yard_tests
   main.cpp
@@ -17,8 +18,9 @@ add_executable(yard_tests
   sim/test_faults.cpp
   sim/test_invariants.cpp
   sim/test_outcomes.cpp
+  sim/test_validation.cpp
 )
-target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard_test_support Catch2::Catch2 yard_warnings)
+target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
 
 # Fast cases in the default set; the slow scenario matrix carries the label "slow" (CI runs
 # both: ctest -L slow selects it, ctest -LE slow leaves it out).
@@ -31,6 +33,9 @@ endif()
 
 add_executable(trace-check support/trace_check_main.cpp)
 target_link_libraries(trace-check PRIVATE yard_test_support yard_warnings)
+
+add_executable(yard-rogue support/rogue_main.cpp)
+target_link_libraries(yard-rogue PRIVATE yard_test_support yard::process yard::config yard_warnings)
 
 # Transport conformance: built once, registered once per backend, each run inside a private
 # network namespace with its own DDS domain id.
@@ -88,7 +93,7 @@ endif()
 
 # Separate processes through deploy/run-local.sh, each case in its own network namespace.
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
-  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed lossy-cyclonedds killed mismatch)
+  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed lossy-cyclonedds killed mismatch rogue-mixed)
     add_test(NAME "processes: ${process_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -35,8 +35,9 @@ void EmbeddedVehicle::join(std::chrono::milliseconds timeout) {
   const auto run = process::join_run(*impl_->bus, impl_->participant, impl_->yard);
   VehicleHostConfig config;
   config.first = config.last = impl_->options.vehicle;
-  config.policy.policy = run.policy;
+  config.policy.policy = run.sample.policy;
   impl_->host = std::make_unique<VehicleHost>(impl_->yard, *impl_->bus, config);
+  impl_->host->join(run);
 }
 
 bool EmbeddedVehicle::poll() {

@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
                                          : "host " + share;
     auto bus = yard::process::open_participant(participant);
     log->info("{}", bus->describe());
-    const auto run = yard::process::join_run(*bus, participant, yard, policy, seed);
+    const auto joined = yard::process::join_run(*bus, participant, yard, policy, seed);
+    const auto& run = joined.sample;
     yard::agent::VehicleHostConfig config;
     config.policy.policy = run.policy;
     if (vehicle) {
@@ -87,12 +88,14 @@ int main(int argc, char** argv) {
     log->info("run {} on yard {}, policy {}: serving vehicles {}-{}", run.run_id, run.yard_name,
               yard::core::to_string(run.policy), config.first, config.last);
     yard::agent::VehicleHost host(yard, *bus, config);
+    host.join(joined);
+    host.on_rejection([&log](const std::string& line) { log->warn("{}", line); });
     yard::transport::drive_ticks(
         *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
         yard::process::drive_options(
             participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
-    log->info("run over: {} plan evaluations, {} re-plans, {} resends after a stall", host.plan_evaluations(),
-              host.replans(), host.resends());
+    log->info("run over: {} plan evaluations, {} re-plans, {} resends after a stall; dropped samples: {}",
+              host.plan_evaluations(), host.replans(), host.resends(), host.rejections().describe());
     return 0;
   } catch (const CLI::Error& e) {
     return app.exit(e);

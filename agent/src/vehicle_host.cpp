@@ -43,7 +43,7 @@ core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snap
 }
 
 VehicleHost::VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHostConfig config)
-    : yard_(yard), bus_(bus), config_(config), inbox_(bus) {
+    : yard_(yard), bus_(bus), config_(config), inbox_(bus, yard) {
   if (config_.first > config_.last) {
     throw std::invalid_argument("[yard::agent::VehicleHost] empty vehicle range " + std::to_string(config_.first) +
                                 "-" + std::to_string(config_.last));
@@ -70,7 +70,7 @@ bool VehicleHost::step(core::Tick k) {
   }
   if (inbox_.tick(k)->final_tick) {
     finished_ = true;
-    presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
+    presence_->decided(k, inbox_.run().run_id);
     return true;
   }
   const core::Snapshot snapshot = inbox_.snapshot(yard_, k);
@@ -92,6 +92,7 @@ bool VehicleHost::step(core::Tick k) {
   decided.reserve(agents_.size());
   for (auto& [id, agent] : agents_) {
     decided.push_back(agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr));
+    decided.back().run_id = inbox_.run().run_id;
     if (!config_.share_plans) ++plan_evaluations_;
     bus_.publish(decided.back());
   }
@@ -101,7 +102,7 @@ bool VehicleHost::step(core::Tick k) {
   }
   std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
   inbox_.forget_before(k);
-  presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
+  presence_->decided(k, inbox_.run().run_id);
   return true;
 }
 

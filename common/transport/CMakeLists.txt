@@ -5,6 +5,7 @@ add_library(yard_transport STATIC
   src/inproc_bus.cpp
   src/lockstep.cpp
   src/registry.cpp
+  src/validation.cpp
 )
 add_library(yard::transport ALIAS yard_transport)
 target_include_directories(yard_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -40,14 +40,16 @@ int main(int argc, char** argv) {
     for (const auto& name : names) participant.label += " " + name;
     auto bus = yard::process::open_participant(participant);
     log->info("{}", bus->describe());
-    const auto run = yard::process::join_run(*bus, participant, yard);
-    log->info("run {} on yard {}: serving {} station(s)", run.run_id, run.yard_name, ids.size());
+    const auto joined = yard::process::join_run(*bus, participant, yard);
+    log->info("run {} on yard {}: serving {} station(s)", joined.sample.run_id, joined.sample.yard_name, ids.size());
     yard::station::StationHost host(yard, *bus, ids);
+    host.join(joined);
+    host.on_rejection([&log](const std::string& line) { log->warn("{}", line); });
     yard::transport::drive_ticks(
         *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
         yard::process::drive_options(
             participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
-    log->info("run over");
+    log->info("run over; dropped samples: {}", host.rejections().describe());
     return 0;
   } catch (const CLI::Error& e) {
     return app.exit(e);

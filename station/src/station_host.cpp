@@ -3,7 +3,7 @@
 namespace yard::station {
 
 StationHost::StationHost(const core::Yard& yard, transport::Bus& bus, std::vector<core::StationId> stations)
-    : yard_(yard), bus_(bus), inbox_(bus), stations_(std::move(stations)) {
+    : yard_(yard), bus_(bus), inbox_(bus, yard), stations_(std::move(stations)) {
   for (core::StationId id : stations_) {
     core::StationStatus empty;
     empty.station = id;
@@ -30,17 +30,18 @@ bool StationHost::step(core::Tick k) {
   const auto tick = inbox_.tick(k);
   if (tick->final_tick) {
     finished_ = true;
-    presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
+    presence_->decided(k, inbox_.run().run_id);
     return true;
   }
   const auto vehicles = inbox_.vehicle_states(k - 1);
   for (auto& status : last_) {
     status = core::next_station_status(yard_, status.station, status, vehicles, k);
+    status.run_id = inbox_.run().run_id;
     bus_.publish(status);
   }
   sent_.record(last_);
   inbox_.forget_before(k);
-  presence_->decided(k, inbox_.run_configs().empty() ? 0 : inbox_.run_configs().back().run_id);
+  presence_->decided(k, inbox_.run().run_id);
   return true;
 }
 

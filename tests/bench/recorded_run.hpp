@@ -24,7 +24,7 @@ inline std::vector<core::Snapshot> record_snapshots(const core::Yard& yard, sim:
   agent::VehicleHostConfig host;
   host.policy.policy = config.policy;
   agent::VehicleHost vehicles(yard, *vehicle_bus, host);
-  transport::LockstepInbox listener(*listener_bus);
+  transport::LockstepInbox listener(*listener_bus, yard);
   std::vector<core::Snapshot> snapshots;
   world.start();
   for (core::Tick k = 0;; ++k) {

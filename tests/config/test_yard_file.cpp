@@ -91,6 +91,10 @@ TEST_CASE("yard file errors name file, line and key", "[config][yard]") {
     const auto e = error_of(corridor_with("#LL#PP#DD###", "#LL#PP#DDZ##"));
     CHECK_THAT(e, Contains("symbol 'Z' (1 cells) names no station"));
   }
+  SECTION("a key that is not a name (found by tests/fuzz)") {
+    const auto e = error_of(corridor_with("stations:", "[a, b]: 1\nstations:"));
+    CHECK_THAT(e, Contains("bad.yaml:10: (key): a key must be a plain name"));
+  }
   SECTION("a missing file") {
     CHECK_THROWS_WITH(config::load_yard_file("/nonexistent/yard.yaml"), Contains("cannot open"));
   }

@@ -40,19 +40,19 @@ core::RunConfig sample_run_config() {
 }
 
 core::TickMessage sample_tick(core::Tick t) {
-  return core::TickMessage{t, 3, 2, 1, 177, t % 2 == 1};
+  return core::TickMessage{t, 3, 2, 1, 177, t % 2 == 1, 0xfeedface12345678ULL};
 }
 
 core::Arrival sample_arrival(core::VehicleId v) {
-  return core::Arrival{v, 1234, 1610, 7'654'321};
+  return core::Arrival{v, 1234, 1610, 7'654'321, 0xfeedface12345679ULL};
 }
 
 core::TaskCompletion sample_completion(core::VehicleId v) {
-  return core::TaskCompletion{v, 17, 4321};
+  return core::TaskCompletion{v, 17, 4321, 0xfeedface1234567aULL};
 }
 
 core::InspectionFailure sample_failure(core::VehicleId v) {
-  return core::InspectionFailure{v, 3, 4322};
+  return core::InspectionFailure{v, 3, 4322, 0xfeedface1234567bULL};
 }
 
 core::VehicleState sample_vehicle(core::VehicleId v, std::size_t path_length) {
@@ -82,6 +82,7 @@ core::VehicleState sample_vehicle(core::VehicleId v, std::size_t path_length) {
   s.plan_blocked = true;
   s.priority_micro = -1'234'567'890'123LL;
   s.plan_hash = 0xdeadbeefcafef00dULL;
+  s.run_id = 0xfeedface1234567cULL;
   return s;
 }
 
@@ -92,6 +93,7 @@ core::StationStatus sample_station(core::StationId id) {
   s.capacity = 30;
   for (core::VehicleId v = 0; v < 25; ++v) s.occupants.push_back({v * 3, static_cast<std::int16_t>(v)});
   s.admitted = {{900, 26}, {901, 27}};
+  s.run_id = 0xfeedface1234567dULL;
   return s;
 }
 
@@ -116,10 +118,10 @@ bool match_event_topics(transport::Bus& from, transport::Bus& to) {
   std::vector<core::InspectionFailure> failures;
   constexpr core::VehicleId kProbe = 0xFFFFFF00;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (ticks.empty()) from.publish(core::TickMessage{-1, 0, 0, 0, 0, false});
-    if (arrivals.empty()) from.publish(core::Arrival{kProbe, -1, 0, 0});
-    if (completions.empty()) from.publish(core::TaskCompletion{kProbe, 0, -1});
-    if (failures.empty()) from.publish(core::InspectionFailure{kProbe, 0, -1});
+    if (ticks.empty()) from.publish(core::TickMessage{-1, 0, 0, 0, 0, false, 0});
+    if (arrivals.empty()) from.publish(core::Arrival{kProbe, -1, 0, 0, 0});
+    if (completions.empty()) from.publish(core::TaskCompletion{kProbe, 0, -1, 0});
+    if (failures.empty()) from.publish(core::InspectionFailure{kProbe, 0, -1, 0});
     to.wait(std::chrono::milliseconds(50));
     to.take(ticks);
     to.take(arrivals);

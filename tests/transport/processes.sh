@@ -6,6 +6,7 @@
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
 #   lossy-<vendor>  10 % of UDP datagrams dropped by nftables: the trace still equals in-process
+#   rogue-<vendor>  a hostile participant joins midway: identical trace, every rejection counted
 #   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
 #                   both mixed, with 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
@@ -41,6 +42,41 @@ case $case_name in
     dropped=$(nft list ruleset | grep -o 'counter packets [0-9]*' | grep -o '[0-9]*$')
     [ "${dropped:-0}" -gt 1000 ] || { echo "nftables dropped only ${dropped:-0} datagrams" >&2; exit 1; }
     echo "orchestrated over $vendor, $dropped UDP datagrams dropped (10 %): identical, $(( $(date +%s) - start )) s, $(stalls) stalled ticks"
+    ;;
+  rogue-*)
+    # A hostile participant (tests/support/rogue.hpp) joins the live run at tick 20 and sends
+    # forged and malformed samples every tick: the trace must still equal in-process, and
+    # the participants' counters must show every reason of rejection.
+    vendor=${case_name#rogue-}
+    "$build/yardsim/yardsim" run --yard small --demand 60 --policy orchestrated --seed 5 --trace "$dir/in.jsonl" --json >/dev/null
+    "$build/tests/yard-rogue" --yard small --after-tick 20 --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" >"$dir/rogue.json" 2>"$dir/rogue.err" &
+    rogue=$!
+    "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 5 --hosts 3 --vendor "$vendor" \
+      --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
+    wait $rogue || { cat "$dir/rogue.err"; exit 1; }
+    cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+    python3 - "$dir" <<'PY'
+import glob, json, re, sys
+d = sys.argv[1]
+summary = json.load(open(d + "/summary.json"))
+sent = json.load(open(d + "/rogue.json"))
+reasons = {k: v for k, v in summary["rejected"].items() if k != "total"}
+for log in glob.glob(d + "/logs/*.log"):
+    for line in open(log):
+        m = re.search(r"dropped samples: (.*)$", line.strip())
+        if m and m.group(1) != "none":
+            for part in m.group(1).split(", "):
+                name, count = part.rsplit(" ", 1)
+                reasons[name] = reasons.get(name, 0) + int(count)
+expected = ["wrong_run", "wrong_sender", "conflicting_claim", "unknown_vehicle", "unknown_station", "cell_off_grid",
+            "cell_not_road", "impossible_move", "bad_path", "out_of_range", "from_the_future"]
+print("rogue sent", sent)
+print("dropped", reasons)
+assert summary["collisions"] == 0 and summary["capacity_violations"] == 0, summary
+missing = [r for r in expected if reasons.get(r, 0) == 0]
+assert not missing, "no rejection counted for " + ", ".join(missing)
+PY
     ;;
   matrix)
     for spec in small:80 medium:160 large:225; do

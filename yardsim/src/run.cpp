@@ -238,6 +238,8 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   RunSummary summary = world.summary();
   summary.replans = vehicles.replans();
   summary.stalled_ticks = stalled_ticks;
+  summary.rejected += stations.rejections();
+  summary.rejected += vehicles.rejections();
   for (const auto* bus : {world_bus.get(), station_bus.get(), vehicle_bus.get()}) add_faults(summary.faults, *bus);
   return summary;
 }

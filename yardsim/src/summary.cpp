@@ -45,6 +45,12 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["illegal_moves"] = s.illegal_moves;
   j["replans"] = s.replans;
   j["stalled_ticks"] = s.stalled_ticks;
+  auto& rejected = j["rejected"];
+  rejected["total"] = s.rejected.total();
+  for (std::size_t i = 0; i < transport::kRejectionKinds; ++i) {
+    if (s.rejected.by_reason[i] > 0)
+      rejected[transport::to_string(static_cast<transport::Rejection>(i))] = s.rejected.by_reason[i];
+  }
   if (s.faults.received > 0) {
     j["faults"] = {{"received", s.faults.received},
                    {"dropped", s.faults.dropped},
@@ -86,6 +92,7 @@ void print_text(std::ostream& out, const RunSummary& s) {
         << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks
         << " stalled tick(s) recovered by sending again\n";
   }
+  if (s.rejected.total() > 0) out << "  dropped as invalid  " << s.rejected.describe() << "\n";
   if (s.faults.dropped + s.faults.duplicated + s.faults.reordered + s.faults.delayed > 0) {
     out << "  injected faults     " << s.faults.dropped << " dropped, " << s.faults.duplicated << " duplicated, "
         << s.faults.reordered << " reordered, " << s.faults.delayed << " delayed of " << s.faults.received

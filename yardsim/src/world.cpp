@@ -53,11 +53,15 @@ World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, Tr
       config_(config),
       trace_(trace),
       schedule_(arrival_schedule(config)),
-      vehicles_(schedule_.size()) {
+      vehicles_(schedule_.size()),
+      validator_(yard) {
   summary_.yard = yard.name();
   summary_.demand = config.demand;
   summary_.policy = config.policy;
   summary_.seed = config.seed;
+  run_id_ = run_config().run_id;
+  // The world trusts no sender for what it publishes itself; it never reads those topics.
+  validator_.join(run_config(), 0);
 }
 
 core::RunConfig World::run_config() const {
@@ -83,8 +87,11 @@ void World::begin_tick(core::Tick k) {
   sent_ = SentEvents{};
   core::TickMessage& tick = sent_.tick;
   tick.tick = k;
+  tick.run_id = run_id_;
+  validator_.saw_tick(k);
   while (next_arrival_ < schedule_.size() && schedule_[next_arrival_].tick == k) {
-    const auto& a = schedule_[next_arrival_++];
+    auto& a = schedule_[next_arrival_++];
+    a.run_id = run_id_;
     bus_.publish(a);
     sent_.arrivals.push_back(a);
     auto& v = vehicles_[a.vehicle];
@@ -98,14 +105,14 @@ void World::begin_tick(core::Tick k) {
     auto& v = vehicles_[id];
     if (!v.active || v.task_end != k) continue;
     const auto vehicle = static_cast<core::VehicleId>(id);
-    sent_.completions.push_back(core::TaskCompletion{vehicle, v.task_station, k});
+    sent_.completions.push_back(core::TaskCompletion{vehicle, v.task_station, k, run_id_});
     bus_.publish(sent_.completions.back());
     ++tick.completions;
     if (trace_ != nullptr) trace_->task(yard_, k, vehicle, v.task_station, false);
     if (yard_.station(v.task_station).kind == core::StationKind::inspection) {
       Random draw(config_.seed, Stream::inspection_failure, vehicle);
       if (draw.uniform() < config_.inspection_failure_rate) {
-        sent_.failures.push_back(core::InspectionFailure{vehicle, v.task_station, k});
+        sent_.failures.push_back(core::InspectionFailure{vehicle, v.task_station, k, run_id_});
         bus_.publish(sent_.failures.back());
         ++tick.failures;
         ++summary_.failed_inspections;
@@ -164,28 +171,13 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   if (record.has_last) {
     const auto& prev = record.last;
     const bool on_road_before = core::is_on_road(prev);
-    if (on_road_before && on_road_now) {
-      if (prev.cell != s.cell) {
-        if (!yard_.can_move(prev.cell, s.cell)) ++summary_.illegal_moves;
-        summary_.distance_m += core::kCellMeters;
-        last_road_move_ = k;
-      }
-    } else if (on_road_before && core::is_inside(s)) {
-      if (s.station >= yard_.stations().size() || prev.cell != yard_.station(s.station).gate) ++summary_.illegal_moves;
-    } else if (core::is_inside(prev) && s.status == core::VehicleStatus::stranded && s.station == prev.station) {
-      // stays in its bay, with nowhere to go
-    } else if (core::is_inside(prev) && on_road_now) {
-      if (s.cell != yard_.station(prev.station).exit) ++summary_.illegal_moves;
+    if (!core::legal_step(yard_, prev, s)) ++summary_.illegal_moves;
+    if ((on_road_before && on_road_now && prev.cell != s.cell) || (core::is_inside(prev) && on_road_now)) {
       summary_.distance_m += core::kCellMeters;
       last_road_move_ = k;
     } else if (prev.status == core::VehicleStatus::waiting_outside && on_road_now) {
-      if (s.cell != yard_.entrance()) ++summary_.illegal_moves;
       if (k > schedule_[s.vehicle].tick + 1) ++summary_.waited_outside;
       last_road_move_ = k;
-    } else if (on_road_before && s.status == core::VehicleStatus::exited) {
-      if (prev.cell != yard_.exit()) ++summary_.illegal_moves;
-    } else if (core::is_inside(prev) && core::is_inside(s) && prev.station != s.station) {
-      ++summary_.illegal_moves;
     }
     const bool new_task = core::is_inside(s) && (!core::is_inside(prev) || prev.station != s.station);
     if (new_task) start_task(k, s, record);
@@ -194,11 +186,8 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
     }
   } else {
     // A new vehicle waits outside or, when the entrance is free, drives straight onto it.
-    if (on_road_now && s.cell == yard_.entrance()) {
-      last_road_move_ = k;
-    } else if (s.status != core::VehicleStatus::waiting_outside) {
-      ++summary_.illegal_moves;
-    }
+    if (!core::legal_first_state(yard_, s)) ++summary_.illegal_moves;
+    if (on_road_now && s.cell == yard_.entrance()) last_road_move_ = k;
     if (trace_ != nullptr) trace_->vehicle(yard_, k, s);
   }
   if (s.status == core::VehicleStatus::exited) {
@@ -223,12 +212,16 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
 }
 
 void World::take_participants() {
-  std::vector<core::ParticipantStatus> statuses;
-  bus_.take(statuses);
-  for (auto& p : statuses) {
-    auto& known = hosts_[p.name];
-    if (p.tick >= known.tick || known.name.empty()) known = p;
+  std::vector<transport::Received<core::ParticipantStatus>> statuses;
+  bus_.receive(statuses);
+  for (auto& r : statuses) {
+    if (validator_.check(r) != transport::Verdict::accept) continue;
+    auto& known = hosts_[r.sample.name];
+    if (r.sample.tick >= known.tick || known.name.empty()) known = r.sample;
   }
+  // Every host the run expects is known: a participant with a new name is an impostor.
+  if (hosts_.size() >= config_.participants) validator_.close_roster();
+  summary_.rejected = validator_.counts();
 }
 
 bool World::all_joined() {
@@ -284,8 +277,8 @@ bool World::end_tick(core::Tick k) {
 }
 
 std::optional<bool> World::try_end_tick(core::Tick k) {
-  std::vector<core::VehicleState> arrived;
-  bus_.take(arrived);
+  std::vector<transport::Received<core::VehicleState>> arrived;
+  bus_.receive(arrived);
   {  // the world reads only vehicle states; drop the rest of what it received
     std::vector<core::RunConfig> a;
     std::vector<core::TickMessage> b;
@@ -300,9 +293,25 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
     bus_.take(e);
     bus_.take(f);
   }
-  for (auto& s : arrived) {
-    if (s.tick >= k) received_[s.tick][s.vehicle] = std::move(s);
+  for (auto& r : arrived) {
+    auto& s = r.sample;
+    if (s.tick < k) continue;  // a copy sent again after a stall
+    // The world checks content and sender, not the step: an impossible step of a host's own
+    // vehicle is ground truth, counted as an illegal move.
+    const auto verdict = validator_.check(r, nullptr, false);
+    if (verdict == transport::Verdict::hold) {
+      validator_.count(transport::Rejection::wrong_sender, "VehicleState of vehicle " + std::to_string(s.vehicle) +
+                                                               " from a participant that claimed no vehicles");
+    }
+    if (verdict != transport::Verdict::accept) continue;
+    if (!vehicles_[s.vehicle].arrived) {
+      validator_.count(transport::Rejection::unknown_vehicle,
+                       "VehicleState of vehicle " + std::to_string(s.vehicle) + ", which has not arrived");
+      continue;
+    }
+    received_[s.tick][s.vehicle] = std::move(s);
   }
+  summary_.rejected = validator_.counts();
   received_.erase(received_.begin(), received_.lower_bound(k));
   take_participants();
   // Every host must have decided tick k, those without vehicles yet included, or a host
@@ -390,6 +399,7 @@ void World::finish(core::Tick k) {
   sent_ = SentEvents{};
   sent_.tick.tick = k + 1;
   sent_.tick.final_tick = true;
+  sent_.tick.run_id = run_id_;
   bus_.publish(sent_.tick);
   summary_.end_tick = k;
   const double window_hours = core::seconds_from_ticks(config_.window_ticks) / 3600.0;

@@ -31,7 +31,8 @@ class Loader {
 
   void check_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& prefix) const {
     for (const auto& entry : map) {
-      const auto key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) fail(line_of(entry.first), prefix + "(key)", "a key must be a plain name");
+      const auto key = entry.first.Scalar();
       if (known.count(key) == 0U) {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -146,7 +147,13 @@ class Loader {
 }  // namespace
 
 core::Yard load_yard_text(const std::string& text, const std::string& source_name) {
-  return Loader(source_name).load(text);
+  try {
+    return Loader(source_name).load(text);
+  } catch (const YAML::Exception& e) {
+    // Whatever yaml-cpp refuses that the loader did not foresee (found by tests/fuzz) still
+    // names the file and the line.
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg);
+  }
 }
 
 core::Yard load_yard_file(const std::string& path) {

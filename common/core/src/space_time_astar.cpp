@@ -134,13 +134,14 @@ PathPlan SpaceTimeAStar::plan(const Yard& yard_, const PathQuery& q, const Reser
     if (rel >= horizon) continue;
     const int next_rel = rel + 1;
     const Tick next_tick = tick + 1;
-    auto push = [&](int next) {
+    // A copy: clang 14 cannot capture a structured binding.
+    auto push = [&, parent = index](int next) {
       std::uint32_t& mark = seen(next, next_rel);
       if (mark == generation_) return;
       const int nh = h_of(next);
       if (nh >= kUnreachable) return;
       mark = generation_;
-      arena_.push_back({next, next_rel, index});
+      arena_.push_back({next, next_rel, parent});
       open.emplace(next_rel + nh, nh, next, next_rel, static_cast<int>(arena_.size() - 1));
     };
     if (node == offroad_) {

@@ -4,6 +4,28 @@
 
 namespace yard::core {
 
+bool legal_step(const Yard& yard, const VehicleState& before, const VehicleState& after) {
+  const bool on_road_before = is_on_road(before);
+  const bool on_road_now = is_on_road(after);
+  const auto stations = yard.stations().size();
+  if (on_road_before && on_road_now) return before.cell == after.cell || yard.can_move(before.cell, after.cell);
+  if (on_road_before && is_inside(after)) {
+    return after.station < stations && before.cell == yard.station(after.station).gate;
+  }
+  if (is_inside(before) && after.status == VehicleStatus::stranded && after.station == before.station) return true;
+  if (is_inside(before) && on_road_now) {
+    return before.station < stations && after.cell == yard.station(before.station).exit;
+  }
+  if (before.status == VehicleStatus::waiting_outside && on_road_now) return after.cell == yard.entrance();
+  if (on_road_before && after.status == VehicleStatus::exited) return before.cell == yard.exit();
+  if (is_inside(before) && is_inside(after)) return before.station == after.station;
+  return true;
+}
+
+bool legal_first_state(const Yard& yard, const VehicleState& first) {
+  return first.status == VehicleStatus::waiting_outside || (is_on_road(first) && first.cell == yard.entrance());
+}
+
 StationStatus next_station_status(const Yard& yard, StationId id, const StationStatus& previous,
                                   const std::vector<VehicleState>& vehicles, Tick tick) {
   const Station& station = yard.station(id);

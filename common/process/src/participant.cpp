@@ -74,10 +74,11 @@ std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& optio
   return transport::make_bus(options.transport, bus);
 }
 
-core::RunConfig join_run(transport::Bus& bus, const ParticipantOptions& options, const core::Yard& yard,
-                         std::optional<core::PolicyKind> policy, std::optional<std::uint64_t> seed) {
+transport::Received<core::RunConfig> join_run(transport::Bus& bus, const ParticipantOptions& options,
+                                              const core::Yard& yard, std::optional<core::PolicyKind> policy,
+                                              std::optional<std::uint64_t> seed) {
   auto run = transport::await_run_config(bus, options.join_timeout);
-  if (const auto diff = transport::run_mismatch(run, yard, policy, seed); !diff.empty()) {
+  if (const auto diff = transport::run_mismatch(run.sample, yard, policy, seed); !diff.empty()) {
     throw RunMismatch("refusing to run: " + diff);
   }
   return run;

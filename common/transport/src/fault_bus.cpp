@@ -61,7 +61,7 @@ std::uint64_t stable_hash(const std::string& text) {
 /// A sample held back: released on the next take (reorder) or once `release_tick` was seen.
 template <typename T>
 struct Held {
-  T sample;
+  Received<T> sample;
   core::Tick release_tick;  ///< -1: release on the next take
 };
 
@@ -79,14 +79,18 @@ class FaultBus final : public Bus {
   void publish(const core::StationStatus& s) override { inner_->publish(s); }
   void publish(const core::ParticipantStatus& s) override { inner_->publish(s); }
 
-  void take(std::vector<core::RunConfig>& out) override { take_with_faults(out, std::get<0>(held_)); }
-  void take(std::vector<core::TickMessage>& out) override { take_with_faults(out, std::get<1>(held_)); }
-  void take(std::vector<core::Arrival>& out) override { take_with_faults(out, std::get<2>(held_)); }
-  void take(std::vector<core::TaskCompletion>& out) override { take_with_faults(out, std::get<3>(held_)); }
-  void take(std::vector<core::InspectionFailure>& out) override { take_with_faults(out, std::get<4>(held_)); }
-  void take(std::vector<core::VehicleState>& out) override { take_with_faults(out, std::get<5>(held_)); }
-  void take(std::vector<core::StationStatus>& out) override { take_with_faults(out, std::get<6>(held_)); }
-  void take(std::vector<core::ParticipantStatus>& out) override { take_with_faults(out, std::get<7>(held_)); }
+  void receive(std::vector<Received<core::RunConfig>>& out) override { take_with_faults(out, std::get<0>(held_)); }
+  void receive(std::vector<Received<core::TickMessage>>& out) override { take_with_faults(out, std::get<1>(held_)); }
+  void receive(std::vector<Received<core::Arrival>>& out) override { take_with_faults(out, std::get<2>(held_)); }
+  void receive(std::vector<Received<core::TaskCompletion>>& out) override { take_with_faults(out, std::get<3>(held_)); }
+  void receive(std::vector<Received<core::InspectionFailure>>& out) override {
+    take_with_faults(out, std::get<4>(held_));
+  }
+  void receive(std::vector<Received<core::VehicleState>>& out) override { take_with_faults(out, std::get<5>(held_)); }
+  void receive(std::vector<Received<core::StationStatus>>& out) override { take_with_faults(out, std::get<6>(held_)); }
+  void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
+    take_with_faults(out, std::get<7>(held_));
+  }
 
   [[nodiscard]] std::size_t matched_readers() const override { return inner_->matched_readers(); }
   [[nodiscard]] std::size_t matched_writers() const override { return inner_->matched_writers(); }
@@ -109,15 +113,15 @@ class FaultBus final : public Bus {
   double draw() { return static_cast<double>(random_() >> 11) * 0x1.0p-53; }
 
   template <typename T>
-  void take_with_faults(std::vector<T>& out, std::deque<Held<T>>& held) {
-    std::vector<T> fresh;
-    inner_->take(fresh);
+  void take_with_faults(std::vector<Received<T>>& out, std::deque<Held<T>>& held) {
+    std::vector<Received<T>> fresh;
+    inner_->receive(fresh);
     if constexpr (std::is_same_v<T, core::TickMessage>) {
       // Time is the newest Tick on the wire, faults or not: a delayed Tick must not stop it.
-      for (const auto& t : fresh) newest_tick_ = std::max(newest_tick_, t.tick);
+      for (const auto& t : fresh) newest_tick_ = std::max(newest_tick_, t.sample.tick);
     }
     // Held samples due now go after this take's fresh ones: they arrive late.
-    std::vector<T> due;
+    std::vector<Received<T>> due;
     std::erase_if(held, [&](Held<T>& h) {
       if (h.release_tick >= 0 && newest_tick_ < h.release_tick) return false;
       due.push_back(std::move(h.sample));

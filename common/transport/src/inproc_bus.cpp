@@ -16,10 +16,11 @@ namespace yard::transport {
 
 namespace {
 
-using Inbox =
-    std::tuple<std::vector<core::RunConfig>, std::vector<core::TickMessage>, std::vector<core::Arrival>,
-               std::vector<core::TaskCompletion>, std::vector<core::InspectionFailure>, std::vector<core::VehicleState>,
-               std::vector<core::StationStatus>, std::vector<core::ParticipantStatus>>;
+template <typename T>
+using Queue = std::vector<Received<T>>;
+using Inbox = std::tuple<Queue<core::RunConfig>, Queue<core::TickMessage>, Queue<core::Arrival>,
+                         Queue<core::TaskCompletion>, Queue<core::InspectionFailure>, Queue<core::VehicleState>,
+                         Queue<core::StationStatus>, Queue<core::ParticipantStatus>>;
 
 }  // namespace
 
@@ -27,13 +28,13 @@ using Inbox =
 /// of every instance of RunConfig, VehicleState and StationStatus, handed to late joiners.
 template <typename T>
 struct History {
-  std::map<std::uint64_t, std::deque<T>> by_key;
-  void keep(std::uint64_t key, const T& sample, int depth) {
+  std::map<std::uint64_t, std::deque<Received<T>>> by_key;
+  void keep(std::uint64_t key, const Received<T>& sample, int depth) {
     auto& samples = by_key[key];
     samples.push_back(sample);
     while (samples.size() > static_cast<std::size_t>(depth)) samples.pop_front();
   }
-  void replay(std::vector<T>& into) const {
+  void replay(std::vector<Received<T>>& into) const {
     for (const auto& [key, samples] : by_key) into.insert(into.end(), samples.begin(), samples.end());
   }
 };
@@ -48,14 +49,16 @@ struct InprocNetwork::State {
   std::condition_variable arrived;
   std::vector<std::shared_ptr<Inbox>> inboxes;
   std::mt19937_64 shuffle{0};
+  SenderId last_sender = 0;
 };
 
 namespace {
 
 class InprocBus final : public Bus {
  public:
-  InprocBus(std::shared_ptr<InprocNetwork> network, InprocNetwork::State& state, std::shared_ptr<Inbox> inbox)
-      : network_(std::move(network)), state_(state), inbox_(std::move(inbox)) {}
+  InprocBus(std::shared_ptr<InprocNetwork> network, InprocNetwork::State& state, std::shared_ptr<Inbox> inbox,
+            SenderId self)
+      : network_(std::move(network)), state_(state), inbox_(std::move(inbox)), self_(self) {}
   ~InprocBus() override {
     std::lock_guard lock(state_.mutex);
     auto& boxes = state_.inboxes;
@@ -79,14 +82,14 @@ class InprocBus final : public Bus {
     deliver(s);
   }
 
-  void take(std::vector<core::RunConfig>& out) override { collect(out); }
-  void take(std::vector<core::TickMessage>& out) override { collect(out); }
-  void take(std::vector<core::Arrival>& out) override { collect(out); }
-  void take(std::vector<core::TaskCompletion>& out) override { collect(out); }
-  void take(std::vector<core::InspectionFailure>& out) override { collect(out); }
-  void take(std::vector<core::VehicleState>& out) override { collect(out); }
-  void take(std::vector<core::StationStatus>& out) override { collect(out); }
-  void take(std::vector<core::ParticipantStatus>& out) override { collect(out); }
+  void receive(Queue<core::RunConfig>& out) override { collect(out); }
+  void receive(Queue<core::TickMessage>& out) override { collect(out); }
+  void receive(Queue<core::Arrival>& out) override { collect(out); }
+  void receive(Queue<core::TaskCompletion>& out) override { collect(out); }
+  void receive(Queue<core::InspectionFailure>& out) override { collect(out); }
+  void receive(Queue<core::VehicleState>& out) override { collect(out); }
+  void receive(Queue<core::StationStatus>& out) override { collect(out); }
+  void receive(Queue<core::ParticipantStatus>& out) override { collect(out); }
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
     deliver(s);
@@ -109,31 +112,32 @@ class InprocBus final : public Bus {
   void deliver(const T& sample) {
     {
       std::lock_guard lock(state_.mutex);
-      remember(sample);
-      for (auto& box : state_.inboxes) std::get<std::vector<T>>(*box).push_back(sample);
+      const Received<T> received{sample, self_};
+      remember(received);
+      for (auto& box : state_.inboxes) std::get<Queue<T>>(*box).push_back(received);
     }
     state_.arrived.notify_all();
   }
 
   template <typename T>
-  void collect(std::vector<T>& out) {
+  void collect(Queue<T>& out) {
     std::lock_guard lock(state_.mutex);
-    auto& queue = std::get<std::vector<T>>(*inbox_);
+    auto& queue = std::get<Queue<T>>(*inbox_);
     if (state_.options.shuffle_seed) std::shuffle(queue.begin(), queue.end(), state_.shuffle);
     out.insert(out.end(), std::make_move_iterator(queue.begin()), std::make_move_iterator(queue.end()));
     queue.clear();
   }
 
-  void remember(const core::RunConfig& s) { state_.run_configs.keep(s.run_id, s, kConfigQos.depth); }
-  void remember(const core::VehicleState& s) { state_.vehicles.keep(s.vehicle, s, kStateQos.depth); }
-  void remember(const core::StationStatus& s) { state_.stations.keep(s.station, s, kStateQos.depth); }
-  void remember(const core::ParticipantStatus& s) {
+  void remember(const Received<core::RunConfig>& r) { state_.run_configs.keep(r.sample.run_id, r, kConfigQos.depth); }
+  void remember(const Received<core::VehicleState>& r) { state_.vehicles.keep(r.sample.vehicle, r, kStateQos.depth); }
+  void remember(const Received<core::StationStatus>& r) { state_.stations.keep(r.sample.station, r, kStateQos.depth); }
+  void remember(const Received<core::ParticipantStatus>& r) {
     core::Fnv1a key;
-    key.text(s.name);
-    state_.participants.keep(key.digest(), s, kStateQos.depth);
+    key.text(r.sample.name);
+    state_.participants.keep(key.digest(), r, kStateQos.depth);
   }
   template <typename T>
-  void remember(const T&) {}  // events are volatile
+  void remember(const Received<T>&) {}  // events are volatile
 
   bool pending() const {
     return std::apply([](const auto&... queues) { return (!queues.empty() || ...); }, *inbox_);
@@ -142,6 +146,7 @@ class InprocBus final : public Bus {
   std::shared_ptr<InprocNetwork> network_;  // keeps the shared state alive
   InprocNetwork::State& state_;
   std::shared_ptr<Inbox> inbox_;
+  SenderId self_;
 };
 
 }  // namespace
@@ -159,15 +164,17 @@ std::shared_ptr<InprocNetwork> InprocNetwork::create(InprocOptions options) {
 
 std::unique_ptr<Bus> InprocNetwork::join() {
   auto inbox = std::make_shared<Inbox>();
+  SenderId self = 0;
   {
     std::lock_guard lock(state_->mutex);
-    state_->run_configs.replay(std::get<std::vector<core::RunConfig>>(*inbox));
-    state_->vehicles.replay(std::get<std::vector<core::VehicleState>>(*inbox));
-    state_->stations.replay(std::get<std::vector<core::StationStatus>>(*inbox));
-    state_->participants.replay(std::get<std::vector<core::ParticipantStatus>>(*inbox));
+    state_->run_configs.replay(std::get<Queue<core::RunConfig>>(*inbox));
+    state_->vehicles.replay(std::get<Queue<core::VehicleState>>(*inbox));
+    state_->stations.replay(std::get<Queue<core::StationStatus>>(*inbox));
+    state_->participants.replay(std::get<Queue<core::ParticipantStatus>>(*inbox));
     state_->inboxes.push_back(inbox);
+    self = ++state_->last_sender;  // participants of one network never share an id
   }
-  return std::make_unique<InprocBus>(shared_from_this(), *state_, std::move(inbox));
+  return std::make_unique<InprocBus>(shared_from_this(), *state_, std::move(inbox), self);
 }
 
 }  // namespace yard::transport

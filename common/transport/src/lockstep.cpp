@@ -3,34 +3,113 @@
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <utility>
 
 namespace yard::transport {
 
+void LockstepInbox::join(const Received<core::RunConfig>& run) {
+  if (!validator_.joined()) validator_.join(run.sample, run.sender);
+}
+
+void LockstepInbox::rejected(Verdict verdict) {
+  if (verdict != Verdict::reject) return;
+  const auto& counts = validator_.counts();
+  for (std::size_t i = 0; i < kRejectionKinds; ++i) {
+    if (counts.by_reason[i] == reported_.by_reason[i]) continue;
+    reported_.by_reason[i] = counts.by_reason[i];
+    const auto n = counts.by_reason[i];
+    if (on_rejection && (n <= 10 || n % 1000 == 0)) {
+      on_rejection("dropped " + validator_.last_rejection() + " (" + std::to_string(n) + " so far)");
+    }
+  }
+}
+
+template <typename T>
+void LockstepInbox::hold(std::vector<Received<T>>& held, const Received<T>& r) {
+  // A host's claim comes within its first ticks; a sender that never claims is not waited for
+  // without bound.
+  constexpr std::size_t kMostHeld = 4096;
+  if (held.size() >= kMostHeld) {
+    validator_.count(Rejection::wrong_sender, "a sample held for a claim that never came");
+    held.erase(held.begin());
+    rejected(Verdict::reject);
+  }
+  held.push_back(r);
+}
+
+void LockstepInbox::handle(const Received<core::VehicleState>& r) {
+  const auto& s = r.sample;
+  const core::VehicleState* previous = nullptr;
+  if (auto it = vehicles_.find(s.tick - 1); it != vehicles_.end()) {
+    if (auto v = it->second.find(s.vehicle); v != it->second.end()) previous = &v->second;
+  }
+  bool first = false;
+  if (auto it = arrivals_.find(s.tick); it != arrivals_.end()) first = it->second.count(s.vehicle) != 0U;
+  const Verdict verdict = validator_.check(r, previous, first);
+  if (verdict == Verdict::accept) vehicles_[s.tick][s.vehicle] = s;
+  if (verdict == Verdict::hold) hold(held_states_, r);
+  rejected(verdict);
+}
+
+void LockstepInbox::handle(const Received<core::StationStatus>& r) {
+  const Verdict verdict = validator_.check(r);
+  if (verdict == Verdict::accept) stations_[r.sample.tick][r.sample.station] = r.sample;
+  if (verdict == Verdict::hold) hold(held_statuses_, r);
+  rejected(verdict);
+}
+
 void LockstepInbox::poll() {
-  std::vector<core::RunConfig> configs;
-  bus_.take(configs);
-  run_configs_.insert(run_configs_.end(), configs.begin(), configs.end());
-  std::vector<core::TickMessage> ticks;
-  bus_.take(ticks);
-  for (auto& t : ticks) ticks_[t.tick] = t;
-  std::vector<core::Arrival> arrivals;
-  bus_.take(arrivals);
-  for (auto& a : arrivals) arrivals_[a.tick][a.vehicle] = a;
-  std::vector<core::TaskCompletion> completions;
-  bus_.take(completions);
-  for (auto& c : completions) completions_[c.tick][c.vehicle] = c;
-  std::vector<core::InspectionFailure> failures;
-  bus_.take(failures);
-  for (auto& f : failures) failures_[f.tick][f.vehicle] = f;
-  std::vector<core::VehicleState> states;
-  bus_.take(states);
-  for (auto& v : states) vehicles_[v.tick][v.vehicle] = std::move(v);
-  std::vector<core::StationStatus> statuses;
-  bus_.take(statuses);
-  for (auto& s : statuses) stations_[s.tick][s.station] = std::move(s);
-  // Hosts do not use other hosts' presence, but an untaken sample keeps every wait awake.
-  std::vector<core::ParticipantStatus> presence;
-  bus_.take(presence);
+  std::vector<Received<core::RunConfig>> configs;
+  bus_.receive(configs);
+  for (const auto& c : configs) {
+    if (!validator_.joined()) validator_.join(c.sample, c.sender);
+    rejected(validator_.check(c));
+  }
+  // Claims first, so that a host's first states find its claim in the same poll.
+  std::vector<Received<core::ParticipantStatus>> presence;
+  bus_.receive(presence);
+  for (const auto& p : presence) rejected(validator_.check(p));
+  if (!validator_.joined()) return;  // the rest waits on the bus for the run
+  std::vector<Received<core::TickMessage>> ticks;
+  bus_.receive(ticks);
+  // Oldest first: Tick k+1 is only plausible once Tick k has been seen.
+  std::sort(ticks.begin(), ticks.end(), [](const auto& a, const auto& b) { return a.sample.tick < b.sample.tick; });
+  for (const auto& t : ticks) {
+    const Verdict verdict = validator_.check(t);
+    if (verdict == Verdict::accept) {
+      ticks_[t.sample.tick] = t.sample;
+      validator_.saw_tick(t.sample.tick);
+    }
+    rejected(verdict);
+  }
+  auto events = [this](auto& by_tick, auto& received) {
+    bus_.receive(received);
+    for (const auto& e : received) {
+      const Verdict verdict = validator_.check(e);
+      if (verdict == Verdict::accept) by_tick[e.sample.tick][e.sample.vehicle] = e.sample;
+      rejected(verdict);
+    }
+  };
+  std::vector<Received<core::Arrival>> arrivals;
+  events(arrivals_, arrivals);
+  std::vector<Received<core::TaskCompletion>> completions;
+  events(completions_, completions);
+  std::vector<Received<core::InspectionFailure>> failures;
+  events(failures_, failures);
+  // Held samples first: they are older.
+  auto held_states = std::exchange(held_states_, {});
+  for (const auto& r : held_states) handle(r);
+  auto held_statuses = std::exchange(held_statuses_, {});
+  for (const auto& r : held_statuses) handle(r);
+  std::vector<Received<core::VehicleState>> states;
+  bus_.receive(states);
+  // By tick, so that each state finds the state of the tick before when both came at once.
+  std::stable_sort(states.begin(), states.end(),
+                   [](const auto& a, const auto& b) { return a.sample.tick < b.sample.tick; });
+  for (const auto& r : states) handle(r);
+  std::vector<Received<core::StationStatus>> statuses;
+  bus_.receive(statuses);
+  for (const auto& r : statuses) handle(r);
 }
 
 std::optional<core::TickMessage> LockstepInbox::tick(core::Tick k) const {
@@ -123,6 +202,17 @@ core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) con
 
 void LockstepInbox::forget_before(core::Tick k) {
   auto drop = [k](auto& by_tick) { by_tick.erase(by_tick.begin(), by_tick.lower_bound(k - 1)); };
+  // A held sample whose tick is over never found a claimant: it came from an impostor.
+  auto expire = [&](auto& held) {
+    const auto before = held.size();
+    std::erase_if(held, [k](const auto& r) { return r.sample.tick < k - 1; });
+    for (auto n = held.size(); n < before; ++n) {
+      validator_.count(Rejection::wrong_sender, "a sample of a past tick from a participant that claimed nothing");
+    }
+    if (held.size() < before) rejected(Verdict::reject);
+  };
+  expire(held_states_);
+  expire(held_statuses_);
   drop(ticks_);
   drop(arrivals_);
   drop(completions_);
@@ -157,11 +247,11 @@ void Presence::decided(core::Tick k, std::uint64_t run_id) {
   bus_.publish(status_);
 }
 
-core::RunConfig await_run_config(Bus& bus, std::chrono::milliseconds timeout) {
+Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::vector<core::RunConfig> configs;
+  std::vector<Received<core::RunConfig>> configs;
   while (true) {
-    bus.take(configs);
+    bus.receive(configs);
     if (!configs.empty()) return configs.back();
     if (std::chrono::steady_clock::now() >= deadline) {
       throw std::runtime_error("no RunConfig from yardsim on " + bus.transport() + " within " +

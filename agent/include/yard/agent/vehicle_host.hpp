@@ -50,6 +50,13 @@ struct VehicleHostConfig {
 class VehicleHost {
  public:
   VehicleHost(const core::Yard& yard, transport::Bus& bus, VehicleHostConfig config);
+  /// Joins the run of a RunConfig taken before the host existed (process::join_run); without
+  /// it the host joins the first RunConfig it receives.
+  void join(const transport::Received<core::RunConfig>& run) { inbox_.join(run); }
+  /// Where each dropped sample is reported (rate-limited); see transport::LockstepInbox.
+  void on_rejection(std::function<void(const std::string&)> report) { inbox_.on_rejection = std::move(report); }
+  /// Received samples dropped by validation, by reason.
+  [[nodiscard]] const transport::RejectionCounts& rejections() const { return inbox_.rejections(); }
   /// Decides and publishes tick k for every active agent if Tick k and its events are here.
   bool step(core::Tick k);
   [[nodiscard]] bool finished() const { return finished_; }

@@ -58,32 +58,33 @@ core::RunConfig from_c(const yard_RunConfig& in) {
 }
 
 yard_Tick to_c(const core::TickMessage& in) {
-  return yard_Tick{in.tick, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick};
+  return yard_Tick{in.tick, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick, in.run_id};
 }
 
 core::TickMessage from_c(const yard_Tick& in) {
-  return core::TickMessage{in.number, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick};
+  return core::TickMessage{in.number,     in.arrivals, in.completions, in.failures, in.vehicles_expected,
+                           in.final_tick, in.run_id};
 }
 
 yard_Arrival to_c(const core::Arrival& in) {
-  return yard_Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro};
+  return yard_Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro, in.run_id};
 }
 core::Arrival from_c(const yard_Arrival& in) {
-  return core::Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro};
+  return core::Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro, in.run_id};
 }
 
 yard_TaskCompletion to_c(const core::TaskCompletion& in) {
-  return yard_TaskCompletion{in.vehicle, in.station, in.tick};
+  return yard_TaskCompletion{in.vehicle, in.station, in.tick, in.run_id};
 }
 core::TaskCompletion from_c(const yard_TaskCompletion& in) {
-  return core::TaskCompletion{in.vehicle, in.station, in.tick};
+  return core::TaskCompletion{in.vehicle, in.station, in.tick, in.run_id};
 }
 
 yard_InspectionFailure to_c(const core::InspectionFailure& in) {
-  return yard_InspectionFailure{in.vehicle, in.station, in.tick};
+  return yard_InspectionFailure{in.vehicle, in.station, in.tick, in.run_id};
 }
 core::InspectionFailure from_c(const yard_InspectionFailure& in) {
-  return core::InspectionFailure{in.vehicle, in.station, in.tick};
+  return core::InspectionFailure{in.vehicle, in.station, in.tick, in.run_id};
 }
 
 yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cells) {
@@ -112,6 +113,7 @@ yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cel
   out.plan_blocked = in.plan_blocked;
   out.priority_micro = in.priority_micro;
   out.plan_hash = in.plan_hash;
+  out.run_id = in.run_id;
   return out;
 }
 
@@ -140,6 +142,7 @@ core::VehicleState from_c(const yard_VehicleState& in) {
   out.plan_blocked = in.plan_blocked;
   out.priority_micro = in.priority_micro;
   out.plan_hash = in.plan_hash;
+  out.run_id = in.run_id;
   return out;
 }
 
@@ -155,6 +158,7 @@ yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant
   out.capacity = in.capacity;
   out.occupants = borrow<dds_sequence_yard_Occupant>(occupants_buffer);
   out.admitted = borrow<dds_sequence_yard_Occupant>(admitted_buffer);
+  out.run_id = in.run_id;
   return out;
 }
 
@@ -165,6 +169,7 @@ core::StationStatus from_c(const yard_StationStatus& in) {
   out.capacity = in.capacity;
   out.occupants = occupants(in.occupants);
   out.admitted = occupants(in.admitted);
+  out.run_id = in.run_id;
   return out;
 }
 

@@ -78,6 +78,8 @@ struct Endpoint {
   dds_entity_t writer = 0;
   dds_entity_t reader = 0;
   dds_entity_t condition = 0;
+  // Publication handle -> sending participant; looked up once per matched writer.
+  std::map<dds_instance_handle_t, SenderId> senders;
 };
 
 class CycloneBus final : public Bus {
@@ -148,14 +150,20 @@ class CycloneBus final : public Bus {
     write(station_, &c, "StationStatus");
   }
 
-  void take(std::vector<core::RunConfig>& out) override { take_all<yard_RunConfig>(run_config_, out); }
-  void take(std::vector<core::TickMessage>& out) override { take_all<yard_Tick>(tick_, out); }
-  void take(std::vector<core::Arrival>& out) override { take_all<yard_Arrival>(arrival_, out); }
-  void take(std::vector<core::TaskCompletion>& out) override { take_all<yard_TaskCompletion>(completion_, out); }
-  void take(std::vector<core::InspectionFailure>& out) override { take_all<yard_InspectionFailure>(failure_, out); }
-  void take(std::vector<core::VehicleState>& out) override { take_all<yard_VehicleState>(vehicle_, out); }
-  void take(std::vector<core::StationStatus>& out) override { take_all<yard_StationStatus>(station_, out); }
-  void take(std::vector<core::ParticipantStatus>& out) override {
+  void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<yard_RunConfig>(run_config_, out); }
+  void receive(std::vector<Received<core::TickMessage>>& out) override { take_all<yard_Tick>(tick_, out); }
+  void receive(std::vector<Received<core::Arrival>>& out) override { take_all<yard_Arrival>(arrival_, out); }
+  void receive(std::vector<Received<core::TaskCompletion>>& out) override {
+    take_all<yard_TaskCompletion>(completion_, out);
+  }
+  void receive(std::vector<Received<core::InspectionFailure>>& out) override {
+    take_all<yard_InspectionFailure>(failure_, out);
+  }
+  void receive(std::vector<Received<core::VehicleState>>& out) override { take_all<yard_VehicleState>(vehicle_, out); }
+  void receive(std::vector<Received<core::StationStatus>>& out) override {
+    take_all<yard_StationStatus>(station_, out);
+  }
+  void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
     take_all<yard_ParticipantStatus>(participant_status_, out);
   }
   void publish(const core::ParticipantStatus& s) override {
@@ -208,7 +216,9 @@ class CycloneBus final : public Bus {
     dds_qos_t* qos = make_qos(q);
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
     if (e.topic >= 0) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
-    if (e.topic >= 0 && e.writer >= 0) e.reader = dds_create_reader(participant_, e.topic, qos, nullptr);
+    dds_qos_t* reader_qos = make_qos(q.for_reader());
+    if (e.topic >= 0 && e.writer >= 0) e.reader = dds_create_reader(participant_, e.topic, reader_qos, nullptr);
+    dds_delete_qos(reader_qos);
     dds_delete_qos(qos);
     check(e.topic, std::string("cannot create topic ") + name);
     check(e.writer, std::string("cannot create the writer of ") + name);
@@ -223,8 +233,21 @@ class CycloneBus final : public Bus {
     if (rc < 0) fail(std::string("cannot write ") + name, rc);
   }
 
+  // The participant GUID of a matched writer; 0 if Cyclone no longer knows it.
+  static SenderId sender_of(Endpoint& e, dds_instance_handle_t publication) {
+    auto it = e.senders.find(publication);
+    if (it != e.senders.end()) return it->second;
+    SenderId sender = 0;
+    if (dds_builtintopic_endpoint_t* writer = dds_get_matched_publication_data(e.reader, publication)) {
+      sender = sender_from_guid_prefix(writer->participant_key.v);
+      dds_builtintopic_free_endpoint(writer);
+    }
+    if (sender != 0) e.senders.emplace(publication, sender);
+    return sender;
+  }
+
   template <typename C, typename Domain>
-  void take_all(const Endpoint& e, std::vector<Domain>& out) {
+  void take_all(Endpoint& e, std::vector<Received<Domain>>& out) {
     constexpr std::size_t kBatch = 64;
     void* samples[kBatch];
     dds_sample_info_t infos[kBatch];
@@ -233,7 +256,10 @@ class CycloneBus final : public Bus {
       const dds_return_t n = dds_take(e.reader, samples, infos, kBatch, kBatch);
       if (n < 0) fail("take", n);
       for (dds_return_t i = 0; i < n; ++i) {
-        if (infos[i].valid_data) out.push_back(cyclonedds::from_c(*static_cast<const C*>(samples[i])));
+        if (infos[i].valid_data) {
+          out.push_back(
+              {cyclonedds::from_c(*static_cast<const C*>(samples[i])), sender_of(e, infos[i].publication_handle)});
+        }
       }
       if (n > 0) dds_return_loan(e.reader, samples, n);
       if (static_cast<std::size_t>(n) < kBatch) break;

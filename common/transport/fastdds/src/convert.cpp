@@ -68,12 +68,13 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.failures(in.failures);
   out.vehicles_expected(in.vehicles_expected);
   out.final_tick(in.final_tick);
+  out.run_id(in.run_id);
   return out;
 }
 
 core::TickMessage from_dds(const ::yard::Tick& in) {
-  return core::TickMessage{in.number(),   in.arrivals(),          in.completions(),
-                           in.failures(), in.vehicles_expected(), in.final_tick()};
+  return core::TickMessage{in.number(),     in.arrivals(), in.completions(), in.failures(), in.vehicles_expected(),
+                           in.final_tick(), in.run_id()};
 }
 
 ::yard::Arrival to_dds(const core::Arrival& in) {
@@ -82,11 +83,12 @@ core::TickMessage from_dds(const ::yard::Tick& in) {
   out.tick(in.tick);
   out.charge_need(in.charge_need);
   out.trust_micro(in.trust_micro);
+  out.run_id(in.run_id);
   return out;
 }
 
 core::Arrival from_dds(const ::yard::Arrival& in) {
-  return core::Arrival{in.vehicle(), in.tick(), in.charge_need(), in.trust_micro()};
+  return core::Arrival{in.vehicle(), in.tick(), in.charge_need(), in.trust_micro(), in.run_id()};
 }
 
 ::yard::TaskCompletion to_dds(const core::TaskCompletion& in) {
@@ -94,11 +96,12 @@ core::Arrival from_dds(const ::yard::Arrival& in) {
   out.vehicle(in.vehicle);
   out.station(in.station);
   out.tick(in.tick);
+  out.run_id(in.run_id);
   return out;
 }
 
 core::TaskCompletion from_dds(const ::yard::TaskCompletion& in) {
-  return core::TaskCompletion{in.vehicle(), in.station(), in.tick()};
+  return core::TaskCompletion{in.vehicle(), in.station(), in.tick(), in.run_id()};
 }
 
 ::yard::InspectionFailure to_dds(const core::InspectionFailure& in) {
@@ -106,11 +109,12 @@ core::TaskCompletion from_dds(const ::yard::TaskCompletion& in) {
   out.vehicle(in.vehicle);
   out.station(in.station);
   out.tick(in.tick);
+  out.run_id(in.run_id);
   return out;
 }
 
 core::InspectionFailure from_dds(const ::yard::InspectionFailure& in) {
-  return core::InspectionFailure{in.vehicle(), in.station(), in.tick()};
+  return core::InspectionFailure{in.vehicle(), in.station(), in.tick(), in.run_id()};
 }
 
 ::yard::VehicleState to_dds(const core::VehicleState& in) {
@@ -138,6 +142,7 @@ core::InspectionFailure from_dds(const ::yard::InspectionFailure& in) {
   out.plan_blocked(in.plan_blocked);
   out.priority_micro(in.priority_micro);
   out.plan_hash(in.plan_hash);
+  out.run_id(in.run_id);
   return out;
 }
 
@@ -166,6 +171,7 @@ core::VehicleState from_dds(const ::yard::VehicleState& in) {
   out.plan_blocked = in.plan_blocked();
   out.priority_micro = in.priority_micro();
   out.plan_hash = in.plan_hash();
+  out.run_id = in.run_id();
   return out;
 }
 
@@ -176,6 +182,7 @@ core::VehicleState from_dds(const ::yard::VehicleState& in) {
   out.capacity(in.capacity);
   out.occupants(occupants(in.occupants));
   out.admitted(occupants(in.admitted));
+  out.run_id(in.run_id);
   return out;
 }
 
@@ -186,6 +193,7 @@ core::StationStatus from_dds(const ::yard::StationStatus& in) {
   out.capacity = in.capacity();
   out.occupants = occupants(in.occupants());
   out.admitted = occupants(in.admitted());
+  out.run_id = in.run_id();
   return out;
 }
 

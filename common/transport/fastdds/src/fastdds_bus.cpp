@@ -113,14 +113,22 @@ class FastBus final : public Bus {
     write(station_, fastdds::to_dds(s), "StationStatus");
   }
 
-  void take(std::vector<core::RunConfig>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
-  void take(std::vector<core::TickMessage>& out) override { take_all<::yard::Tick>(tick_, out); }
-  void take(std::vector<core::Arrival>& out) override { take_all<::yard::Arrival>(arrival_, out); }
-  void take(std::vector<core::TaskCompletion>& out) override { take_all<::yard::TaskCompletion>(completion_, out); }
-  void take(std::vector<core::InspectionFailure>& out) override { take_all<::yard::InspectionFailure>(failure_, out); }
-  void take(std::vector<core::VehicleState>& out) override { take_all<::yard::VehicleState>(vehicle_, out); }
-  void take(std::vector<core::StationStatus>& out) override { take_all<::yard::StationStatus>(station_, out); }
-  void take(std::vector<core::ParticipantStatus>& out) override {
+  void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
+  void receive(std::vector<Received<core::TickMessage>>& out) override { take_all<::yard::Tick>(tick_, out); }
+  void receive(std::vector<Received<core::Arrival>>& out) override { take_all<::yard::Arrival>(arrival_, out); }
+  void receive(std::vector<Received<core::TaskCompletion>>& out) override {
+    take_all<::yard::TaskCompletion>(completion_, out);
+  }
+  void receive(std::vector<Received<core::InspectionFailure>>& out) override {
+    take_all<::yard::InspectionFailure>(failure_, out);
+  }
+  void receive(std::vector<Received<core::VehicleState>>& out) override {
+    take_all<::yard::VehicleState>(vehicle_, out);
+  }
+  void receive(std::vector<Received<core::StationStatus>>& out) override {
+    take_all<::yard::StationStatus>(station_, out);
+  }
+  void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
     take_all<::yard::ParticipantStatus>(participant_status_, out);
   }
   void publish(const core::ParticipantStatus& s) override {
@@ -188,7 +196,7 @@ class FastBus final : public Bus {
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
     if (e.writer == nullptr) throw TransportError(std::string("[fastdds] cannot create the writer of ") + name);
     dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
-    apply(reader_qos, q);
+    apply(reader_qos, q.for_reader());
     e.reader = subscriber_->create_datareader(e.topic, reader_qos);
     if (e.reader == nullptr) throw TransportError(std::string("[fastdds] cannot create the reader of ") + name);
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
@@ -204,11 +212,14 @@ class FastBus final : public Bus {
   }
 
   template <typename Sample, typename PubSubType, typename Domain>
-  void take_all(Endpoint<PubSubType>& e, std::vector<Domain>& out) {
+  void take_all(Endpoint<PubSubType>& e, std::vector<Received<Domain>>& out) {
     Sample sample;
     dds::SampleInfo info;
     while (e.reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) out.push_back(fastdds::from_dds(sample));
+      // The publication handle is the writer's GUID; its first 12 bytes, the participant's.
+      if (info.valid_data) {
+        out.push_back({fastdds::from_dds(sample), sender_from_guid_prefix(info.publication_handle.value)});
+      }
     }
   }
 

@@ -10,6 +10,7 @@
 
 #include "yard/core/messages.hpp"
 #include "yard/transport/fault_bus.hpp"
+#include "yard/transport/validation.hpp"
 
 namespace yard::sim {
 
@@ -45,6 +46,9 @@ struct RunSummary {
   /// Injected faults (--drop ...) on the participants of this process: samples received,
   /// and how many of them were dropped, duplicated, reordered, delayed.
   transport::FaultCounts faults;
+  /// Received samples that failed validation and were dropped, by reason: at the world and,
+  /// for a run in one process, at every participant.
+  transport::RejectionCounts rejected;
   double tick_p50_ms = 0.0;  ///< wall time of one lockstep tick at the world (runs in processes)
   double tick_p99_ms = 0.0;
   double state_bytes_per_vehicle_tick = 0.0;  ///< VehicleState payload, estimated from the XCDR1 layout

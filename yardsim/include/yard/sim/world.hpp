@@ -13,6 +13,7 @@
 #include "yard/sim/summary.hpp"
 #include "yard/sim/trace.hpp"
 #include "yard/transport/bus.hpp"
+#include "yard/transport/validation.hpp"
 
 namespace yard::sim {
 
@@ -120,6 +121,8 @@ class World {
   };
   SentEvents sent_;
   core::Tick measured_ticks_ = 0;
+  std::uint64_t run_id_ = 0;
+  transport::MessageValidator validator_;
 };
 
 }  // namespace yard::sim

@@ -48,6 +48,7 @@ struct Arrival {
   Tick tick = 0;
   Tick charge_need = 0;          ///< ticks of charging to reach 100 %
   std::int32_t trust_micro = 0;  ///< trust score in millionths, uniform in [0, 10'000'000]
+  std::uint64_t run_id = 0;      ///< RunConfig::run_id of the run it belongs to
   friend bool operator==(const Arrival&, const Arrival&) = default;
 };
 
@@ -56,6 +57,7 @@ struct TaskCompletion {
   VehicleId vehicle = 0;
   StationId station = kNoStation;
   Tick tick = 0;
+  std::uint64_t run_id = 0;  ///< RunConfig::run_id of the run it belongs to
   friend bool operator==(const TaskCompletion&, const TaskCompletion&) = default;
 };
 
@@ -64,6 +66,7 @@ struct InspectionFailure {
   VehicleId vehicle = 0;
   StationId station = kNoStation;
   Tick tick = 0;
+  std::uint64_t run_id = 0;  ///< RunConfig::run_id of the run it belongs to
   friend bool operator==(const InspectionFailure&, const InspectionFailure&) = default;
 };
 
@@ -76,6 +79,7 @@ struct TickMessage {
   std::uint32_t failures = 0;
   std::uint32_t vehicles_expected = 0;  ///< vehicle states that tick-1 carried
   bool final_tick = false;              ///< the run is over; participants stop after this
+  std::uint64_t run_id = 0;             ///< RunConfig::run_id of the run it belongs to
   friend bool operator==(const TickMessage&, const TickMessage&) = default;
 };
 
@@ -103,6 +107,7 @@ struct VehicleState {
   bool plan_blocked = false;             ///< the plan does not reach its goal yet: re-plan next tick
   std::int64_t priority_micro = 0;       ///< priority score (1) in millionths of a point
   std::uint64_t plan_hash = 0;           ///< hash of the snapshot the plan came from
+  std::uint64_t run_id = 0;              ///< RunConfig::run_id of the run it belongs to
   friend bool operator==(const VehicleState&, const VehicleState&) = default;
 };
 
@@ -119,6 +124,7 @@ struct StationStatus {
   std::uint16_t capacity = 0;
   std::vector<Occupant> occupants;  ///< vehicles inside, by vehicle id
   std::vector<Occupant> admitted;   ///< vehicles at or approaching the gate that may enter
+  std::uint64_t run_id = 0;         ///< RunConfig::run_id of the run it belongs to
   friend bool operator==(const StationStatus&, const StationStatus&) = default;
 };
 

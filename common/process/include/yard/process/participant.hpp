@@ -52,10 +52,12 @@ class RunMismatch : public std::runtime_error {
 
 /// Waits for yardsim's RunConfig and checks it against `yard` and, when given, the policy
 /// and seed this process was started with. Throws RunMismatch saying what differs, or
-/// std::runtime_error after the join timeout.
-core::RunConfig join_run(transport::Bus& bus, const ParticipantOptions& options, const core::Yard& yard,
-                         std::optional<core::PolicyKind> policy = std::nullopt,
-                         std::optional<std::uint64_t> seed = std::nullopt);
+/// std::runtime_error after the join timeout. The sender is yardsim's: hand the result to the
+/// host's join() so that it trusts lockstep samples from yardsim alone.
+transport::Received<core::RunConfig> join_run(transport::Bus& bus, const ParticipantOptions& options,
+                                              const core::Yard& yard,
+                                              std::optional<core::PolicyKind> policy = std::nullopt,
+                                              std::optional<std::uint64_t> seed = std::nullopt);
 
 /// Drive options with the idle timeout of `options`, warnings to `log`, `explain` saying
 /// what a stalled tick lacks and `resend` sending the host's recent samples again. `log`

@@ -5,12 +5,36 @@
 /// A Bus may be used from one thread at a time; different Bus objects are independent.
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "yard/core/messages.hpp"
 
 namespace yard::transport {
+
+/// Who sent a sample, as far as the receiving participant can tell senders apart: for DDS
+/// the sending participant's RTPS GUID prefix folded to 64 bits (one value for all its
+/// topics, and the same whichever vendor received it), for inproc the sending Bus. 0 means
+/// unknown. Not authentication: without DDS Security a participant can still lie about
+/// everything it sends, but it cannot send under another participant's id.
+using SenderId = std::uint64_t;
+
+/// The SenderId of a DDS participant from its 12-byte RTPS GUID prefix (FNV-1a; never 0).
+inline SenderId sender_from_guid_prefix(const unsigned char* prefix) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (int i = 0; i < 12; ++i) {
+    h ^= prefix[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h == 0 ? 1 : h;
+}
+
+template <typename T>
+struct Received {
+  T sample;
+  SenderId sender = 0;
+};
 
 class Bus {
  public:
@@ -28,16 +52,26 @@ class Bus {
   virtual void publish(const core::StationStatus& sample) = 0;
   virtual void publish(const core::ParticipantStatus& sample) = 0;
 
-  /// Appends every sample of the topic received since the last take, in the order this
-  /// participant received them (which callers must never let decide an outcome).
-  virtual void take(std::vector<core::RunConfig>& out) = 0;
-  virtual void take(std::vector<core::TickMessage>& out) = 0;
-  virtual void take(std::vector<core::Arrival>& out) = 0;
-  virtual void take(std::vector<core::TaskCompletion>& out) = 0;
-  virtual void take(std::vector<core::InspectionFailure>& out) = 0;
-  virtual void take(std::vector<core::VehicleState>& out) = 0;
-  virtual void take(std::vector<core::StationStatus>& out) = 0;
-  virtual void take(std::vector<core::ParticipantStatus>& out) = 0;
+  /// Appends every sample of the topic received since the last call, with its sender, in
+  /// the order this participant received them (which callers must never let decide an
+  /// outcome).
+  virtual void receive(std::vector<Received<core::RunConfig>>& out) = 0;
+  virtual void receive(std::vector<Received<core::TickMessage>>& out) = 0;
+  virtual void receive(std::vector<Received<core::Arrival>>& out) = 0;
+  virtual void receive(std::vector<Received<core::TaskCompletion>>& out) = 0;
+  virtual void receive(std::vector<Received<core::InspectionFailure>>& out) = 0;
+  virtual void receive(std::vector<Received<core::VehicleState>>& out) = 0;
+  virtual void receive(std::vector<Received<core::StationStatus>>& out) = 0;
+  virtual void receive(std::vector<Received<core::ParticipantStatus>>& out) = 0;
+
+  /// receive() without the senders.
+  template <typename T>
+  void take(std::vector<T>& out) {
+    std::vector<Received<T>> got;
+    receive(got);
+    out.reserve(out.size() + got.size());
+    for (auto& r : got) out.push_back(std::move(r.sample));
+  }
 
   /// Readers matched to this participant's writers, the least over its topics (a reader of
   /// this participant counts too). A run starts once it reaches the participant count, so

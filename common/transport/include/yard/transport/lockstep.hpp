@@ -13,17 +13,30 @@
 
 #include "yard/core/snapshot.hpp"
 #include "yard/transport/bus.hpp"
+#include "yard/transport/validation.hpp"
 
 namespace yard::transport {
 
+/// Every sample passes a MessageValidator first: what fails is dropped, counted and
+/// reported (rate-limited) through `on_rejection`, and never reaches a snapshot.
 class LockstepInbox {
  public:
-  explicit LockstepInbox(Bus& bus) : bus_(bus) {}
+  /// `bus` and `yard` must outlive the inbox.
+  LockstepInbox(Bus& bus, const core::Yard& yard) : bus_(bus), validator_(yard) {}
+
+  /// Joins the run of a RunConfig received before the inbox existed (process::join_run).
+  /// Without it, the inbox joins the first RunConfig it receives.
+  void join(const Received<core::RunConfig>& run);
+  [[nodiscard]] bool joined() const { return validator_.joined(); }
+  /// The run joined; run_id 0 before that.
+  [[nodiscard]] const core::RunConfig& run() const { return validator_.run(); }
+  /// Called with a line for the 1st to 10th rejection of each reason, then for every 1000th.
+  std::function<void(const std::string&)> on_rejection;
+  [[nodiscard]] const RejectionCounts& rejections() const { return validator_.counts(); }
 
   /// Takes everything the bus holds.
   void poll();
   [[nodiscard]] std::optional<core::TickMessage> tick(core::Tick k) const;
-  [[nodiscard]] const std::vector<core::RunConfig>& run_configs() const { return run_configs_; }
   /// True when Tick k and all the events it announces are here.
   [[nodiscard]] bool has_events_of(core::Tick k) const;
   /// States of tick t received so far (sorted by vehicle id, one per vehicle, newest kept).
@@ -42,8 +55,18 @@ class LockstepInbox {
   void forget_before(core::Tick k);
 
  private:
+  void handle(const Received<core::VehicleState>& r);
+  void handle(const Received<core::StationStatus>& r);
+  void rejected(Verdict verdict);
+  template <typename T>
+  void hold(std::vector<Received<T>>& held, const Received<T>& r);
+
   Bus& bus_;
-  std::vector<core::RunConfig> run_configs_;
+  MessageValidator validator_;
+  RejectionCounts reported_;
+  // States and statuses whose sender has not claimed their key yet, in arrival order.
+  std::vector<Received<core::VehicleState>> held_states_;
+  std::vector<Received<core::StationStatus>> held_statuses_;
   std::map<core::Tick, core::TickMessage> ticks_;
   // Keyed by vehicle: a sample sent again after a stall (see DriveOptions::resend) replaces
   // its first copy instead of counting twice.
@@ -150,8 +173,9 @@ void drive_ticks(Bus& bus, Step step, Finished finished, const DriveOptions& opt
 }
 
 /// Blocks until the run's RunConfig (transient-local) arrives on `bus`; throws
-/// std::runtime_error after `timeout`, naming the domain's silence.
-core::RunConfig await_run_config(Bus& bus, std::chrono::milliseconds timeout);
+/// std::runtime_error after `timeout`, naming the domain's silence. The sender is yardsim's,
+/// for LockstepInbox::join.
+Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout);
 
 /// What differs between the published run and this process's own settings, empty if they
 /// match. `policy` and `seed` are checked only when given.

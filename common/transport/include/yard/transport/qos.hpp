@@ -9,21 +9,29 @@ namespace yard::transport {
 struct TopicQos {
   bool reliable = true;
   bool transient_local = false;  ///< late joiners get the last samples of every instance
-  int depth = 1;                 ///< keep-last depth per instance
+  int depth = 1;                 ///< keep-last depth per instance (the writer's, for late joiners)
+  /// Keep-last depth per instance at readers. Deeper than the writer's for state topics: all
+  /// writers of a key share the reader's history, so a participant that floods a vehicle's
+  /// key would otherwise push the real sample out before it is taken.
+  int reader_depth = 1;
+  [[nodiscard]] constexpr TopicQos for_reader() const {
+    return TopicQos{reliable, transient_local, reader_depth, reader_depth};
+  }
 };
 
 /// VehicleState, StationStatus: the newest state per key matters, and a late joiner needs it.
 /// Depth 2, not 1: in lockstep a peer may publish its state of k+1 before a slow reader has
 /// taken its state of k, never further ahead (k+2 needs every state of k+1 first).
-inline constexpr TopicQos kStateQos{true, true, 2};
+inline constexpr TopicQos kStateQos{true, true, 2, 64};
 /// RunConfig: one sample for the whole run, there for whoever joins later.
-inline constexpr TopicQos kConfigQos{true, true, 1};
+inline constexpr TopicQos kConfigQos{true, true, 1, 8};
 /// Tick, Arrival, TaskCompletion, InspectionFailure: every sample matters, only live readers.
-inline constexpr TopicQos kEventQos{true, false, 64};
+inline constexpr TopicQos kEventQos{true, false, 64, 64};
 
 inline std::string describe(const TopicQos& q) {
   return std::string(q.reliable ? "reliable" : "best-effort") + ", " +
-         (q.transient_local ? "transient-local" : "volatile") + ", keep-last " + std::to_string(q.depth);
+         (q.transient_local ? "transient-local" : "volatile") + ", keep-last " + std::to_string(q.depth) +
+         (q.reader_depth != q.depth ? " (readers " + std::to_string(q.reader_depth) + ")" : "");
 }
 
 }  // namespace yard::transport

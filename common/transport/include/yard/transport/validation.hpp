@@ -1,0 +1,125 @@
+#pragma once
+/// Checks every received sample before it may reach planning (DESIGN §5 "Faults"): it must
+/// belong to this run, come from the participant that serves its key, name a vehicle and a
+/// station that exist, keep its cells on the grid and on the road, move no farther than one
+/// step from the vehicle's accepted state of the tick before, carry a contiguous path, keep
+/// every number in range, and not come from a tick nobody can have reached yet. What fails
+/// is dropped and counted by reason. Not thread-safe; one per receiving participant.
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "yard/core/messages.hpp"
+#include "yard/transport/bus.hpp"
+
+namespace yard::transport {
+
+enum class Rejection : std::uint8_t {
+  wrong_run,          ///< run id is not that of the RunConfig this participant joined
+  wrong_sender,       ///< not from yardsim, or not from the host that claimed the vehicle or station
+  conflicting_claim,  ///< ParticipantStatus claiming vehicles or a name another participant holds
+  unknown_vehicle,    ///< vehicle id outside the run's vehicle capacity
+  unknown_station,    ///< station id that the yard does not have
+  cell_off_grid,      ///< a cell outside the map (other than the off-road marker)
+  cell_not_road,      ///< a vehicle on the road in a cell that is not drivable
+  impossible_move,    ///< not one legal step from the vehicle's accepted state of the tick before
+  bad_path,           ///< planned path with a cell off the map or the road, or a jump
+  out_of_range,       ///< an enumeration, count, bay, trust, charge or tick outside its range
+  from_the_future,    ///< a tick beyond the newest Tick seen plus one
+};
+inline constexpr std::size_t kRejectionKinds = 11;
+const char* to_string(Rejection reason);
+
+struct RejectionCounts {
+  std::array<std::uint64_t, kRejectionKinds> by_reason{};
+  [[nodiscard]] std::uint64_t total() const;
+  RejectionCounts& operator+=(const RejectionCounts& other) {
+    for (std::size_t i = 0; i < kRejectionKinds; ++i) by_reason[i] += other.by_reason[i];
+    return *this;
+  }
+  [[nodiscard]] std::uint64_t operator[](Rejection r) const { return by_reason[static_cast<std::size_t>(r)]; }
+  /// "wrong_run 3, bad_path 2", or "none".
+  [[nodiscard]] std::string describe() const;
+};
+
+/// What a check says about one sample.
+enum class Verdict : std::uint8_t {
+  accept,
+  reject,
+  /// Fine so far, but its sender has not claimed its key yet (ParticipantStatus may arrive
+  /// after the first states of a host): hold it and ask again after the next claims.
+  hold,
+};
+
+class MessageValidator {
+ public:
+  /// `yard` must outlive the validator.
+  explicit MessageValidator(const core::Yard& yard) : yard_(yard) {}
+
+  /// Before join(), every lockstep sample is held; RunConfig is checked by join itself.
+  void join(const core::RunConfig& run, SenderId world);
+  [[nodiscard]] bool joined() const { return joined_; }
+  [[nodiscard]] const core::RunConfig& run() const { return run_; }
+
+  /// The newest Tick accepted: samples of later ticks than this plus one cannot exist yet.
+  void saw_tick(core::Tick k) { newest_tick_ = std::max(newest_tick_, k); }
+
+  Verdict check(const Received<core::RunConfig>& r);
+  Verdict check(const Received<core::TickMessage>& r);
+  Verdict check(const Received<core::Arrival>& r);
+  Verdict check(const Received<core::TaskCompletion>& r);
+  Verdict check(const Received<core::InspectionFailure>& r);
+  /// `previous`: this vehicle's accepted state of the tick before, when the receiver has it.
+  /// `first`: true when the receiver knows this is the vehicle's first state (its arrival).
+  Verdict check(const Received<core::VehicleState>& r, const core::VehicleState* previous, bool first = false);
+  Verdict check(const Received<core::StationStatus>& r);
+  /// Records the claim of an accepted status: a vehicles host claims its id range, any host
+  /// its name; the first claimant keeps it.
+  Verdict check(const Received<core::ParticipantStatus>& r);
+
+  /// From now on a participant with a name not seen before is refused (conflicting_claim):
+  /// yardsim knows every host once it starts tick 0, so a newcomer is an impostor.
+  void close_roster() { roster_closed_ = true; }
+
+  /// Counts a rejection decided outside check() (a held sample that never got a claimant).
+  void count(Rejection reason, const std::string& what) {
+    ++counts_.by_reason[static_cast<std::size_t>(reason)];
+    last_ = what + ": " + to_string(reason);
+  }
+  [[nodiscard]] const RejectionCounts& counts() const { return counts_; }
+  /// The last rejection, in words ("VehicleState of vehicle 7 at tick 12: bad_path"), for a
+  /// rate-limited log line.
+  [[nodiscard]] const std::string& last_rejection() const { return last_; }
+
+ private:
+  Verdict reject(Rejection reason, const std::string& what);
+  [[nodiscard]] bool known_station(core::StationId id) const;
+  [[nodiscard]] bool plain_cell(core::Cell c) const { return c == core::kOffRoad || yard_.contains(c); }
+  std::optional<Rejection> content(const core::VehicleState& s, const core::VehicleState* previous, bool first) const;
+  std::optional<Rejection> content(const core::StationStatus& s) const;
+
+  const core::Yard& yard_;
+  bool joined_ = false;
+  core::RunConfig run_;
+  SenderId world_ = 0;
+  core::Tick newest_tick_ = -1;
+  struct Claim {
+    core::VehicleId first;
+    core::VehicleId last;
+    SenderId sender;
+  };
+  std::map<core::VehicleId, Claim> vehicle_claims_;  // by first id
+  std::map<std::string, SenderId> names_;
+  std::map<SenderId, bool> station_hosts_;
+  // The stations host whose status of a station was accepted first serves it from then on.
+  std::map<core::StationId, SenderId> station_senders_;
+  bool roster_closed_ = false;
+  RejectionCounts counts_;
+  std::string last_;
+};
+
+}  // namespace yard::transport

@@ -1,0 +1,160 @@
+#include "rogue.hpp"
+
+#include "yard/core/station_rules.hpp"
+
+namespace yard::testing {
+namespace {
+
+// Marks the rogue's own states, which DDS hands back to it, so that it attacks only real ones.
+constexpr std::uint64_t kForged = 0x726f677565ULL;
+
+}  // namespace
+
+Rogue::Rogue(const core::Yard& yard, transport::Bus& bus, std::uint64_t seed) : yard_(yard), bus_(bus), random_(seed) {}
+
+void Rogue::listen() {
+  std::vector<transport::Received<core::RunConfig>> configs;
+  bus_.receive(configs);
+  if (!joined_ && !configs.empty()) {
+    run_ = configs.front().sample;
+    world_ = configs.front().sender;
+    joined_ = true;
+  }
+  // Only yardsim's ticks: the rogue's own forgeries come back to it too.
+  std::vector<transport::Received<core::TickMessage>> ticks;
+  bus_.receive(ticks);
+  for (const auto& [t, sender] : ticks) {
+    if (!joined_ || sender != world_ || t.run_id != run_.run_id) continue;
+    newest_ = std::max(newest_, t.tick);
+    over_ = over_ || t.final_tick;
+  }
+  std::vector<core::VehicleState> states;
+  bus_.take(states);
+  for (auto& s : states) {
+    if (s.run_id != run_.run_id || s.tick > newest_ || s.plan_hash == kForged) continue;
+    auto& latest = latest_[s.vehicle];
+    if (s.tick >= latest.tick) latest = std::move(s);
+  }
+  // Drain the rest so that waits stay meaningful.
+  std::vector<core::Arrival> a;
+  std::vector<core::TaskCompletion> c;
+  std::vector<core::InspectionFailure> f;
+  std::vector<core::StationStatus> st;
+  std::vector<core::ParticipantStatus> p;
+  bus_.take(a);
+  bus_.take(c);
+  bus_.take(f);
+  bus_.take(st);
+  bus_.take(p);
+}
+
+core::Cell Rogue::far_road_cell(core::Cell from) {
+  for (int attempt = 0; attempt < 10'000; ++attempt) {
+    const core::Cell c{static_cast<std::int16_t>(random_() % static_cast<std::uint64_t>(yard_.width())),
+                       static_cast<std::int16_t>(random_() % static_cast<std::uint64_t>(yard_.height()))};
+    if (yard_.drivable(c) && std::abs(c.x - from.x) + std::abs(c.y - from.y) > 3) return c;
+  }
+  return yard_.exit();
+}
+
+core::Cell Rogue::blocked_cell() const {
+  for (int i = 0; i < yard_.cell_count(); ++i) {
+    if (yard_.kind(yard_.cell(i)) == core::CellKind::blocked) return yard_.cell(i);
+  }
+  return core::Cell{0, 0};
+}
+
+bool Rogue::attack() {
+  if (!joined_ || newest_ < 0) return false;
+  // A victim on the road, whose state of the tick before every receiver holds.
+  const core::VehicleState* victim = nullptr;
+  for (const auto& [id, s] : latest_) {
+    if (core::is_on_road(s) && s.tick == newest_ - 1) victim = &s;
+  }
+  if (victim == nullptr) return false;
+  const core::Tick k = newest_;
+  auto forged = [&] {
+    core::VehicleState s = *victim;
+    s.tick = k;
+    s.plan_hash = kForged;
+    return s;
+  };
+
+  auto teleport = forged();
+  teleport.cell = far_road_cell(victim->cell);
+  teleport.path.clear();
+  send("teleport", teleport);
+
+  auto impostor = forged();  // plausible: stays where it is, under the victim's id
+  impostor.path.clear();
+  send("impersonation", impostor);
+
+  auto garbage = forged();
+  garbage.path.clear();
+  for (int i = 0; i < 20; ++i) garbage.path.push_back(far_road_cell(victim->cell));
+  send("garbage path", garbage);
+
+  auto wrong_run = forged();
+  wrong_run.run_id = run_.run_id + 1;
+  send("wrong run", wrong_run);
+  auto other_run = run_;
+  other_run.run_id = run_.run_id + 1;
+  other_run.seed = run_.seed + 1;
+  send("wrong run", other_run);
+  core::TickMessage stale_tick{k + 1, 0, 0, 0, 0, false, run_.run_id + 1};
+  send("wrong run", stale_tick);
+
+  auto future = forged();
+  future.tick = k + 50;
+  send("future", future);
+  send("future", core::TickMessage{k + 50, 0, 0, 0, 0, true, run_.run_id});
+
+  // Plausible in every field, but yardsim is not who sends it.
+  send("forged yardsim", core::TickMessage{k + 1, 0, 0, 0, 0, true, run_.run_id});
+  send("forged yardsim", core::Arrival{victim->vehicle, k + 1, 10, 5'000'000, run_.run_id});
+
+  auto unknown = forged();
+  unknown.vehicle = run_.vehicle_capacity + 7;
+  send("unknown vehicle", unknown);
+
+  auto off_grid = forged();
+  off_grid.cell = core::Cell{9999, 9999};
+  send("off grid", off_grid);
+
+  auto not_road = forged();
+  not_road.cell = blocked_cell();
+  send("not road", not_road);
+
+  auto unknown_station = forged();
+  unknown_station.assignment = 200;
+  send("unknown station", unknown_station);
+
+  auto out_of_range = forged();
+  out_of_range.status = static_cast<core::VehicleStatus>(42);
+  out_of_range.trust_micro = -5;
+  send("out of range", out_of_range);
+
+  // A station status with room for everyone, from a participant that is no station host.
+  core::StationStatus station;
+  station.station = 0;
+  station.tick = k;
+  station.capacity = static_cast<std::uint16_t>(yard_.station(0).capacity);
+  station.admitted.push_back({victim->vehicle, 0});
+  station.run_id = run_.run_id;
+  send("forged station", station);
+
+  core::ParticipantStatus claim;
+  claim.name = "vehicles 0-9";
+  claim.role = core::ParticipantRole::vehicles;
+  claim.first_vehicle = 0;
+  claim.last_vehicle = 9;
+  claim.tick = k;
+  claim.run_id = run_.run_id;
+  send("claim", claim);
+  claim.name = "stations";
+  claim.role = core::ParticipantRole::stations;
+  send("claim", claim);
+  return true;
+}
+
+}  // namespace yard::testing

@@ -1,0 +1,55 @@
+#pragma once
+/// A hostile participant for tests: publishes, over its own Bus, what a buggy or malicious
+/// participant could put on the wire during a live run (DESIGN §5 "Faults"): teleports,
+/// another vehicle's id, garbage paths, wrong-run and future samples, unknown ids, and
+/// claims on vehicles and names that others hold. Every kind targets one validation reason.
+/// Not thread-safe.
+
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "yard/core/messages.hpp"
+#include "yard/transport/bus.hpp"
+
+namespace yard::testing {
+
+class Rogue {
+ public:
+  /// `yard` and `bus` must outlive the rogue.
+  Rogue(const core::Yard& yard, transport::Bus& bus, std::uint64_t seed);
+
+  /// Takes what the bus holds: the run, the newest Tick, the latest state of each vehicle.
+  void listen();
+  /// One round of every attack against the newest tick seen; false until a RunConfig and a
+  /// Tick and a vehicle state have been seen.
+  bool attack();
+  [[nodiscard]] core::Tick newest_tick() const { return newest_; }
+  [[nodiscard]] bool run_over() const { return over_; }
+  /// Samples sent so far by kind ("teleport", "impersonation", ...).
+  [[nodiscard]] const std::map<std::string, std::uint64_t>& sent() const { return sent_; }
+
+ private:
+  template <typename Sample>
+  void send(const char* kind, const Sample& sample) {
+    bus_.publish(sample);
+    ++sent_[kind];
+  }
+  [[nodiscard]] core::Cell far_road_cell(core::Cell from);
+  [[nodiscard]] core::Cell blocked_cell() const;
+
+  const core::Yard& yard_;
+  transport::Bus& bus_;
+  std::mt19937_64 random_;
+  bool joined_ = false;
+  bool over_ = false;
+  core::RunConfig run_;
+  transport::SenderId world_ = 0;
+  core::Tick newest_ = -1;
+  std::map<core::VehicleId, core::VehicleState> latest_;
+  std::map<std::string, std::uint64_t> sent_;
+};
+
+}  // namespace yard::testing
