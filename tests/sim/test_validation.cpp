@@ -194,3 +194,39 @@ TEST_CASE("a rogue participant in a live run changes nothing and is counted", "[
     CHECK(rogue_rejected.by_reason[i] > 0);
   }
 }
+
+TEST_CASE("a state that comes before its host's claim waits for it; one nobody claims expires",
+          "[transport][validation]") {
+  const auto yard = test::corridor_yard();
+  auto network = transport::InprocNetwork::create();
+  auto world = network->join();
+  auto host = network->join();
+  auto stranger = network->join();
+  auto receiver = network->join();
+  transport::LockstepInbox inbox(*receiver, yard);
+  core::RunConfig run = test_run(yard);
+  world->publish(run);
+  inbox.poll();
+  REQUIRE(inbox.joined());
+  world->publish(core::TickMessage{0, 0, 0, 0, 0, false, 77});
+  world->publish(core::TickMessage{1, 0, 0, 0, 1, false, 77});
+  host->publish(on_road({3, 2}, 0));
+  auto impostor = on_road({3, 2}, 0);
+  impostor.vehicle = 7;
+  stranger->publish(impostor);
+  inbox.poll();
+  CHECK(inbox.vehicle_state_count(0) == 0);  // no claim yet: held
+  CHECK(inbox.rejections().total() == 0);
+  core::ParticipantStatus claim;
+  claim.name = "vehicles 0-9";
+  claim.role = core::ParticipantRole::vehicles;
+  claim.first_vehicle = 0;
+  claim.last_vehicle = 9;
+  host->publish(claim);
+  inbox.poll();
+  CHECK(inbox.vehicle_state_count(0) == 1);  // the host's own, now claimed
+  CHECK(inbox.vehicle_states(0).front().vehicle == 4);
+  CHECK(inbox.rejections()[Rejection::wrong_sender] == 1);  // the stranger's, for a claimed id
+  inbox.forget_before(2);
+  CHECK(inbox.rejections().total() == 1);
+}
