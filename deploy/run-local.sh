@@ -9,7 +9,8 @@
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --faults passes fault-injection options (yardsim run --help) to every process.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
-# take before yardsim gives up (default 30).
+# take before yardsim gives up (default 30); YARD_CYCLONEDDS_PROFILE replaces the Cyclone DDS
+# profile (default deploy/dds/cyclonedds-loopback.xml), e.g. with cyclonedds-lossy.xml.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
@@ -53,7 +54,9 @@ trap 'exit 130' INT TERM
 vendor_of() {  # participant index -> transport
   if [ "$vendor" = mixed ]; then (( $1 % 2 == 0 )) && echo cyclonedds || echo fastdds; else echo "$vendor"; fi
 }
-profile_of() { echo "$here/dds/$1-loopback.xml"; }
+profile_of() {
+  if [ "$1" = cyclonedds ] && [ -n "${YARD_CYCLONEDDS_PROFILE:-}" ]; then echo "$YARD_CYCLONEDDS_PROFILE"; else echo "$here/dds/$1-loopback.xml"; fi
+}
 
 v=$(vendor_of 0)
 "$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \

@@ -36,7 +36,8 @@ case $case_name in
     nft add rule inet yard_chaos out meta l4proto udp numgen random mod 100 '<' 10 counter drop
     "$build/yardsim/yardsim" run --yard small --demand 60 --policy orchestrated --seed 8 --trace "$dir/in.jsonl" --json >/dev/null
     start=$(date +%s)
-    "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor "$vendor" \
+    YARD_CYCLONEDDS_PROFILE=$src/deploy/dds/cyclonedds-lossy.xml \
+      "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor "$vendor" \
       --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
     cmp "$dir/in.jsonl" "$dir/dds.jsonl"
     dropped=$(nft list ruleset | grep -o 'counter packets [0-9]*' | grep -o '[0-9]*$')
