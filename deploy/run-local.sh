@@ -6,8 +6,11 @@
 #   deploy/run-local.sh [--yard medium] [--demand 160] [--policy orchestrated] [--seed 1]
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
+#                       [--pace F] [--slow "SHARE MS"]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --faults passes fault-injection options (yardsim run --help) to every process.
+# --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
+# that share of its ticks (yard-agent --slow-share), so that its vehicles turn stale.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
 # take before yardsim gives up (default 30); YARD_CYCLONEDDS_PROFILE replaces the Cyclone DDS
 # profile (default deploy/dds/cyclonedds-loopback.xml), e.g. with cyclonedds-lossy.xml.
@@ -15,7 +18,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
 yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
-logs="" trace="" json="" faults=()
+logs="" trace="" json="" faults=() pace="" slow=()
 while (($#)); do
   case $1 in
     --yard) yard=$2; shift 2 ;;
@@ -29,7 +32,9 @@ while (($#)); do
     --trace) trace=$2; shift 2 ;;
     --json) json=--json; shift ;;
     --faults) read -r -a faults <<<"$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --pace) pace=$2; shift 2 ;;
+    --slow) read -r share ms <<<"$2"; slow=(--slow-share "$share" --slow-ms "$ms"); shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "run-local: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -64,8 +69,10 @@ v=$(vendor_of 0)
 pids+=($!)
 for ((i = 0; i < hosts; i++)); do
   v=$(vendor_of "$i")
+  late=()
+  ((i == 0)) && late=("${slow[@]}")
   "$bin/agent/yard-agent" --yard "$yard" --host "$i/$hosts" --policy "$policy" --seed "$seed" --transport "$v" \
-    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" >"$logs/agent-$i.log" 2>&1 &
+    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" "${late[@]}" >"$logs/agent-$i.log" 2>&1 &
   pids+=($!)
 done
 v=$(vendor_of 0)
@@ -74,6 +81,7 @@ args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --
       --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
+[ -n "$pace" ] && args+=(--pace "$pace")
 status=0
 "$bin/yardsim/yardsim" "${args[@]}" 2>"$logs/yardsim.log" || status=$?
 if ((status != 0)); then

@@ -18,6 +18,7 @@ add_executable(yard_tests
   sim/test_faults.cpp
   sim/test_invariants.cpp
   sim/test_outcomes.cpp
+  sim/test_stale_peers.cpp
   sim/test_validation.cpp
 )
 target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
@@ -93,7 +94,7 @@ endif()
 
 # Separate processes through deploy/run-local.sh, each case in its own network namespace.
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
-  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed lossy-cyclonedds killed mismatch rogue-mixed)
+  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed lossy-cyclonedds killed mismatch rogue-mixed paced-late)
     add_test(NAME "processes: ${process_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -4,8 +4,12 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <thread>
+
 #include "yard/agent/vehicle_host.hpp"
 #include "yard/config/yard_file.hpp"
+#include "yard/core/hash.hpp"
 #include "yard/process/participant.hpp"
 
 namespace {
@@ -22,6 +26,17 @@ std::pair<std::uint32_t, std::uint32_t> parse_pair(const std::string& text, char
   }
 }
 
+/// Chaos for paced runs (--slow-share): whether this host is late after deciding tick k, a
+/// draw that depends only on the fault seed, the host's label and k.
+bool late_after(std::uint64_t seed, const std::string& label, yard::core::Tick k, double share) {
+  if (share <= 0.0) return false;
+  yard::core::Fnv1a h;
+  h.value(seed);
+  h.text(label);
+  h.value(k);
+  return static_cast<double>(h.digest() % 1'000'000U) < share * 1'000'000.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,6 +48,8 @@ int main(int argc, char** argv) {
   std::string policy_name;
   std::optional<std::uint64_t> seed;
   yard::process::ParticipantOptions participant;
+  double slow_share = 0.0;
+  int slow_ms = 0;
   app.add_option("--yard", yard_arg, "yard file or preset name; must be the run's yard")->required();
   auto* one = app.add_option("--vehicle", vehicle, "serve this one vehicle id");
   auto* many = app.add_option("--host-range", range, "serve vehicle ids A-B (inclusive)");
@@ -42,6 +59,14 @@ int main(int argc, char** argv) {
   app.add_option("--policy", policy_name, "refuse to run unless the run uses this policy");
   app.add_option("--seed", seed, "refuse to run unless the run uses this seed");
   yard::process::add_participant_options(app, participant);
+  app.add_option("--slow-share", slow_share,
+                 "chaos for paced runs: after this share of the ticks it decides, the host stalls for --slow-ms, "
+                 "as a vehicle computer that falls behind (drawn from --fault-seed)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->group("Fault injection");
+  app.add_option("--slow-ms", slow_ms, "how long each stall of --slow-share lasts, milliseconds")
+      ->check(CLI::Range(0, 60'000))
+      ->group("Fault injection");
   CLI11_PARSE(app, argc, argv);
   try {
     yard::process::finish_fault_options(participant.faults);
@@ -90,12 +115,22 @@ int main(int argc, char** argv) {
     yard::agent::VehicleHost host(yard, *bus, config);
     host.join(joined);
     host.on_rejection([&log](const std::string& line) { log->warn("{}", line); });
+    std::uint64_t stalls = 0;
+    auto step = [&](yard::core::Tick k) {
+      if (!host.step(k)) return false;
+      if (late_after(participant.faults.seed, participant.label, k, slow_share)) {
+        ++stalls;
+        std::this_thread::sleep_for(std::chrono::milliseconds(slow_ms));
+      }
+      return true;
+    };
     yard::transport::drive_ticks(
-        *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
+        *bus, step, [&] { return host.finished(); },
         yard::process::drive_options(
             participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
     log->info("run over: {} plan evaluations, {} re-plans, {} resends after a stall; dropped samples: {}",
               host.plan_evaluations(), host.replans(), host.resends(), host.rejections().describe());
+    if (slow_share > 0.0) log->info("stalled {} time(s) for {} ms (--slow-share)", stalls, slow_ms);
     return 0;
   } catch (const CLI::Error& e) {
     return app.exit(e);

@@ -21,6 +21,16 @@ core::OrchestratedConfig planner_config(const PolicyOptions& options) {
 core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snapshot& snapshot,
                                         const PolicyOptions& options, const core::TickPlan* shared_plan,
                                         const core::IsolatedView* shared_view) {
+  if (state_ && core::is_stale(snapshot, id_)) {
+    // Nobody heard this vehicle's last state in time, so everyone plans around where it may
+    // be; it keeps to that by holding still (the stale-peer rule, DESIGN §5). Events still
+    // apply: a task that ends now has ended.
+    core::VehicleState held = core::apply_events(yard, snapshot, *state_);
+    held.path.clear();
+    held.plan_blocked = true;
+    state_ = held;
+    return held;
+  }
   core::VehicleState next;
   if (plans_jointly(options.policy)) {
     std::optional<core::TickPlan> own;

@@ -33,7 +33,9 @@ bool StationHost::step(core::Tick k) {
     presence_->decided(k, inbox_.run().run_id);
     return true;
   }
-  const auto vehicles = inbox_.vehicle_states(k - 1);
+  // Stale vehicles count where they were last agreed to be: a bay stays taken, an admission
+  // stays granted, until the vehicle is heard from again.
+  const auto vehicles = inbox_.vehicles_for(k);
   for (auto& status : last_) {
     status = core::next_station_status(yard_, status.station, status, vehicles, k);
     status.run_id = inbox_.run().run_id;

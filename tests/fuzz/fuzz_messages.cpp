@@ -71,9 +71,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                             in.ConsumeIntegral<std::uint32_t>(),
                             in.ConsumeIntegral<std::uint32_t>(),
                             in.ConsumeBool(),
-                            in.ConsumeBool() ? run.run_id : in.ConsumeIntegral<std::uint64_t>()};
+                            in.ConsumeBool() ? run.run_id : in.ConsumeIntegral<std::uint64_t>(),
+                            {}};
+        const auto stale = in.ConsumeIntegralInRange<std::size_t>(0, 6);
+        for (std::size_t i = 0; i < stale; ++i) t.stale.push_back(in.ConsumeIntegralInRange<core::VehicleId>(0, 40));
         if (validator.check(transport::Received<core::TickMessage>{t, sender}) == transport::Verdict::accept) {
           if (sender != 1 || t.run_id != run.run_id) __builtin_trap();
+          // An accepted stale list names known vehicles, once each, ascending, no more than expected.
+          if (t.stale.size() > t.vehicles_expected) __builtin_trap();
+          for (std::size_t i = 0; i < t.stale.size(); ++i) {
+            if (t.stale[i] >= run.vehicle_capacity || (i > 0 && t.stale[i] <= t.stale[i - 1])) __builtin_trap();
+          }
           validator.saw_tick(t.tick);
         }
         break;

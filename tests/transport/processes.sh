@@ -7,6 +7,9 @@
 #   mismatch        an agent started with another seed refuses to run, saying so
 #   lossy-<vendor>  10 % of UDP datagrams dropped by nftables: the trace still equals in-process
 #   rogue-<vendor>  a hostile participant joins midway: identical trace, every rejection counted
+#   paced-late      paced at 1000x real time, one agent host stalls for 20 ms after 5 % of its
+#                   ticks: its vehicles turn stale, everyone plans around them; no collision,
+#                   no capacity violation, a valid trace, and the run completes
 #   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
 #                   both mixed, with 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
@@ -78,6 +81,24 @@ assert summary["collisions"] == 0 and summary["capacity_violations"] == 0, summa
 missing = [r for r in expected if reasons.get(r, 0) == 0]
 assert not missing, "no rejection counted for " + ", ".join(missing)
 PY
+    ;;
+  paced-late)
+    start=$(date +%s)
+    "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor mixed \
+      --pace 1000 --slow "0.05 20" --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
+    "$build/tests/trace-check" "$dir/paced.jsonl"
+    grep -h "stalled .* time(s)" "$dir/logs/agent-0.log"
+    python3 - "$dir/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print({k: s[k] for k in ("result", "arrivals", "exited", "throughput_window", "stale_vehicle_ticks", "collisions",
+                         "capacity_violations", "illegal_moves")})
+assert s["result"] == "completed", s["result"]
+assert s["collisions"] == 0 and s["capacity_violations"] == 0 and s["illegal_moves"] == 0, s
+assert s["stale_vehicle_ticks"] > 1000, "the slow host was hardly ever late: " + str(s["stale_vehicle_ticks"])
+assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
+PY
+    echo "paced with a late host: safe, $(( $(date +%s) - start )) s"
     ;;
   matrix)
     for spec in small:80 medium:160 large:225; do

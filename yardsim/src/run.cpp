@@ -1,6 +1,7 @@
 #include "yard/sim/run.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
@@ -38,12 +39,16 @@ void add_faults(transport::FaultCounts& total, const transport::Bus& bus) {
   total.delayed += c.delayed;
 }
 
+/// When tick k is due when pacing at `pace` (> 0) x real time.
+Clock::time_point due(double pace, Clock::time_point start, core::Tick k) {
+  return start + std::chrono::microseconds(static_cast<std::int64_t>(
+                     static_cast<double>(k) * static_cast<double>(core::kTickMilliseconds) * 1000.0 / pace));
+}
+
 /// Sleeps until tick k is due when pacing at `pace` x real time.
 void pace_tick(double pace, Clock::time_point start, core::Tick k) {
   if (pace <= 0.0) return;
-  const auto due = start + std::chrono::microseconds(static_cast<std::int64_t>(
-                               static_cast<double>(k) * static_cast<double>(core::kTickMilliseconds) * 1000.0 / pace));
-  std::this_thread::sleep_until(due);
+  std::this_thread::sleep_until(due(pace, start, k));
 }
 
 }  // namespace
@@ -58,6 +63,7 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   if (options.trace != nullptr) trace.emplace(*options.trace);
   WorldConfig config = options.world;
   config.participants = static_cast<std::uint32_t>(options.external_participants);
+  config.paced = options.pace > 0.0;
   World world(yard, *world_bus, config, trace ? &*trace : nullptr);
   const auto start_deadline = Clock::now() + options.start_timeout;
   world.start();  // RunConfig is transient-local: processes joining later still get it
@@ -79,14 +85,22 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   const auto started = Clock::now();
   std::vector<double> tick_micros;
   std::uint64_t stalled_ticks = 0;
+  // Paced: when each tick whose ground truth is still open began, for the deadline.
+  std::map<core::Tick, Clock::time_point> opened;
   for (;; ++k) {
     pace_tick(options.pace, started, k);
     const auto tick_start = Clock::now();
     world.begin_tick(k);
+    opened.emplace(k, tick_start);
     std::optional<bool> over;
-    const auto deadline = Clock::now() + options.tick_timeout;
     auto resent_at = tick_start;
     while (!(over = world.try_end_tick(k))) {
+      // Paced, the clock opens the next tick whether or not this one is complete; whoever is
+      // late is stale in it (the stale-peer rule, DESIGN §5).
+      if (config.paced && Clock::now() >= due(options.pace, started, k + 1)) break;
+      opened.erase(opened.begin(), opened.lower_bound(world.oldest_open_tick()));
+      const core::Tick open_tick = opened.empty() ? k : opened.begin()->first;
+      const auto deadline = (opened.empty() ? tick_start : opened.begin()->second) + options.tick_timeout;
       // A host still deciding k lacks an event or Tick k itself; one that has decided it is
       // resending its own states meanwhile (transport::DriveOptions::resend).
       if (Clock::now() - resent_at > kResendAfter) {
@@ -95,9 +109,9 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
         world.resend();
       }
       if (Clock::now() > deadline) {
-        const auto missing = world.missing_states(k);
-        const auto behind = world.hosts_behind(k);
-        throw std::runtime_error("tick " + std::to_string(k) + " did not complete within " +
+        const auto missing = world.missing_states(open_tick);
+        const auto behind = world.hosts_behind(open_tick);
+        throw std::runtime_error("tick " + std::to_string(open_tick) + " did not complete within " +
                                  seconds(options.tick_timeout) +
                                  (behind.empty() ? std::string() : "; no word from " + behind) +
                                  (missing.empty() ? std::string() : "; no state from vehicle(s) " + missing) +
@@ -105,6 +119,7 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
       }
       world_bus->wait(std::chrono::milliseconds(1));
     }
+    if (!over) continue;  // paced, and tick k is late
     tick_micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - tick_start).count());
     if (*over) break;
   }

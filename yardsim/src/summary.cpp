@@ -45,6 +45,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["illegal_moves"] = s.illegal_moves;
   j["replans"] = s.replans;
   j["stalled_ticks"] = s.stalled_ticks;
+  j["stale_vehicle_ticks"] = s.stale_vehicle_ticks;
   auto& rejected = j["rejected"];
   rejected["total"] = s.rejected.total();
   for (std::size_t i = 0; i < transport::kRejectionKinds; ++i) {
@@ -91,6 +92,10 @@ void print_text(std::ostream& out, const RunSummary& s) {
     out << "  lockstep tick       p50 " << s.tick_p50_ms << " ms, p99 " << s.tick_p99_ms << " ms; "
         << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks
         << " stalled tick(s) recovered by sending again\n";
+  }
+  if (s.stale_vehicle_ticks > 0) {
+    out << "  late vehicles       " << s.stale_vehicle_ticks
+        << " vehicle-tick(s) stale: a state missed its tick and everyone planned around it\n";
   }
   if (s.rejected.total() > 0) out << "  dropped as invalid  " << s.rejected.describe() << "\n";
   if (s.faults.dropped + s.faults.duplicated + s.faults.reordered + s.faults.delayed > 0) {

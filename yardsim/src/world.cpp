@@ -75,6 +75,7 @@ core::RunConfig World::run_config() const {
   c.demand = config_.demand;
   c.window_ticks = config_.window_ticks;
   c.vehicle_capacity = vehicle_capacity();
+  c.paced = config_.paced;
   return c;
 }
 
@@ -103,12 +104,14 @@ void World::begin_tick(core::Tick k) {
   }
   for (std::size_t id = 0; id < vehicles_.size(); ++id) {
     auto& v = vehicles_[id];
-    if (!v.active || v.task_end != k) continue;
+    // Earlier than k only when the tick it began in was checked late (paced runs).
+    if (!v.active || v.task_end < 0 || v.task_end > k) continue;
     const auto vehicle = static_cast<core::VehicleId>(id);
     sent_.completions.push_back(core::TaskCompletion{vehicle, v.task_station, k, run_id_});
     bus_.publish(sent_.completions.back());
     ++tick.completions;
-    if (trace_ != nullptr) trace_->task(yard_, k, vehicle, v.task_station, false);
+    // Traced with the tick's states, which a paced run may check only later: in tick order.
+    if (trace_ != nullptr) task_ends_.push_back({k, vehicle, v.task_station});
     if (yard_.station(v.task_station).kind == core::StationKind::inspection) {
       Random draw(config_.seed, Stream::inspection_failure, vehicle);
       if (draw.uniform() < config_.inspection_failure_rate) {
@@ -120,7 +123,20 @@ void World::begin_tick(core::Tick k) {
     }
     v.task_end = -1;
   }
-  tick.vehicles_expected = states_last_tick_;
+  // In lockstep tick k-1 is complete here. When it is not (paced), whoever has not been
+  // heard from in time is stale for everyone alike.
+  std::uint32_t expected = 0;
+  const auto heard = received_.find(k - 1);
+  for (std::size_t id = 0; id < vehicles_.size() && k > 0; ++id) {
+    const auto vehicle = static_cast<core::VehicleId>(id);
+    if (!expected_at(vehicle, k - 1)) continue;
+    ++expected;
+    if (processed_ < k - 1 && (heard == received_.end() || heard->second.count(vehicle) == 0U)) {
+      tick.stale.push_back(vehicle);
+    }
+  }
+  summary_.stale_vehicle_ticks += tick.stale.size();
+  tick.vehicles_expected = expected;
   bus_.publish(tick);
 }
 
@@ -192,6 +208,7 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   }
   if (s.status == core::VehicleStatus::exited) {
     record.active = false;
+    record.exit_tick = k;
     ++summary_.exited;
     if (k < config_.window_ticks) ++summary_.exited_in_window;
     time_in_yard_ticks_ += static_cast<double>(k - schedule_[s.vehicle].tick);
@@ -295,7 +312,7 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
   }
   for (auto& r : arrived) {
     auto& s = r.sample;
-    if (s.tick < k) continue;  // a copy sent again after a stall
+    if (s.tick <= processed_) continue;  // a copy sent again after a stall
     // The world checks content and sender, not the step: an impossible step of a host's own
     // vehicle is ground truth, counted as an illegal move.
     const auto verdict = validator_.check(r, nullptr, false);
@@ -312,22 +329,50 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
     received_[s.tick][s.vehicle] = std::move(s);
   }
   summary_.rejected = validator_.counts();
-  received_.erase(received_.begin(), received_.lower_bound(k));
   take_participants();
-  // Every host must have decided tick k, those without vehicles yet included, or a host
-  // that falls behind would miss samples that history no longer holds.
-  std::size_t done = 0;
-  for (const auto& [name, p] : hosts_) done += p.tick >= k ? 1U : 0U;
-  if (done < config_.participants) return std::nullopt;
-  auto& at_k = received_[k];
-  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
-    if (vehicles_[id].active && at_k.count(static_cast<core::VehicleId>(id)) == 0U) return std::nullopt;
+  while (!over_ && processed_ < k && complete(processed_ + 1)) {
+    ++processed_;
+    if (end_one_tick(processed_)) over_tick_ = processed_;
   }
+  if (over_) return true;
+  if (processed_ < k) return std::nullopt;
+  return false;
+}
+
+bool World::expected_at(core::VehicleId id, core::Tick t) const {
+  // Every vehicle sends a state each tick from its arrival up to the tick it leaves in. Ticks
+  // are checked in order, so a departure after the last checked tick is not known yet.
+  const auto& v = vehicles_[id];
+  return v.arrived && schedule_[id].tick <= t && (v.exit_tick < 0 || v.exit_tick >= t);
+}
+
+bool World::complete(core::Tick t) const {
+  if (!config_.paced) {
+    // Every host must have decided tick t, those without vehicles yet included, or a host
+    // that falls behind would miss samples that history no longer holds.
+    std::size_t done = 0;
+    for (const auto& [name, p] : hosts_) done += p.tick >= t ? 1U : 0U;
+    if (done < config_.participants) return false;
+  }
+  const auto it = received_.find(t);
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    const auto vehicle = static_cast<core::VehicleId>(id);
+    if (expected_at(vehicle, t) && (it == received_.end() || it->second.count(vehicle) == 0U)) return false;
+  }
+  return true;
+}
+
+bool World::end_one_tick(core::Tick k) {
+  while (!task_ends_.empty() && task_ends_.front().tick <= k) {
+    const auto& end = task_ends_.front();
+    trace_->task(yard_, end.tick, end.vehicle, end.station, false);
+    task_ends_.pop_front();
+  }
+  auto& at_k = received_[k];
   std::vector<core::VehicleState> states;
   states.reserve(at_k.size());
   for (auto& [id, s] : at_k) states.push_back(std::move(s));
-  received_.erase(k);
-  states_last_tick_ = static_cast<std::uint32_t>(states.size());
+  received_.erase(received_.begin(), received_.upper_bound(k));
   // Estimated XCDR1 payload of yard::VehicleState from its field layout: about 80 bytes of
   // fixed fields with alignment (56 before the path, 24 after), 4 bytes a path cell; RTPS
   // headers come on top. An estimate for sizing, not a measurement of the wire.
@@ -401,7 +446,7 @@ void World::finish(core::Tick k) {
   sent_.tick.final_tick = true;
   sent_.tick.run_id = run_id_;
   bus_.publish(sent_.tick);
-  summary_.end_tick = k;
+  summary_.end_tick = over_tick_ >= 0 ? over_tick_ : k;
   const double window_hours = core::seconds_from_ticks(config_.window_ticks) / 3600.0;
   summary_.throughput_window = static_cast<double>(summary_.exited_in_window) / window_hours;
   if (summary_.exited > 0 && last_exit_ > first_arrival_) {

@@ -38,7 +38,13 @@ IsolatedView::IsolatedView(const Yard& yard, const Snapshot& snapshot)
       vehicles_(vehicles_at_tick(yard, snapshot)),
       occupied_(static_cast<std::size_t>(yard.cell_count()), kNobody) {
   for (const auto& v : snapshot.vehicles) {
+    if (is_stale(snapshot, v.vehicle)) continue;
     if (is_on_road(v) && yard.contains(v.cell)) occupied_[static_cast<std::size_t>(yard.index(v.cell))] = v.vehicle;
+  }
+  // The stale-peer rule (DESIGN §5): a stale vehicle may be on any cell it could have reached.
+  for (const auto& v : snapshot.vehicles) {
+    if (!is_stale(snapshot, v.vehicle)) continue;
+    for (int cell : stale_cells(yard, v)) occupied_[static_cast<std::size_t>(cell)] = v.vehicle;
   }
 }
 

@@ -27,7 +27,8 @@ Workspace& workspace_for(const Yard& yard, Tick horizon) {
 }
 
 bool triggers_replan(const Snapshot& s, const std::vector<VehicleState>& vehicles) {
-  if (!s.arrivals.empty() || !s.completions.empty() || !s.failures.empty()) return true;
+  // A stale vehicle holds still instead of following its path: nobody may count on it.
+  if (!s.arrivals.empty() || !s.completions.empty() || !s.failures.empty() || !s.stale.empty()) return true;
   for (const auto& v : s.vehicles) {
     if (v.plan_blocked) return true;
     // Someone left a station (a place is free) or entered the yard (a new queue head).
@@ -144,8 +145,16 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
   };
   std::vector<Entry> order;
   std::vector<bool> planned(vehicles.size(), false);
+  std::vector<bool> stale(vehicles.size(), false);
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     const auto& v = vehicles[i];
+    if (is_stale(s, v.vehicle)) {
+      // Not planned: an obstacle wherever it may be. Whatever place it was heading for or
+      // was admitted to stays counted as taken.
+      stale[i] = true;
+      if (is_on_road(v) && v.assignment < used.size()) ++used[v.assignment];
+      continue;
+    }
     if (entering_now(s, v)) {
       ++used[v.station];
       continue;
@@ -205,10 +214,16 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     if (!is_on_road(v)) continue;
     // Vehicles not planned yet are obstacles where they stand, so that waiting in place is
     // always a conflict-free plan for each of them.
+    if (stale[i]) continue;
     if (planned[i])
       table.hold(yard.index(v.cell), k - 1, v.vehicle);
     else
       table.reserve(yard.index(v.cell), k - 1, v.vehicle);
+  }
+  // The stale-peer rule (DESIGN §5): every cell a stale vehicle may be in is taken for good.
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    if (!stale[i]) continue;
+    for (int cell : stale_cells(yard, vehicles[i])) table.hold(cell, k - 1, vehicles[i].vehicle);
   }
   // Which vehicle not planned yet stands on each cell: they are obstacles until planned.
   std::vector<int> obstacle_at(static_cast<std::size_t>(yard.cell_count()), -1);
@@ -337,6 +352,12 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     if (planned[i]) continue;
     VehicleState w = vehicles[i];
     w.path.clear();
+    if (stale[i]) {  // its own agent decides it (VehicleAgent::decide); this is a placeholder
+      w.tick = k;
+      w.plan_blocked = true;
+      result.next[i] = w;
+      continue;
+    }
     result.next[i] = advance_vehicle(yard, s, w, kOffRoad);
   }
   return result;

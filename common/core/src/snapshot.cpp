@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "yard/core/hash.hpp"
+#include "yard/core/station_rules.hpp"
 
 namespace yard::core {
 
@@ -53,6 +54,8 @@ void canonicalize(Snapshot& s, const Yard& yard) {
   std::sort(s.arrivals.begin(), s.arrivals.end(), by_vehicle);
   std::sort(s.completions.begin(), s.completions.end(), by_vehicle);
   std::sort(s.failures.begin(), s.failures.end(), by_vehicle);
+  std::sort(s.stale.begin(), s.stale.end());
+  s.stale.erase(std::unique(s.stale.begin(), s.stale.end()), s.stale.end());
   std::vector<StationStatus> stations(yard.stations().size());
   for (std::size_t i = 0; i < stations.size(); ++i) {
     stations[i].station = static_cast<StationId>(i);
@@ -133,6 +136,11 @@ std::uint64_t hash(const Snapshot& s) {
     h.value(f.station);
     h.value(f.tick);
   }
+  // Only paced runs have stale vehicles; lockstep digests stay what they were.
+  if (!s.stale.empty()) {
+    h.value(s.stale.size());
+    for (VehicleId id : s.stale) h.value(id);
+  }
   return h.digest();
 }
 
@@ -181,6 +189,33 @@ std::vector<VehicleState> vehicles_at_tick(const Yard& yard, const Snapshot& s) 
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
   return out;
+}
+
+bool is_stale(const Snapshot& s, VehicleId vehicle) {
+  return std::binary_search(s.stale.begin(), s.stale.end(), vehicle);
+}
+
+std::vector<int> stale_cells(const Yard& yard, const VehicleState& v) {
+  std::vector<int> cells;
+  int from = -1;
+  if (v.status == VehicleStatus::waiting_outside) {
+    from = yard.index(yard.entrance());
+    cells.push_back(from);
+  } else if (v.status == VehicleStatus::exited) {
+    return cells;
+  } else if (is_on_road(v) && yard.drivable(v.cell)) {
+    from = yard.index(v.cell);
+    cells.push_back(from);
+    for (Direction d : kDirections) {
+      const int next = yard.move(from, d);
+      if (next >= 0) cells.push_back(next);
+    }
+  } else if (v.station < yard.stations().size()) {
+    cells.push_back(yard.index(yard.station(v.station).exit));
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
 }
 
 const VehicleState* find_vehicle(const std::vector<VehicleState>& sorted, VehicleId vehicle) {

@@ -14,6 +14,10 @@ void require(std::size_t size, std::size_t bound, const char* field) {
 
 }  // namespace
 
+void check_bounds(const core::TickMessage& s) {
+  require(s.stale.size(), core::kMaxStaleVehicles, "Tick.stale");
+}
+
 void check_bounds(const core::VehicleState& s) {
   require(s.path.size(), core::kMaxPathLength, "VehicleState.path");
 }

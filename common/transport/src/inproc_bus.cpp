@@ -69,7 +69,10 @@ class InprocBus final : public Bus {
     check_bounds(s);
     deliver(s);
   }
-  void publish(const core::TickMessage& s) override { deliver(s); }
+  void publish(const core::TickMessage& s) override {
+    check_bounds(s);
+    deliver(s);
+  }
   void publish(const core::Arrival& s) override { deliver(s); }
   void publish(const core::TaskCompletion& s) override { deliver(s); }
   void publish(const core::InspectionFailure& s) override { deliver(s); }

@@ -65,11 +65,10 @@ void LockstepInbox::poll() {
     if (!validator_.joined()) validator_.join(c.sample, c.sender);
     rejected(validator_.check(c));
   }
-  // Claims first, so that a host's first states find its claim in the same poll.
-  std::vector<Received<core::ParticipantStatus>> presence;
-  bus_.receive(presence);
-  for (const auto& p : presence) rejected(validator_.check(p));
-  if (!validator_.joined()) return;  // the rest waits on the bus for the run
+  if (!validator_.joined()) {
+    // Claims may come before the run; they wait on the bus, like everything else, until then.
+    return;
+  }
   std::vector<Received<core::TickMessage>> ticks;
   bus_.receive(ticks);
   // Oldest first: Tick k+1 is only plausible once Tick k has been seen.
@@ -82,6 +81,12 @@ void LockstepInbox::poll() {
     }
     rejected(verdict);
   }
+  // After the ticks, so that a host that fell behind (paced runs) does not take its peers'
+  // statuses of ticks it has not read yet for statuses from the future; before the states,
+  // so that a host's first states find its claim in the same poll.
+  std::vector<Received<core::ParticipantStatus>> presence;
+  bus_.receive(presence);
+  for (const auto& p : presence) rejected(validator_.check(p));
   auto events = [this](auto& by_tick, auto& received) {
     bus_.receive(received);
     for (const auto& e : received) {
@@ -154,11 +159,38 @@ std::size_t LockstepInbox::station_status_count(core::Tick t) const {
   return it == stations_.end() ? 0 : it->second.size();
 }
 
+std::size_t LockstepInbox::fresh_state_count(core::Tick k) const {
+  const auto t = tick(k);
+  auto it = vehicles_.find(k - 1);
+  if (!t || it == vehicles_.end()) return 0;
+  std::size_t n = 0;
+  for (const auto& [id, state] : it->second) {
+    n += std::binary_search(t->stale.begin(), t->stale.end(), id) ? 0U : 1U;
+  }
+  return n;
+}
+
 bool LockstepInbox::ready_for(core::Tick k, std::size_t stations) const {
   if (!has_events_of(k)) return false;
   const auto t = tick(k);
   if (t->final_tick || k == 0) return true;
-  return vehicle_state_count(k - 1) >= t->vehicles_expected && station_status_count(k - 1) >= stations;
+  return fresh_state_count(k) + t->stale.size() >= t->vehicles_expected && station_status_count(k - 1) >= stations;
+}
+
+std::vector<core::VehicleState> LockstepInbox::vehicles_for(core::Tick k) const {
+  const auto t = tick(k);
+  if (!t || t->stale.empty()) return vehicle_states(k - 1);
+  std::vector<core::VehicleState> out;
+  if (auto it = vehicles_.find(k - 1); it != vehicles_.end()) {
+    for (const auto& [id, v] : it->second) {
+      if (!std::binary_search(t->stale.begin(), t->stale.end(), id)) out.push_back(v);
+    }
+  }
+  for (core::VehicleId id : t->stale) {
+    if (auto it = agreed_.find(id); it != agreed_.end()) out.push_back(it->second);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
+  return out;
 }
 
 std::string LockstepInbox::missing_for(core::Tick k, std::size_t stations) const {
@@ -177,7 +209,8 @@ std::string LockstepInbox::missing_for(core::Tick k, std::size_t stations) const
   add("task completions of tick " + std::to_string(k), count(completions_), t->completions);
   add("inspection failures of tick " + std::to_string(k), count(failures_), t->failures);
   if (!t->final_tick && k > 0) {
-    add("vehicle states of tick " + std::to_string(k - 1), vehicle_state_count(k - 1), t->vehicles_expected);
+    add("vehicle states of tick " + std::to_string(k - 1), fresh_state_count(k),
+        t->vehicles_expected - std::min<std::size_t>(t->vehicles_expected, t->stale.size()));
     add("station statuses of tick " + std::to_string(k - 1), station_status_count(k - 1), stations);
   }
   return missing;
@@ -186,7 +219,12 @@ std::string LockstepInbox::missing_for(core::Tick k, std::size_t stations) const
 core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) const {
   core::Snapshot s;
   s.tick = k;
-  s.vehicles = vehicle_states(k - 1);
+  s.vehicles = vehicles_for(k);
+  if (const auto t = tick(k)) {
+    for (core::VehicleId id : t->stale) {
+      if (agreed_.count(id) != 0U) s.stale.push_back(id);
+    }
+  }
   s.stations = station_statuses(k - 1);
   auto events_of = [k](const auto& by_tick, auto& out) {
     if (auto it = by_tick.find(k); it != by_tick.end()) {
@@ -201,6 +239,18 @@ core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) con
 }
 
 void LockstepInbox::forget_before(core::Tick k) {
+  for (auto& v : vehicles_for(k)) {
+    const auto id = v.vehicle;
+    agreed_.insert_or_assign(id, std::move(v));
+  }
+  if (auto it = arrivals_.find(k); it != arrivals_.end()) {
+    for (const auto& [id, a] : it->second) {
+      // Not seen yet: outside the yard, as of the tick before it arrived.
+      auto outside = core::arrived_vehicle(a);
+      outside.tick = a.tick - 1;
+      agreed_.try_emplace(id, outside);
+    }
+  }
   auto drop = [k](auto& by_tick) { by_tick.erase(by_tick.begin(), by_tick.lower_bound(k - 1)); };
   // A held sample whose tick is over never found a claimant: it came from an impostor.
   auto expire = [&](auto& held) {

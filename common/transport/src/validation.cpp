@@ -68,11 +68,16 @@ Verdict MessageValidator::check(const Received<core::TickMessage>& r) {
   if (!joined_) return Verdict::hold;
   if (t.run_id != run_.run_id) return reject(Rejection::wrong_run, what);
   if (t.tick < 0 || t.arrivals > run_.vehicle_capacity || t.completions > run_.vehicle_capacity ||
-      t.failures > run_.vehicle_capacity || t.vehicles_expected > run_.vehicle_capacity) {
+      t.failures > run_.vehicle_capacity || t.vehicles_expected > run_.vehicle_capacity ||
+      t.stale.size() > t.vehicles_expected) {
     return reject(Rejection::out_of_range, what);
   }
+  for (std::size_t i = 0; i < t.stale.size(); ++i) {
+    if (t.stale[i] >= run_.vehicle_capacity) return reject(Rejection::unknown_vehicle, what);
+    if (i > 0 && t.stale[i] <= t.stale[i - 1]) return reject(Rejection::out_of_range, what);
+  }
   // yardsim opens k+1 only once every participant has decided k.
-  if (t.tick > newest_tick_ + 1) return reject(Rejection::from_the_future, what);
+  if (t.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
 }
@@ -87,26 +92,27 @@ Verdict MessageValidator::check(const Received<core::Arrival>& r) {
     return reject(Rejection::out_of_range, what);
   }
   // Events of k go out before Tick k, and only after every participant decided k-1.
-  if (a.tick > newest_tick_ + 1) return reject(Rejection::from_the_future, what);
+  if (a.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
 }
 
 template <typename Event>
 static std::optional<Rejection> event_content(const Event& e, const core::RunConfig& run, std::size_t stations,
-                                              core::Tick newest) {
+                                              core::Tick latest_plausible) {
   if (e.run_id != run.run_id) return Rejection::wrong_run;
   if (e.vehicle >= run.vehicle_capacity) return Rejection::unknown_vehicle;
   if (e.station >= stations) return Rejection::unknown_station;
   if (e.tick < 0) return Rejection::out_of_range;
-  if (e.tick > newest + 1) return Rejection::from_the_future;
+  if (e.tick > latest_plausible) return Rejection::from_the_future;
   return std::nullopt;
 }
 
 Verdict MessageValidator::check(const Received<core::TaskCompletion>& r) {
   if (!joined_) return Verdict::hold;
   const std::string what = vehicle_sample("TaskCompletion", r.sample.vehicle, r.sample.tick);
-  if (auto why = event_content(r.sample, run_, yard_.stations().size(), newest_tick_)) return reject(*why, what);
+  if (auto why = event_content(r.sample, run_, yard_.stations().size(), newest_tick_ + future_lead()))
+    return reject(*why, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
 }
@@ -114,7 +120,8 @@ Verdict MessageValidator::check(const Received<core::TaskCompletion>& r) {
 Verdict MessageValidator::check(const Received<core::InspectionFailure>& r) {
   if (!joined_) return Verdict::hold;
   const std::string what = vehicle_sample("InspectionFailure", r.sample.vehicle, r.sample.tick);
-  if (auto why = event_content(r.sample, run_, yard_.stations().size(), newest_tick_)) return reject(*why, what);
+  if (auto why = event_content(r.sample, run_, yard_.stations().size(), newest_tick_ + future_lead()))
+    return reject(*why, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
 }
@@ -122,7 +129,7 @@ Verdict MessageValidator::check(const Received<core::InspectionFailure>& r) {
 std::optional<Rejection> MessageValidator::content(const core::VehicleState& s, const core::VehicleState* previous,
                                                    bool first) const {
   if (s.run_id != run_.run_id) return Rejection::wrong_run;
-  if (s.tick > newest_tick_ + 1) return Rejection::from_the_future;
+  if (s.tick > newest_tick_ + future_lead()) return Rejection::from_the_future;
   if (s.vehicle >= run_.vehicle_capacity) return Rejection::unknown_vehicle;
   if (static_cast<std::uint8_t>(s.status) > kLastStatus || s.remaining > core::kAllTasks || s.completed > 4 ||
       s.tick < 0 || s.charge_remaining < 0 || s.entry_tick < 0 || s.entry_tick > s.tick || s.trust_micro < 0 ||
@@ -170,7 +177,7 @@ Verdict MessageValidator::check(const Received<core::VehicleState>& r, const cor
 
 std::optional<Rejection> MessageValidator::content(const core::StationStatus& s) const {
   if (s.run_id != run_.run_id) return Rejection::wrong_run;
-  if (s.tick > newest_tick_ + 1) return Rejection::from_the_future;
+  if (s.tick > newest_tick_ + future_lead()) return Rejection::from_the_future;
   if (!known_station(s.station)) return Rejection::unknown_station;
   const auto& station = yard_.station(s.station);
   const auto bays = static_cast<std::size_t>(station.capacity);
@@ -206,7 +213,7 @@ Verdict MessageValidator::check(const Received<core::ParticipantStatus>& r) {
   }
   // A host names its run from its first decided tick on; before that it has joined none.
   if (joined_ && p.tick >= 0 && p.run_id != run_.run_id) return reject(Rejection::wrong_run, what);
-  if (joined_ && p.tick > newest_tick_ + 1) return reject(Rejection::from_the_future, what);
+  if (joined_ && p.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
   const auto named = names_.find(p.name);
   if (named != names_.end() && named->second != r.sender) return reject(Rejection::conflicting_claim, what);
   if (named == names_.end() && roster_closed_) return reject(Rejection::conflicting_claim, what + " after the start");

@@ -27,7 +27,8 @@ class VehicleAgent {
 
   /// Decides this vehicle's state at snapshot.tick. `shared_plan` / `shared_view`, when
   /// given, must have been computed from this very snapshot (agents of one process share
-  /// them); otherwise the agent computes the whole decision itself.
+  /// them); otherwise the agent computes the whole decision itself. A vehicle the snapshot
+  /// lists as stale holds still where it really is (its own last state), events applied.
   core::VehicleState decide(const core::Yard& yard, const core::Snapshot& snapshot, const PolicyOptions& options,
                             const core::TickPlan* shared_plan, const core::IsolatedView* shared_view);
   [[nodiscard]] const std::optional<core::VehicleState>& state() const { return state_; }

@@ -41,6 +41,7 @@ yard_RunConfig to_c(const core::RunConfig& in) {
   out.demand = in.demand;
   out.window_ticks = in.window_ticks;
   out.vehicle_capacity = in.vehicle_capacity;
+  out.paced = in.paced;
   return out;
 }
 
@@ -54,16 +55,29 @@ core::RunConfig from_c(const yard_RunConfig& in) {
   out.demand = in.demand;
   out.window_ticks = in.window_ticks;
   out.vehicle_capacity = in.vehicle_capacity;
+  out.paced = in.paced;
   return out;
 }
 
-yard_Tick to_c(const core::TickMessage& in) {
-  return yard_Tick{in.tick, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick, in.run_id};
+yard_Tick to_c(const core::TickMessage& in, std::vector<std::uint32_t>& stale) {
+  stale.assign(in.stale.begin(), in.stale.end());
+  yard_Tick out{};
+  out.number = in.tick;
+  out.arrivals = in.arrivals;
+  out.completions = in.completions;
+  out.failures = in.failures;
+  out.vehicles_expected = in.vehicles_expected;
+  out.final_tick = in.final_tick;
+  out.run_id = in.run_id;
+  out.stale = borrow<dds_sequence_unsigned_long>(stale);
+  return out;
 }
 
 core::TickMessage from_c(const yard_Tick& in) {
-  return core::TickMessage{in.number,     in.arrivals, in.completions, in.failures, in.vehicles_expected,
-                           in.final_tick, in.run_id};
+  core::TickMessage out{in.number, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick,
+                        in.run_id, {}};
+  out.stale.assign(in.stale._buffer, in.stale._buffer + in.stale._length);
+  return out;
 }
 
 yard_Arrival to_c(const core::Arrival& in) {

@@ -124,7 +124,8 @@ class CycloneBus final : public Bus {
     write(run_config_, &c, "RunConfig");
   }
   void publish(const core::TickMessage& s) override {
-    const auto c = cyclonedds::to_c(s);
+    check_bounds(s);
+    const auto c = cyclonedds::to_c(s, stale_);
     write(tick_, &c, "Tick");
   }
   void publish(const core::Arrival& s) override {
@@ -272,6 +273,7 @@ class CycloneBus final : public Bus {
   dds_entity_t waitset_ = 0;
   Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;
   std::vector<yard_Cell> cells_;
+  std::vector<std::uint32_t> stale_;
   std::vector<yard_Occupant> occupants_, admitted_;
 };
 

@@ -44,6 +44,7 @@ std::vector<core::Occupant> occupants(const std::vector<::yard::Occupant>& in) {
   out.demand(in.demand);
   out.window_ticks(in.window_ticks);
   out.vehicle_capacity(in.vehicle_capacity);
+  out.paced(in.paced);
   return out;
 }
 
@@ -57,6 +58,7 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.demand = in.demand();
   out.window_ticks = in.window_ticks();
   out.vehicle_capacity = in.vehicle_capacity();
+  out.paced = in.paced();
   return out;
 }
 
@@ -69,12 +71,16 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.vehicles_expected(in.vehicles_expected);
   out.final_tick(in.final_tick);
   out.run_id(in.run_id);
+  out.stale().assign(in.stale.begin(), in.stale.end());
   return out;
 }
 
 core::TickMessage from_dds(const ::yard::Tick& in) {
-  return core::TickMessage{in.number(),     in.arrivals(), in.completions(), in.failures(), in.vehicles_expected(),
-                           in.final_tick(), in.run_id()};
+  core::TickMessage out{
+      in.number(), in.arrivals(), in.completions(), in.failures(), in.vehicles_expected(), in.final_tick(), in.run_id(),
+      {}};
+  out.stale.assign(in.stale().begin(), in.stale().end());
+  return out;
 }
 
 ::yard::Arrival to_dds(const core::Arrival& in) {

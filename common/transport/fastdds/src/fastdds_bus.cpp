@@ -100,7 +100,10 @@ class FastBus final : public Bus {
     check_bounds(s);
     write(run_config_, fastdds::to_dds(s), "RunConfig");
   }
-  void publish(const core::TickMessage& s) override { write(tick_, fastdds::to_dds(s), "Tick"); }
+  void publish(const core::TickMessage& s) override {
+    check_bounds(s);
+    write(tick_, fastdds::to_dds(s), "Tick");
+  }
   void publish(const core::Arrival& s) override { write(arrival_, fastdds::to_dds(s), "Arrival"); }
   void publish(const core::TaskCompletion& s) override { write(completion_, fastdds::to_dds(s), "TaskCompletion"); }
   void publish(const core::InspectionFailure& s) override { write(failure_, fastdds::to_dds(s), "InspectionFailure"); }

@@ -43,6 +43,9 @@ struct RunSummary {
   /// Ticks that stalled until the world sent their events again (a sample lost below the
   /// Bus; see transport::DriveOptions::resend). Runs in processes only.
   std::uint64_t stalled_ticks = 0;
+  /// Paced runs: vehicle-ticks listed as stale (a vehicle whose state of k-1 had not reached
+  /// the world when tick k opened, planned around by everyone; DESIGN §5). 0 in lockstep.
+  std::uint64_t stale_vehicle_ticks = 0;
   /// Injected faults (--drop ...) on the participants of this process: samples received,
   /// and how many of them were dropped, duplicated, reordered, delayed.
   transport::FaultCounts faults;

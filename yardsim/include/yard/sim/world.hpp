@@ -4,6 +4,7 @@
 /// the trace. Just another participant on the Bus. Not thread-safe.
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -28,6 +29,12 @@ struct WorldConfig {
   double inspection_failure_rate = 0.005;
   /// Station and vehicle-agent hosts that must acknowledge every tick (ParticipantStatus).
   std::uint32_t participants = 2;
+  /// Ticks open on the clock (yardsim run --pace), not when everyone has decided: a tick may
+  /// begin before the one before it is complete, and the vehicles whose states are missing
+  /// then are listed as stale in the Tick (the stale-peer rule, DESIGN §5). Ground truth is
+  /// still checked tick by tick, in order, once every state of a tick is in; hosts need not
+  /// acknowledge ticks.
+  bool paced = false;
 };
 
 /// Table I service times, minutes (mean, standard deviation), by station kind.
@@ -48,12 +55,15 @@ class World {
   [[nodiscard]] core::RunConfig run_config() const;
   /// Publishes RunConfig and writes the trace header.
   void start();
-  /// Publishes the events of tick k, then Tick k.
+  /// Publishes the events of tick k, then Tick k. Vehicles whose state of k-1 is not here yet
+  /// (paced runs only; in lockstep tick k-1 is complete by now) are listed in it as stale.
   void begin_tick(core::Tick k);
-  /// Reads the states of tick k that have arrived. Once every vehicle's state of k is here,
-  /// checks ground truth, records metrics and the trace, and returns whether the run is over
-  /// (then call finish(k)); before that, returns nullopt.
+  /// Reads the states that have arrived and checks ground truth, records metrics and the
+  /// trace for every tick up to k whose states are all here, in order. Once tick k is done,
+  /// returns whether the run is over (then call finish(k)); before that, returns nullopt.
   std::optional<bool> try_end_tick(core::Tick k);
+  /// The oldest tick whose ground truth is still waiting for states.
+  [[nodiscard]] core::Tick oldest_open_tick() const { return processed_ + 1; }
   /// try_end_tick for a bus that delivers at once (inproc): a missing state is an error.
   bool end_tick(core::Tick k);
   /// Vehicles whose state of tick k has not arrived yet, for error messages.
@@ -86,10 +96,14 @@ class World {
     bool has_last = false;
     core::VehicleState last;
     core::Tick task_end = -1;
+    core::Tick exit_tick = -1;
     core::StationId task_station = core::kNoStation;
     std::uint32_t parking_visits = 0;
   };
   void check_vehicle(core::Tick k, const core::VehicleState& state, Vehicle& record);
+  [[nodiscard]] bool expected_at(core::VehicleId id, core::Tick t) const;
+  [[nodiscard]] bool complete(core::Tick t) const;
+  bool end_one_tick(core::Tick k);
   void start_task(core::Tick k, const core::VehicleState& state, Vehicle& record);
   void fail(core::Tick k, RunResult result, std::string cause);
 
@@ -108,7 +122,6 @@ class World {
   double time_in_yard_ticks_ = 0.0;
   std::array<double, core::kStationKindCount> busy_bay_ticks_{};
   std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> received_;
-  std::uint32_t states_last_tick_ = 0;
   double state_bytes_ = 0.0;
   double state_samples_ = 0.0;
   std::map<std::string, core::ParticipantStatus> hosts_;
@@ -122,6 +135,14 @@ class World {
   SentEvents sent_;
   core::Tick measured_ticks_ = 0;
   std::uint64_t run_id_ = 0;
+  core::Tick processed_ = -1;  // ground truth is done up to here
+  struct TaskEnd {
+    core::Tick tick;
+    core::VehicleId vehicle;
+    core::StationId station;
+  };
+  std::deque<TaskEnd> task_ends_;  // announced, not traced yet
+  core::Tick over_tick_ = -1;
   transport::MessageValidator validator_;
 };
 

@@ -18,6 +18,8 @@ using VehicleId = std::uint32_t;
 
 /// Longest planned path a VehicleState may carry (the IDL bound of the sequence).
 inline constexpr std::size_t kMaxPathLength = 256;
+/// Most vehicle ids a Tick's stale list may carry (the IDL bound MAX_VEHICLES).
+inline constexpr std::size_t kMaxStaleVehicles = 4096;
 
 enum class VehicleStatus : std::uint8_t {
   waiting_outside = 0,
@@ -80,6 +82,11 @@ struct TickMessage {
   std::uint32_t vehicles_expected = 0;  ///< vehicle states that tick-1 carried
   bool final_tick = false;              ///< the run is over; participants stop after this
   std::uint64_t run_id = 0;             ///< RunConfig::run_id of the run it belongs to
+  /// Paced runs only (empty in lockstep): vehicles whose state of tick-1 had not reached the
+  /// world when it opened this tick, ascending. Their states of tick-1 are not used by
+  /// anyone; every participant plans around where they could be instead (the stale-peer
+  /// rule, DESIGN §5), and each of them holds still for this tick.
+  std::vector<VehicleId> stale;
   friend bool operator==(const TickMessage&, const TickMessage&) = default;
 };
 
@@ -160,6 +167,9 @@ struct RunConfig {
   std::uint32_t demand = 0;
   Tick window_ticks = kWindowTicks;
   std::uint32_t vehicle_capacity = 0;  ///< ids 0..vehicle_capacity-1 may arrive
+  /// Ticks open on the clock (yardsim run --pace), so a participant that falls behind may
+  /// receive its peers' samples of ticks it has not seen opened yet (MessageValidator).
+  bool paced = false;
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 

@@ -16,6 +16,9 @@ struct Snapshot {
   std::vector<Arrival> arrivals;            ///< events of k, sorted by vehicle id
   std::vector<TaskCompletion> completions;  ///< events of k, sorted by vehicle id
   std::vector<InspectionFailure> failures;  ///< events of k, sorted by vehicle id
+  /// Paced runs: vehicles whose state of k-1 is missing, ascending. Each appears in
+  /// `vehicles` with its last agreed state (an older tick) and is planned around, not planned.
+  std::vector<VehicleId> stale;
 };
 
 /// Sorts every list into canonical order, so that the order in which messages arrived can
@@ -33,6 +36,16 @@ VehicleState arrived_vehicle(const Arrival& arrival);
 /// Every vehicle present at tick k (previous states with events applied, plus arrivals),
 /// sorted by id. Exited vehicles are left out.
 std::vector<VehicleState> vehicles_at_tick(const Yard& yard, const Snapshot& snapshot);
+
+/// True when the snapshot lists `vehicle` as stale.
+bool is_stale(const Snapshot& snapshot, VehicleId vehicle);
+
+/// Road cells (yard indices, ascending) where a stale vehicle may be from now on, given its
+/// last agreed state: that cell and every cell one move from it, or the station's exit for
+/// a vehicle in a bay, or the entrance for one waiting outside. One move is enough because a
+/// vehicle listed as stale holds still until it is not (VehicleAgent::decide): after its
+/// last agreed state it can have decided one move at most, the one nobody heard of in time.
+std::vector<int> stale_cells(const Yard& yard, const VehicleState& last_agreed);
 
 /// The state of `vehicle` in the snapshot, or nullptr.
 const VehicleState* find_vehicle(const std::vector<VehicleState>& sorted, VehicleId vehicle);

@@ -17,6 +17,7 @@ class BoundsError : public std::length_error {
 };
 
 /// Throw BoundsError naming the topic, the field, its size and its bound.
+void check_bounds(const core::TickMessage& sample);
 void check_bounds(const core::VehicleState& sample);
 void check_bounds(const core::StationStatus& sample);
 void check_bounds(const core::RunConfig& sample);

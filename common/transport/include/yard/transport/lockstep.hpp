@@ -44,14 +44,21 @@ class LockstepInbox {
   [[nodiscard]] std::vector<core::StationStatus> station_statuses(core::Tick t) const;
   [[nodiscard]] std::size_t vehicle_state_count(core::Tick t) const;
   [[nodiscard]] std::size_t station_status_count(core::Tick t) const;
+  /// The vehicles as everyone deciding tick k sees them, sorted by id: the states of k-1,
+  /// except that a vehicle Tick k lists as stale appears with its last agreed state (the
+  /// newest state of it that was not itself stale, or its arrival) and any state of k-1 it
+  /// sent is ignored, so that every participant decides from the same facts.
+  [[nodiscard]] std::vector<core::VehicleState> vehicles_for(core::Tick k) const;
   /// True when everything deciding tick k needs is here: Tick k with all its events, the
-  /// `vehicles_expected` vehicle states of k-1 and, if `stations` > 0, that many statuses.
+  /// `vehicles_expected` vehicle states of k-1 (but those of the vehicles it lists as
+  /// stale) and, if `stations` > 0, that many statuses.
   [[nodiscard]] bool ready_for(core::Tick k, std::size_t stations) const;
   /// What ready_for(k, stations) still lacks, in words; empty when ready.
   [[nodiscard]] std::string missing_for(core::Tick k, std::size_t stations) const;
   /// The canonical snapshot for deciding tick k: states of k-1 and events of k.
   [[nodiscard]] core::Snapshot snapshot(const core::Yard& yard, core::Tick k) const;
-  /// Drops everything older than tick k-1.
+  /// Tick k is decided: remembers the agreed state of every vehicle (see vehicles_for) and
+  /// drops everything older than tick k-1.
   void forget_before(core::Tick k);
 
  private:
@@ -75,6 +82,9 @@ class LockstepInbox {
   std::map<core::Tick, std::map<core::VehicleId, core::InspectionFailure>> failures_;
   std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> vehicles_;
   std::map<core::Tick, std::map<core::StationId, core::StationStatus>> stations_;
+  // Per vehicle, the newest state every participant decided from (see vehicles_for).
+  std::map<core::VehicleId, core::VehicleState> agreed_;
+  [[nodiscard]] std::size_t fresh_state_count(core::Tick k) const;
 };
 
 /// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined

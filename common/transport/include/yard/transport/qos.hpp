@@ -19,10 +19,13 @@ struct TopicQos {
   }
 };
 
-/// VehicleState, StationStatus: the newest state per key matters, and a late joiner needs it.
-/// Depth 2, not 1: in lockstep a peer may publish its state of k+1 before a slow reader has
-/// taken its state of k, never further ahead (k+2 needs every state of k+1 first).
-inline constexpr TopicQos kStateQos{true, true, 2, 64};
+/// VehicleState, StationStatus: the newest states per key matter, and a late joiner needs
+/// them. In lockstep a peer is never more than one tick ahead of a slow reader (k+2 needs
+/// every state of k+1 first), but paced runs open ticks on the clock: a reader that fell
+/// behind, or lost a sample, still needs states its peers sent up to dozens of ticks ago,
+/// and a reliable writer can only repair what its history still holds. 64 ticks of history
+/// per key is 143 s of yard time at 1x and 0.14 s at 1000x.
+inline constexpr TopicQos kStateQos{true, true, 64, 64};
 /// RunConfig: one sample for the whole run, there for whoever joins later.
 inline constexpr TopicQos kConfigQos{true, true, 1, 8};
 /// Tick, Arrival, TaskCompletion, InspectionFailure: every sample matters, only live readers.

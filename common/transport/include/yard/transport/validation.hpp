@@ -65,8 +65,12 @@ class MessageValidator {
   [[nodiscard]] bool joined() const { return joined_; }
   [[nodiscard]] const core::RunConfig& run() const { return run_; }
 
-  /// The newest Tick accepted: samples of later ticks than this plus one cannot exist yet.
+  /// The newest Tick accepted. In lockstep, samples of later ticks than this plus one cannot
+  /// exist yet. Paced (RunConfig::paced), the clock opens ticks without waiting for anyone,
+  /// so a receiver that fell behind, or whose copy of a Tick is being repaired, may see its
+  /// peers' samples of up to kPacedLead ticks it has not seen opened.
   void saw_tick(core::Tick k) { newest_tick_ = std::max(newest_tick_, k); }
+  static constexpr core::Tick kPacedLead = 1024;
 
   Verdict check(const Received<core::RunConfig>& r);
   Verdict check(const Received<core::TickMessage>& r);
@@ -107,6 +111,7 @@ class MessageValidator {
   core::RunConfig run_;
   SenderId world_ = 0;
   core::Tick newest_tick_ = -1;
+  [[nodiscard]] core::Tick future_lead() const { return run_.paced ? kPacedLead : 1; }
   struct Claim {
     core::VehicleId first;
     core::VehicleId last;
