@@ -12,7 +12,8 @@
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
 # that share of its ticks (yard-agent --slow-share), so that its vehicles turn stale.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
-# take before yardsim gives up (default 30); YARD_CYCLONEDDS_PROFILE replaces the Cyclone DDS
+# take before yardsim gives up (default 30); YARD_STOP_AFTER the seconds a paced run lets a
+# vehicle's state be late before it is stopped as an obstacle (default 5); YARD_CYCLONEDDS_PROFILE replaces the Cyclone DDS
 # profile (default deploy/dds/cyclonedds-loopback.xml), e.g. with cyclonedds-lossy.xml.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -81,7 +82,7 @@ args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --
       --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
-[ -n "$pace" ] && args+=(--pace "$pace")
+[ -n "$pace" ] && args+=(--pace "$pace" --stop-after "${YARD_STOP_AFTER:-5}")
 status=0
 "$bin/yardsim/yardsim" "${args[@]}" 2>"$logs/yardsim.log" || status=$?
 if ((status != 0)); then

@@ -130,6 +130,10 @@ int main(int argc, char** argv) {
             participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
     log->info("run over: {} plan evaluations, {} re-plans, {} resends after a stall; dropped samples: {}",
               host.plan_evaluations(), host.replans(), host.resends(), host.rejections().describe());
+    if (host.first_tick().value_or(0) > 0) {
+      log->info("joined the run under way at tick {} and took over {} vehicle(s) already in the yard",
+                *host.first_tick(), host.recovered());
+    }
     if (slow_share > 0.0) log->info("stalled {} time(s) for {} ms (--slow-share)", stalls, slow_ms);
     return 0;
   } catch (const CLI::Error& e) {

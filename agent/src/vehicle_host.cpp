@@ -21,16 +21,9 @@ core::OrchestratedConfig planner_config(const PolicyOptions& options) {
 core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snapshot& snapshot,
                                         const PolicyOptions& options, const core::TickPlan* shared_plan,
                                         const core::IsolatedView* shared_view) {
-  if (state_ && core::is_stale(snapshot, id_)) {
-    // Nobody heard this vehicle's last state in time, so everyone plans around where it may
-    // be; it keeps to that by holding still (the stale-peer rule, DESIGN §5). Events still
-    // apply: a task that ends now has ended.
-    core::VehicleState held = core::apply_events(yard, snapshot, *state_);
-    held.path.clear();
-    held.plan_blocked = true;
-    state_ = held;
-    return held;
-  }
+  // Nobody heard this vehicle's last state in time, so everyone plans around where it may
+  // be; it keeps to that by holding still (the stale-peer rule, DESIGN §5).
+  if (state_ && core::is_stale(snapshot, id_)) return hold(yard, snapshot);
   core::VehicleState next;
   if (plans_jointly(options.policy)) {
     std::optional<core::TickPlan> own;
@@ -72,8 +65,47 @@ std::optional<core::VehicleState> VehicleHost::state_of(core::VehicleId vehicle)
   return it->second.state();
 }
 
+void VehicleHost::take_over(const core::Snapshot& snapshot, bool everything) {
+  for (const auto& v : snapshot.vehicles) {
+    if (!serves(v.vehicle) || v.status == core::VehicleStatus::exited || agents_.count(v.vehicle) != 0U) continue;
+    // After the first tick, only vehicles no agent of this host knows: an arrival it missed
+    // while joining, which yardsim has stopped since.
+    if (!everything && !core::is_stale(snapshot, v.vehicle)) continue;
+    // yardsim's word on a vehicle it declared stopped is newer than the last agreed state.
+    auto state = inbox_.stopped_state(v.vehicle);
+    if (!state || state->tick < v.tick) state = v;
+    if (state->status == core::VehicleStatus::exited) continue;
+    agents_.try_emplace(v.vehicle, v.vehicle, *state);
+    ++recovered_;
+  }
+}
+
+core::VehicleState VehicleAgent::hold(const core::Yard& yard, const core::Snapshot& snapshot) {
+  if (!state_)
+    throw std::logic_error("[yard::agent::VehicleAgent::hold] vehicle " + std::to_string(id_) + " has no state");
+  // Events still apply: a task that ends now has ended.
+  core::VehicleState held = core::apply_events(yard, snapshot, *state_);
+  held.path.clear();
+  held.plan_blocked = true;
+  state_ = held;
+  return held;
+}
+
 bool VehicleHost::step(core::Tick k) {
+  if (start_ && k < *start_) return true;  // before this host joined
   inbox_.poll();
+  if (!start_) {
+    const auto first = inbox_.first_tick();
+    if (!first) {
+      presence_->report_discovery();
+      return false;
+    }
+    // Tick 0 opens only once every host has joined. Seeing a later tick first means the run
+    // is under way (this host restarted): its events may have gone out before this host
+    // matched, so the first whole tick is the next one.
+    start_ = *first == 0 ? 0 : *first + 1;
+    if (k < *start_) return true;
+  }
   if (!inbox_.ready_for(k, yard_.stations().size())) {
     presence_->report_discovery();
     return false;
@@ -84,8 +116,17 @@ bool VehicleHost::step(core::Tick k) {
     return true;
   }
   const core::Snapshot snapshot = inbox_.snapshot(yard_, k);
+  // Taking over mid-run, this host's view may differ from everyone else's in the vehicles it
+  // recovers; it moves nothing for that one tick, which is always safe (a new arrival stays
+  // outside, a recovered vehicle is stale and held anyway).
+  const bool taking_over = k == *start_ && k > 0;
+  if (start_ > 0) take_over(snapshot, taking_over);
   for (const auto& a : snapshot.arrivals) {
-    if (serves(a.vehicle)) agents_.try_emplace(a.vehicle, a.vehicle);
+    if (!serves(a.vehicle)) continue;
+    if (taking_over)
+      agents_.try_emplace(a.vehicle, a.vehicle, core::arrived_vehicle(a));  // waits outside this tick
+    else
+      agents_.try_emplace(a.vehicle, a.vehicle);
   }
   std::optional<core::TickPlan> plan;
   std::optional<core::IsolatedView> view;
@@ -101,7 +142,9 @@ bool VehicleHost::step(core::Tick k) {
   std::vector<core::VehicleState> decided;
   decided.reserve(agents_.size());
   for (auto& [id, agent] : agents_) {
-    decided.push_back(agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr));
+    decided.push_back(
+        taking_over ? agent.hold(yard_, snapshot)
+                    : agent.decide(yard_, snapshot, config_.policy, plan ? &*plan : nullptr, view ? &*view : nullptr));
     decided.back().run_id = inbox_.run().run_id;
     if (!config_.share_plans) ++plan_evaluations_;
     bus_.publish(decided.back());

@@ -147,6 +147,93 @@ TEST_CASE("without late hosts a paced world gives the lockstep trace", "[sim][st
   CHECK(trace.str() == on_time.trace);
 }
 
+TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles; restarted, it takes them over",
+          "[sim][stale]") {
+  const auto yard = test::preset("small");
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated}) {
+    DYNAMIC_SECTION(core::to_string(policy)) {
+      auto network = transport::InprocNetwork::create();
+      auto world_bus = network->join();
+      auto station_bus = network->join();
+      auto early_bus = network->join();
+      sim::WorldConfig config;
+      config.policy = policy;
+      config.seed = 21;
+      config.demand = 80;
+      config.paced = true;
+      config.participants = 3;
+      std::ostringstream trace;
+      sim::TraceWriter writer(trace);
+      sim::World world(yard, *world_bus, config, &writer);
+      std::vector<core::StationId> all;
+      for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
+      station::StationHost stations(yard, *station_bus, all);
+      const auto split = world.vehicle_capacity() / 2;
+      agent::VehicleHostConfig lower;
+      lower.policy.policy = policy;
+      lower.last = split - 1;
+      agent::VehicleHostConfig upper = lower;
+      upper.first = split;
+      upper.last = world.vehicle_capacity() - 1;
+      agent::VehicleHost early(yard, *early_bus, lower);
+      // The upper host runs from the start, is killed at tick 5500 (its participant gone) and
+      // started again, as a new participant, at tick 5900. Ids go by arrival, so by then the
+      // upper half has vehicles in the yard.
+      constexpr core::Tick kKilled = 5500;
+      constexpr core::Tick kRestarted = 5900;
+      auto late_bus = network->join();
+      auto behind = std::make_unique<agent::VehicleHost>(yard, *late_bus, upper);
+      std::size_t in_yard_when_killed = 0;
+      world.start();
+      core::Tick k = 0;
+      int open_rounds = 0;  // rounds the oldest open tick has waited: the stand-in for --stop-after
+      for (;; ++k) {
+        REQUIRE(k < 40'000);
+        world.begin_tick(k);
+        REQUIRE(stations.step(k));
+        REQUIRE(early.step(k));
+        if (k == kKilled) {
+          in_yard_when_killed = behind->active_agents();
+          behind.reset();
+          late_bus.reset();
+        }
+        if (k == kRestarted) {
+          late_bus = network->join();
+          behind = std::make_unique<agent::VehicleHost>(yard, *late_bus, upper);
+        }
+        if (behind) {
+          // Joining under way, it skips to the first whole tick it sees: up to two rounds.
+          for (int round = 0; round < 3 && !behind->step(k); ++round) {
+          }
+        }
+        const auto over = world.try_end_tick(k);
+        if (over && *over) break;
+        open_rounds = world.oldest_open_tick() <= k ? open_rounds + 1 : 0;
+        if (open_rounds >= 3) (void)world.stop_silent(world.oldest_open_tick());
+      }
+      world.finish(k);
+      const auto& summary = world.summary();
+      INFO("stopped " << summary.stopped_vehicles << ", recovered " << summary.recovered_vehicles << ", stale "
+                      << summary.stale_vehicle_ticks);
+      for (const auto& line : summary.incidents) INFO(line);
+      REQUIRE(in_yard_when_killed > 0);
+      CHECK(summary.result == sim::RunResult::completed);
+      CHECK(summary.collisions == 0);
+      CHECK(summary.capacity_violations == 0);
+      CHECK(summary.illegal_moves == 0);
+      CHECK(summary.stopped_vehicles >= in_yard_when_killed);
+      CHECK(summary.recovered_vehicles == summary.stopped_vehicles);
+      CHECK(summary.exited + summary.failed_inspections == summary.arrivals);
+      CHECK(behind->recovered() > 0);
+      CHECK(behind->first_tick() > kRestarted);
+      std::istringstream in(trace.str());
+      const auto report = test::check_trace(in);
+      INFO((report.violations.empty() ? std::string() : report.violations.front()));
+      CHECK(report.violation_count == 0);
+    }
+  }
+}
+
 namespace {
 
 /// A snapshot of tick `k` in the small yard with vehicle 1 stale at `stale_at`, vehicle 2

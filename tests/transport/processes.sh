@@ -10,6 +10,9 @@
 #   paced-late      paced at 1000x real time, one agent host stalls for 20 ms after 5 % of its
 #                   ticks: its vehicles turn stale, everyone plans around them; no collision,
 #                   no capacity violation, a valid trace, and the run completes
+#   restarted       paced at 1000x, agent host 1 of 3 killed with SIGKILL midway and started
+#                   again 1 s later: its vehicles are stopped obstacles meanwhile, the new
+#                   process takes them over, and the run completes with no collision
 #   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
 #                   both mixed, with 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
@@ -99,6 +102,38 @@ assert s["stale_vehicle_ticks"] > 1000, "the slow host was hardly ever late: " +
 assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
 PY
     echo "paced with a late host: safe, $(( $(date +%s) - start )) s"
+    ;;
+  restarted)
+    start=$(date +%s)
+    YARD_STOP_AFTER=0.3 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 \
+      --pace 1000 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
+    launcher=$!
+    sleep 9
+    pkill -KILL -f "yard-agent.*--host 1/3"
+    echo "killed agent host 1 at $(( $(date +%s) - start )) s"
+    # Back within 1 s (450 ticks at 1000x): its stopped vehicles block the one-way loop, and
+    # 805 ticks (30 min of yard time) without a move on the road is a gridlock.
+    sleep 1
+    "$build/agent/yard-agent" --yard small --host 1/3 --policy orchestrated --seed 8 --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/restarted.log" &
+    restarted=$!
+    echo "restarted it at $(( $(date +%s) - start )) s"
+    wait $launcher || { tail -n 5 "$dir"/logs/*.log "$dir/restarted.log"; exit 1; }
+    wait $restarted || { cat "$dir/restarted.log"; exit 1; }
+    grep -h "taking over\|took over\|run over" "$dir/restarted.log"
+    "$build/tests/trace-check" "$dir/paced.jsonl"
+    python3 - "$dir/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print({k: s.get(k) for k in ("result", "arrivals", "exited", "stopped_vehicles", "recovered_vehicles", "collisions",
+                             "capacity_violations", "illegal_moves", "incidents")})
+assert s["result"] == "completed", s["result"]
+assert s["collisions"] == 0 and s["capacity_violations"] == 0 and s["illegal_moves"] == 0, s
+assert s["stopped_vehicles"] > 0, "nothing was stopped: was host 1 killed with vehicles in the yard?"
+assert s["recovered_vehicles"] == s["stopped_vehicles"], "not every stopped vehicle was taken over again"
+assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
+PY
+    echo "killed and restarted: safe and recovered, $(( $(date +%s) - start )) s"
     ;;
   matrix)
     for spec in small:80 medium:160 large:225; do

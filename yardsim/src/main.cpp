@@ -91,6 +91,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e6));
   run->add_option("--tick-timeout", tick_timeout_s, "seconds a tick may take before the run fails")
       ->check(CLI::PositiveNumber);
+  double stop_after_s = 5.0;
+  run->add_option("--stop-after", stop_after_s,
+                  "paced runs: seconds a vehicle's state may be late before it is declared stopped (its agent "
+                  "gone) and held as an obstacle until its host comes back, instead of failing the run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   yard::transport::FaultPlan faults;
   yard::process::add_fault_options(*run, faults);
 
@@ -145,6 +151,8 @@ int main(int argc, char** argv) {
         throw std::runtime_error("--external needs a transport that reaches other processes, not [" + transport + "]");
       }
       options.pace = pace;
+      options.stop_after = std::chrono::milliseconds(static_cast<std::int64_t>(stop_after_s * 1000.0));
+      options.on_incident = [](const std::string& line) { std::cerr << "yardsim: " << line << "\n"; };
       if (transport != "inproc") {
         // The same description every process logs: profile, domain and QoS of its participant.
         options.on_transport = [](const std::string& text) { std::cerr << "yardsim: " << text << "\n"; };

@@ -87,6 +87,7 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   std::uint64_t stalled_ticks = 0;
   // Paced: when each tick whose ground truth is still open began, for the deadline.
   std::map<core::Tick, Clock::time_point> opened;
+  std::size_t reported = 0;  // incidents passed to options.on_incident
   for (;; ++k) {
     pace_tick(options.pace, started, k);
     const auto tick_start = Clock::now();
@@ -94,12 +95,24 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
     opened.emplace(k, tick_start);
     std::optional<bool> over;
     auto resent_at = tick_start;
+    auto report_incidents = [&] {
+      const auto& incidents = world.summary().incidents;
+      for (; reported < incidents.size(); ++reported) {
+        if (options.on_incident) options.on_incident(incidents[reported]);
+      }
+    };
     while (!(over = world.try_end_tick(k))) {
+      report_incidents();
       // Paced, the clock opens the next tick whether or not this one is complete; whoever is
       // late is stale in it (the stale-peer rule, DESIGN §5).
       if (config.paced && Clock::now() >= due(options.pace, started, k + 1)) break;
       opened.erase(opened.begin(), opened.lower_bound(world.oldest_open_tick()));
       const core::Tick open_tick = opened.empty() ? k : opened.begin()->first;
+      if (config.paced && !opened.empty() && Clock::now() - opened.begin()->second > options.stop_after) {
+        // Its host is gone or hopelessly late: a stopped obstacle, not a reason to give up.
+        (void)world.stop_silent(open_tick);
+        continue;
+      }
       const auto deadline = (opened.empty() ? tick_start : opened.begin()->second) + options.tick_timeout;
       // A host still deciding k lacks an event or Tick k itself; one that has decided it is
       // resending its own states meanwhile (transport::DriveOptions::resend).
@@ -119,6 +132,7 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
       }
       world_bus->wait(std::chrono::milliseconds(1));
     }
+    report_incidents();
     if (!over) continue;  // paced, and tick k is late
     tick_micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - tick_start).count());
     if (*over) break;

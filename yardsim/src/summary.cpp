@@ -46,6 +46,9 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["replans"] = s.replans;
   j["stalled_ticks"] = s.stalled_ticks;
   j["stale_vehicle_ticks"] = s.stale_vehicle_ticks;
+  j["stopped_vehicles"] = s.stopped_vehicles;
+  j["recovered_vehicles"] = s.recovered_vehicles;
+  if (!s.incidents.empty()) j["incidents"] = s.incidents;
   auto& rejected = j["rejected"];
   rejected["total"] = s.rejected.total();
   for (std::size_t i = 0; i < transport::kRejectionKinds; ++i) {
@@ -96,6 +99,11 @@ void print_text(std::ostream& out, const RunSummary& s) {
   if (s.stale_vehicle_ticks > 0) {
     out << "  late vehicles       " << s.stale_vehicle_ticks
         << " vehicle-tick(s) stale: a state missed its tick and everyone planned around it\n";
+  }
+  if (s.stopped_vehicles > 0) {
+    out << "  agents lost         " << s.stopped_vehicles << " vehicle(s) stopped as obstacles, "
+        << s.recovered_vehicles << " recovered\n";
+    for (const auto& line : s.incidents) out << "                      " << line << "\n";
   }
   if (s.rejected.total() > 0) out << "  dropped as invalid  " << s.rejected.describe() << "\n";
   if (s.faults.dropped + s.faults.duplicated + s.faults.reordered + s.faults.delayed > 0) {

@@ -122,6 +122,13 @@ void World::begin_tick(core::Tick k) {
       }
     }
     v.task_end = -1;
+    v.completions_due.push_back(sent_.completions.back());
+    if (!sent_.failures.empty() && sent_.failures.back().vehicle == vehicle) {
+      v.failures_due.push_back(sent_.failures.back());
+    }
+    // Its agent is gone, so the world keeps its state: the task has ended all the same, and a
+    // restarted host must know it (see stop_silent).
+    if (v.stopped) bus_.publish(held_state(vehicle, k));
   }
   // In lockstep tick k-1 is complete here. When it is not (paced), whoever has not been
   // heard from in time is stale for everyone alike.
@@ -131,9 +138,9 @@ void World::begin_tick(core::Tick k) {
     const auto vehicle = static_cast<core::VehicleId>(id);
     if (!expected_at(vehicle, k - 1)) continue;
     ++expected;
-    if (processed_ < k - 1 && (heard == received_.end() || heard->second.count(vehicle) == 0U)) {
-      tick.stale.push_back(vehicle);
-    }
+    const bool missing = processed_ < k - 1 ? heard == received_.end() || heard->second.count(vehicle) == 0U
+                                            : vehicles_[id].stopped;  // held by the world, not heard
+    if (missing) tick.stale.push_back(vehicle);
   }
   summary_.stale_vehicle_ticks += tick.stale.size();
   tick.vehicles_expected = expected;
@@ -226,6 +233,9 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
   }
   record.last = s;
   record.has_last = true;
+  // Whoever decided this state applied the events of its tick and before.
+  std::erase_if(record.completions_due, [k](const auto& e) { return e.tick <= k; });
+  std::erase_if(record.failures_due, [k](const auto& e) { return e.tick <= k; });
 }
 
 void World::take_participants() {
@@ -346,6 +356,55 @@ bool World::expected_at(core::VehicleId id, core::Tick t) const {
   return v.arrived && schedule_[id].tick <= t && (v.exit_tick < 0 || v.exit_tick >= t);
 }
 
+core::VehicleState World::held_state(core::VehicleId id, core::Tick t) const {
+  const auto& v = vehicles_[id];
+  core::VehicleState held = v.has_last ? v.last : core::arrived_vehicle(schedule_[id]);
+  core::Snapshot events;
+  events.tick = t;
+  for (const auto& c : v.completions_due) {
+    if (c.tick <= t) events.completions.push_back(c);
+  }
+  for (const auto& f : v.failures_due) {
+    if (f.tick <= t) events.failures.push_back(f);
+  }
+  held = core::apply_events(yard_, events, held);
+  held.tick = t;
+  held.path.clear();
+  held.plan_blocked = true;
+  held.run_id = run_id_;
+  return held;
+}
+
+std::string World::stop_silent(core::Tick t) {
+  std::vector<core::VehicleId> stopped;
+  const auto heard = received_.find(t);
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    const auto vehicle = static_cast<core::VehicleId>(id);
+    auto& v = vehicles_[id];
+    if (v.stopped || !expected_at(vehicle, t)) continue;
+    if (heard != received_.end() && heard->second.count(vehicle) != 0U) continue;
+    v.stopped = true;
+    stopped.push_back(vehicle);
+    // Where it stands as of the newest tick opened, with every event sent to it since.
+    bus_.publish(held_state(vehicle, std::max(t, sent_.tick.tick)));
+  }
+  if (stopped.empty()) return {};
+  summary_.stopped_vehicles += static_cast<std::uint32_t>(stopped.size());
+  std::string ids;
+  for (std::size_t i = 0; i < stopped.size(); ++i) {
+    // Runs of consecutive ids as ranges: a host serves a range.
+    std::size_t j = i;
+    while (j + 1 < stopped.size() && stopped[j + 1] == stopped[j] + 1) ++j;
+    ids += (ids.empty() ? "" : ", ") + std::to_string(stopped[i]) +
+           (j > i ? "-" + std::to_string(stopped[j]) : std::string());
+    i = j;
+  }
+  std::string line = "tick " + std::to_string(t) + ": no state from vehicle(s) " + ids +
+                     " in time; stopped where they were, planned around as obstacles until heard from again";
+  summary_.incidents.push_back(line);
+  return line;
+}
+
 bool World::complete(core::Tick t) const {
   if (!config_.paced) {
     // Every host must have decided tick t, those without vehicles yet included, or a host
@@ -357,6 +416,7 @@ bool World::complete(core::Tick t) const {
   const auto it = received_.find(t);
   for (std::size_t id = 0; id < vehicles_.size(); ++id) {
     const auto vehicle = static_cast<core::VehicleId>(id);
+    if (vehicles_[id].stopped) continue;  // held still where it was unless heard from
     if (expected_at(vehicle, t) && (it == received_.end() || it->second.count(vehicle) == 0U)) return false;
   }
   return true;
@@ -369,6 +429,24 @@ bool World::end_one_tick(core::Tick k) {
     task_ends_.pop_front();
   }
   auto& at_k = received_[k];
+  std::vector<core::VehicleId> recovered;
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    const auto vehicle = static_cast<core::VehicleId>(id);
+    auto& v = vehicles_[id];
+    if (!v.stopped || !expected_at(vehicle, k)) continue;
+    if (at_k.count(vehicle) != 0U) {
+      v.stopped = false;
+      recovered.push_back(vehicle);
+    } else {
+      at_k.emplace(vehicle, held_state(vehicle, k));
+    }
+  }
+  if (!recovered.empty()) {
+    summary_.recovered_vehicles += static_cast<std::uint32_t>(recovered.size());
+    summary_.incidents.push_back("tick " + std::to_string(k) + ": " + std::to_string(recovered.size()) +
+                                 " stopped vehicle(s) heard from again, from vehicle " +
+                                 std::to_string(recovered.front()) + " on");
+  }
   std::vector<core::VehicleState> states;
   states.reserve(at_k.size());
   for (auto& [id, s] : at_k) states.push_back(std::move(s));

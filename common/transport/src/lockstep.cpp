@@ -46,6 +46,11 @@ void LockstepInbox::handle(const Received<core::VehicleState>& r) {
   bool first = false;
   if (auto it = arrivals_.find(s.tick); it != arrivals_.end()) first = it->second.count(s.vehicle) != 0U;
   const Verdict verdict = validator_.check(r, previous, first);
+  if (verdict == Verdict::accept && r.sender == validator_.world()) {
+    auto& latest = stopped_[s.vehicle];
+    if (s.tick >= latest.tick) latest = s;
+    return;
+  }
   if (verdict == Verdict::accept) vehicles_[s.tick][s.vehicle] = s;
   if (verdict == Verdict::hold) hold(held_states_, r);
   rejected(verdict);
@@ -78,6 +83,7 @@ void LockstepInbox::poll() {
     if (verdict == Verdict::accept) {
       ticks_[t.sample.tick] = t.sample;
       validator_.saw_tick(t.sample.tick);
+      if (!first_tick_) first_tick_ = t.sample.tick;
     }
     rejected(verdict);
   }
@@ -115,6 +121,12 @@ void LockstepInbox::poll() {
   std::vector<Received<core::StationStatus>> statuses;
   bus_.receive(statuses);
   for (const auto& r : statuses) handle(r);
+}
+
+std::optional<core::VehicleState> LockstepInbox::stopped_state(core::VehicleId vehicle) const {
+  auto it = stopped_.find(vehicle);
+  if (it == stopped_.end()) return std::nullopt;
+  return it->second;
 }
 
 std::optional<core::TickMessage> LockstepInbox::tick(core::Tick k) const {
@@ -187,7 +199,12 @@ std::vector<core::VehicleState> LockstepInbox::vehicles_for(core::Tick k) const 
     }
   }
   for (core::VehicleId id : t->stale) {
-    if (auto it = agreed_.find(id); it != agreed_.end()) out.push_back(it->second);
+    if (auto it = agreed_.find(id); it != agreed_.end()) {
+      out.push_back(it->second);
+    } else if (auto held = stopped_.find(id); held != stopped_.end()) {
+      // Only a host that joined under way lacks an agreed state: it has yardsim's word.
+      out.push_back(held->second);
+    }
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
   return out;
@@ -222,7 +239,7 @@ core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) con
   s.vehicles = vehicles_for(k);
   if (const auto t = tick(k)) {
     for (core::VehicleId id : t->stale) {
-      if (agreed_.count(id) != 0U) s.stale.push_back(id);
+      if (agreed_.count(id) != 0U || stopped_.count(id) != 0U) s.stale.push_back(id);
     }
   }
   s.stations = station_statuses(k - 1);

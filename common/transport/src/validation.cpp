@@ -1,4 +1,5 @@
 #include "yard/transport/validation.hpp"
+#include <limits>
 
 #include "yard/core/station_rules.hpp"
 
@@ -77,7 +78,7 @@ Verdict MessageValidator::check(const Received<core::TickMessage>& r) {
     if (i > 0 && t.stale[i] <= t.stale[i - 1]) return reject(Rejection::out_of_range, what);
   }
   // yardsim opens k+1 only once every participant has decided k.
-  if (t.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
+  if (newest_tick_ >= 0 && t.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
 }
@@ -92,7 +93,7 @@ Verdict MessageValidator::check(const Received<core::Arrival>& r) {
     return reject(Rejection::out_of_range, what);
   }
   // Events of k go out before Tick k, and only after every participant decided k-1.
-  if (a.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
+  if (newest_tick_ >= 0 && a.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
 }
@@ -111,7 +112,9 @@ static std::optional<Rejection> event_content(const Event& e, const core::RunCon
 Verdict MessageValidator::check(const Received<core::TaskCompletion>& r) {
   if (!joined_) return Verdict::hold;
   const std::string what = vehicle_sample("TaskCompletion", r.sample.vehicle, r.sample.tick);
-  if (auto why = event_content(r.sample, run_, yard_.stations().size(), newest_tick_ + future_lead()))
+  if (auto why = event_content(
+          r.sample, run_, yard_.stations().size(),
+          newest_tick_ >= 0 ? newest_tick_ + future_lead() : core::Tick{std::numeric_limits<core::Tick>::max()}))
     return reject(*why, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
@@ -120,7 +123,9 @@ Verdict MessageValidator::check(const Received<core::TaskCompletion>& r) {
 Verdict MessageValidator::check(const Received<core::InspectionFailure>& r) {
   if (!joined_) return Verdict::hold;
   const std::string what = vehicle_sample("InspectionFailure", r.sample.vehicle, r.sample.tick);
-  if (auto why = event_content(r.sample, run_, yard_.stations().size(), newest_tick_ + future_lead()))
+  if (auto why = event_content(
+          r.sample, run_, yard_.stations().size(),
+          newest_tick_ >= 0 ? newest_tick_ + future_lead() : core::Tick{std::numeric_limits<core::Tick>::max()}))
     return reject(*why, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
   return Verdict::accept;
@@ -129,7 +134,7 @@ Verdict MessageValidator::check(const Received<core::InspectionFailure>& r) {
 std::optional<Rejection> MessageValidator::content(const core::VehicleState& s, const core::VehicleState* previous,
                                                    bool first) const {
   if (s.run_id != run_.run_id) return Rejection::wrong_run;
-  if (s.tick > newest_tick_ + future_lead()) return Rejection::from_the_future;
+  if (newest_tick_ >= 0 && s.tick > newest_tick_ + future_lead()) return Rejection::from_the_future;
   if (s.vehicle >= run_.vehicle_capacity) return Rejection::unknown_vehicle;
   if (static_cast<std::uint8_t>(s.status) > kLastStatus || s.remaining > core::kAllTasks || s.completed > 4 ||
       s.tick < 0 || s.charge_remaining < 0 || s.entry_tick < 0 || s.entry_tick > s.tick || s.trust_micro < 0 ||
@@ -167,17 +172,21 @@ Verdict MessageValidator::check(const Received<core::VehicleState>& r, const cor
   if (!joined_) return Verdict::hold;
   const std::string what = vehicle_sample("VehicleState", s.vehicle, s.tick);
   if (auto why = content(s, previous, first)) return reject(*why, what);
+  if (r.sender == world_) return Verdict::accept;  // a stopped vehicle (see check of ParticipantStatus)
   auto claim = vehicle_claims_.upper_bound(s.vehicle);
   if (claim == vehicle_claims_.begin()) return Verdict::hold;
   --claim;
   if (s.vehicle > claim->second.last) return Verdict::hold;
-  if (claim->second.sender != r.sender) return reject(Rejection::wrong_sender, what);
+  if (claim->second.sender != r.sender) {
+    if (pending_.count(r.sender) != 0U) return Verdict::hold;
+    return reject(Rejection::wrong_sender, what);
+  }
   return Verdict::accept;
 }
 
 std::optional<Rejection> MessageValidator::content(const core::StationStatus& s) const {
   if (s.run_id != run_.run_id) return Rejection::wrong_run;
-  if (s.tick > newest_tick_ + future_lead()) return Rejection::from_the_future;
+  if (newest_tick_ >= 0 && s.tick > newest_tick_ + future_lead()) return Rejection::from_the_future;
   if (!known_station(s.station)) return Rejection::unknown_station;
   const auto& station = yard_.station(s.station);
   const auto bays = static_cast<std::size_t>(station.capacity);
@@ -213,9 +222,17 @@ Verdict MessageValidator::check(const Received<core::ParticipantStatus>& r) {
   }
   // A host names its run from its first decided tick on; before that it has joined none.
   if (joined_ && p.tick >= 0 && p.run_id != run_.run_id) return reject(Rejection::wrong_run, what);
-  if (joined_ && p.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
-  const auto named = names_.find(p.name);
-  if (named != names_.end() && named->second != r.sender) return reject(Rejection::conflicting_claim, what);
+  if (joined_ && newest_tick_ >= 0 && p.tick > newest_tick_ + future_lead())
+    return reject(Rejection::from_the_future, what);
+  auto named = names_.find(p.name);
+  if (named != names_.end() && named->second != r.sender && gone(named->second)) {
+    hand_over(named->second, r.sender, p.name);
+    named = names_.find(p.name);
+  }
+  if (named != names_.end() && named->second != r.sender) {
+    if (run_.paced) pending_[r.sender] = true;
+    return reject(Rejection::conflicting_claim, what);
+  }
   if (named == names_.end() && roster_closed_) return reject(Rejection::conflicting_claim, what + " after the start");
   if (p.role == core::ParticipantRole::vehicles) {
     // Any other claimant whose range overlaps [first, last] holds it already.
@@ -228,7 +245,33 @@ Verdict MessageValidator::check(const Received<core::ParticipantStatus>& r) {
     station_hosts_[r.sender] = true;
   }
   names_.emplace(p.name, r.sender);
+  auto& heard = last_heard_[r.sender];
+  heard = std::max(heard, p.tick);
   return Verdict::accept;
+}
+
+bool MessageValidator::gone(SenderId sender) const {
+  if (!run_.paced) return false;  // in lockstep a silent host stops the run instead
+  const auto it = last_heard_.find(sender);
+  const core::Tick heard = it == last_heard_.end() ? -1 : it->second;
+  return newest_tick_ - heard > kSilentTicks;
+}
+
+void MessageValidator::hand_over(SenderId from, SenderId to, const std::string& name) {
+  for (auto& [first, claim] : vehicle_claims_) {
+    if (claim.sender == from) claim.sender = to;
+  }
+  for (auto& [station, sender] : station_senders_) {
+    if (sender == from) sender = to;
+  }
+  if (station_hosts_.erase(from) != 0U) station_hosts_[to] = true;
+  names_[name] = to;
+  pending_.erase(to);
+  const auto heard = last_heard_[from];
+  last_heard_.erase(from);
+  ++handovers_;
+  last_handover_ = "[" + name + "], silent since tick " + std::to_string(heard) +
+                   ", is served by a new participant from tick " + std::to_string(newest_tick_) + " (restarted)";
 }
 
 }  // namespace yard::transport

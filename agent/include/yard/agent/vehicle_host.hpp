@@ -23,6 +23,8 @@ struct PolicyOptions {
 class VehicleAgent {
  public:
   explicit VehicleAgent(core::VehicleId id) : id_(id) {}
+  /// An agent that takes over a vehicle already in the yard (its host restarted mid-run).
+  VehicleAgent(core::VehicleId id, core::VehicleState recovered) : id_(id), state_(std::move(recovered)) {}
   [[nodiscard]] core::VehicleId id() const { return id_; }
 
   /// Decides this vehicle's state at snapshot.tick. `shared_plan` / `shared_view`, when
@@ -31,6 +33,9 @@ class VehicleAgent {
   /// lists as stale holds still where it really is (its own last state), events applied.
   core::VehicleState decide(const core::Yard& yard, const core::Snapshot& snapshot, const PolicyOptions& options,
                             const core::TickPlan* shared_plan, const core::IsolatedView* shared_view);
+  /// Holds still for snapshot.tick where the vehicle really is, events applied (the move of a
+  /// stale vehicle, and of every vehicle of a host on the tick it takes over). Needs state().
+  core::VehicleState hold(const core::Yard& yard, const core::Snapshot& snapshot);
   [[nodiscard]] const std::optional<core::VehicleState>& state() const { return state_; }
   [[nodiscard]] bool exited() const { return state_ && state_->status == core::VehicleStatus::exited; }
 
@@ -59,7 +64,14 @@ class VehicleHost {
   /// Received samples dropped by validation, by reason.
   [[nodiscard]] const transport::RejectionCounts& rejections() const { return inbox_.rejections(); }
   /// Decides and publishes tick k for every active agent if Tick k and its events are here.
+  /// A host that joins a paced run under way (restarted) returns true at once for the ticks
+  /// before the first whole one it can see, then takes over its vehicles already in the yard
+  /// from the last state the others or yardsim hold of them (recovered()).
   bool step(core::Tick k);
+  /// Vehicles taken over when joining a run under way.
+  [[nodiscard]] std::size_t recovered() const { return recovered_; }
+  /// The first tick this host decides: 0, or later when it joined a run under way.
+  [[nodiscard]] std::optional<core::Tick> first_tick() const { return start_; }
   [[nodiscard]] bool finished() const { return finished_; }
   /// Publishes this host's states of its last two decided ticks and its status again, for a
   /// peer or the world that lost one (see transport::DriveOptions::resend).
@@ -90,6 +102,9 @@ class VehicleHost {
   std::optional<transport::Presence> presence_;
   transport::RecentSamples<core::VehicleState> sent_;
   std::optional<core::VehicleState> last_exited_;
+  std::optional<core::Tick> start_;
+  std::size_t recovered_ = 0;
+  void take_over(const core::Snapshot& snapshot, bool everything);
 };
 
 }  // namespace yard::agent

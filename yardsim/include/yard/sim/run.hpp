@@ -35,6 +35,11 @@ struct RunOptions {
   /// > 0: ticks are paced at `pace` times real time (1 = 2.236 s a tick) for deployment and
   /// hardware-in-the-loop; 0: as fast as the participants go.
   double pace = 0.0;
+  /// Paced runs: a vehicle whose state of the oldest open tick is this late is declared
+  /// stopped (World::stop_silent) instead of failing the run after tick_timeout.
+  std::chrono::milliseconds stop_after{5'000};
+  /// Called with each incident (vehicles stopped or recovered) as it happens, if set.
+  std::function<void(const std::string&)> on_incident;
   /// Called once with the world participant's description (profile, domain, QoS), if set.
   std::function<void(const std::string&)> on_transport;
 };

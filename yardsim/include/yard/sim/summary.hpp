@@ -46,6 +46,12 @@ struct RunSummary {
   /// Paced runs: vehicle-ticks listed as stale (a vehicle whose state of k-1 had not reached
   /// the world when tick k opened, planned around by everyone; DESIGN §5). 0 in lockstep.
   std::uint64_t stale_vehicle_ticks = 0;
+  /// Paced runs: vehicles declared stopped because their agent fell silent, and how many of
+  /// those were heard from again (a restarted host recovered them). See World::stop_silent.
+  std::uint32_t stopped_vehicles = 0;
+  std::uint32_t recovered_vehicles = 0;
+  /// What happened to them, one line per event ("tick 812: vehicles 18-35 stopped ...").
+  std::vector<std::string> incidents;
   /// Injected faults (--drop ...) on the participants of this process: samples received,
   /// and how many of them were dropped, duplicated, reordered, delayed.
   transport::FaultCounts faults;

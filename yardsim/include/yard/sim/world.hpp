@@ -64,6 +64,12 @@ class World {
   std::optional<bool> try_end_tick(core::Tick k);
   /// The oldest tick whose ground truth is still waiting for states.
   [[nodiscard]] core::Tick oldest_open_tick() const { return processed_ + 1; }
+  /// Paced runs: every vehicle whose state of tick t is still missing is declared stopped
+  /// (its agent is gone or hopelessly late). From then on its ground truth is to hold still
+  /// where it was, until a state of it comes again (its host restarted, or caught up); it
+  /// stays stale for everyone meanwhile, a stopped obstacle. Its held state is published,
+  /// so that a restarted host can recover it. Returns the vehicles stopped, in words.
+  std::string stop_silent(core::Tick t);
   /// try_end_tick for a bus that delivers at once (inproc): a missing state is an error.
   bool end_tick(core::Tick k);
   /// Vehicles whose state of tick k has not arrived yet, for error messages.
@@ -97,6 +103,11 @@ class World {
     core::VehicleState last;
     core::Tick task_end = -1;
     core::Tick exit_tick = -1;
+    bool stopped = false;  // see stop_silent
+    // Events sent after the tick of `last`: whoever decides its next state applies them (its
+    // agent, or the world itself while the vehicle is stopped).
+    std::vector<core::TaskCompletion> completions_due;
+    std::vector<core::InspectionFailure> failures_due;
     core::StationId task_station = core::kNoStation;
     std::uint32_t parking_visits = 0;
   };
@@ -104,6 +115,7 @@ class World {
   [[nodiscard]] bool expected_at(core::VehicleId id, core::Tick t) const;
   [[nodiscard]] bool complete(core::Tick t) const;
   bool end_one_tick(core::Tick k);
+  [[nodiscard]] core::VehicleState held_state(core::VehicleId id, core::Tick t) const;
   void start_task(core::Tick k, const core::VehicleState& state, Vehicle& record);
   void fail(core::Tick k, RunResult result, std::string cause);
 

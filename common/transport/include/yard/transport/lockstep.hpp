@@ -33,6 +33,13 @@ class LockstepInbox {
   /// Called with a line for the 1st to 10th rejection of each reason, then for every 1000th.
   std::function<void(const std::string&)> on_rejection;
   [[nodiscard]] const RejectionCounts& rejections() const { return validator_.counts(); }
+  /// Claims passed from a silent host to a restarted one (MessageValidator::check).
+  [[nodiscard]] std::uint64_t handovers() const { return validator_.handovers(); }
+  /// Where yardsim last said `vehicle` stands since it declared it stopped (paced runs: its
+  /// agent went silent), for a restarted host to recover from.
+  [[nodiscard]] std::optional<core::VehicleState> stopped_state(core::VehicleId vehicle) const;
+  /// The first Tick received, for a host joining a run that is already under way.
+  [[nodiscard]] std::optional<core::Tick> first_tick() const { return first_tick_; }
 
   /// Takes everything the bus holds.
   void poll();
@@ -84,6 +91,8 @@ class LockstepInbox {
   std::map<core::Tick, std::map<core::StationId, core::StationStatus>> stations_;
   // Per vehicle, the newest state every participant decided from (see vehicles_for).
   std::map<core::VehicleId, core::VehicleState> agreed_;
+  std::map<core::VehicleId, core::VehicleState> stopped_;  // sent by yardsim
+  std::optional<core::Tick> first_tick_;
   [[nodiscard]] std::size_t fresh_state_count(core::Tick k) const;
 };
 

@@ -64,9 +64,12 @@ class MessageValidator {
   void join(const core::RunConfig& run, SenderId world);
   [[nodiscard]] bool joined() const { return joined_; }
   [[nodiscard]] const core::RunConfig& run() const { return run_; }
+  /// The sender of the RunConfig joined: yardsim.
+  [[nodiscard]] SenderId world() const { return world_; }
 
   /// The newest Tick accepted. In lockstep, samples of later ticks than this plus one cannot
-  /// exist yet. Paced (RunConfig::paced), the clock opens ticks without waiting for anyone,
+  /// exist yet. Before the first Tick any tick goes: a host joining a run under way cannot
+  /// know how far it has got. Paced (RunConfig::paced), the clock opens ticks without waiting for anyone,
   /// so a receiver that fell behind, or whose copy of a Tick is being repaired, may see its
   /// peers' samples of up to kPacedLead ticks it has not seen opened.
   void saw_tick(core::Tick k) { newest_tick_ = std::max(newest_tick_, k); }
@@ -82,8 +85,17 @@ class MessageValidator {
   Verdict check(const Received<core::VehicleState>& r, const core::VehicleState* previous, bool first = false);
   Verdict check(const Received<core::StationStatus>& r);
   /// Records the claim of an accepted status: a vehicles host claims its id range, any host
-  /// its name; the first claimant keeps it.
+  /// its name; the first claimant keeps it. In a paced run a claimant that has not been
+  /// heard from for kSilentTicks ticks is taken for gone: a new participant claiming the
+  /// same name and range (the host restarted) takes its claim over (handovers()).
   Verdict check(const Received<core::ParticipantStatus>& r);
+  /// VehicleState from yardsim is accepted for any vehicle: in a paced run it speaks for the
+  /// vehicles it has declared stopped (their agents gone), so that a restarted host can
+  /// recover where they are.
+  static constexpr core::Tick kSilentTicks = 32;
+  /// Claims passed to a new participant so far, and the last one in words.
+  [[nodiscard]] std::uint64_t handovers() const { return handovers_; }
+  [[nodiscard]] const std::string& last_handover() const { return last_handover_; }
 
   /// From now on a participant with a name not seen before is refused (conflicting_claim):
   /// yardsim knows every host once it starts tick 0, so a newcomer is an impostor.
@@ -123,6 +135,15 @@ class MessageValidator {
   // The stations host whose status of a station was accepted first serves it from then on.
   std::map<core::StationId, SenderId> station_senders_;
   bool roster_closed_ = false;
+  std::map<SenderId, core::Tick> last_heard_;  // newest tick each host said it decided
+  // Paced: participants whose claim was refused because its holder may still be alive. Their
+  // samples wait (Verdict::hold) instead of being dropped, for the handover every receiver
+  // makes a tick or so apart.
+  std::map<SenderId, bool> pending_;
+  std::uint64_t handovers_ = 0;
+  std::string last_handover_;
+  [[nodiscard]] bool gone(SenderId sender) const;
+  void hand_over(SenderId from, SenderId to, const std::string& name);
   RejectionCounts counts_;
   std::string last_;
 };
