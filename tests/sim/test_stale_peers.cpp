@@ -94,19 +94,27 @@ void check_safe(const PacedOutcome& run) {
   CHECK(report.violation_count == 0);
 }
 
-}  // namespace
-
-TEST_CASE("a host that falls behind in a paced run is planned around: no collision, run completes", "[sim][stale]") {
+void check_late_host(core::PolicyKind policy) {
   const auto yard = test::preset("small");
   // About one tick in four late, in bursts of up to three in a row.
   auto late = [](core::Tick k) { return k % 4 == 1 || k % 29 < 3; };
-  for (auto policy :
-       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
+  const auto run = run_with_late_host(yard, policy, 11, 80, late);
+  check_safe(run);
+  // Someone really was late, often: this is not a lockstep run in disguise.
+  CHECK(run.late_ticks > 1000);
+}
+
+}  // namespace
+
+TEST_CASE("a host that falls behind in a paced run is planned around: no collision, run completes", "[sim][stale]") {
+  check_late_host(core::PolicyKind::orchestrated);
+}
+
+// The other two policies are in the slow set, so that the sanitizer build runs one of three.
+TEST_CASE("a host that falls behind in a paced run is planned around, isolated and metered", "[sim][stale][slow]") {
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated_metered}) {
     DYNAMIC_SECTION(core::to_string(policy)) {
-      const auto run = run_with_late_host(yard, policy, 11, 80, late);
-      check_safe(run);
-      // Someone really was late, often: this is not a lockstep run in disguise.
-      CHECK(run.late_ticks > 1000);
+      check_late_host(policy);
     }
   }
 }
@@ -147,7 +155,7 @@ TEST_CASE("without late hosts a paced world gives the lockstep trace", "[sim][st
   CHECK(trace.str() == on_time.trace);
 }
 
-TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles; restarted, it takes them over",
+TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles, and restarted it takes them over",
           "[sim][stale]") {
   const auto yard = test::preset("small");
   for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated}) {

@@ -206,7 +206,7 @@ TEST_CASE("a rogue participant in a live run changes nothing and is counted", "[
   }
 }
 
-TEST_CASE("a state that comes before its host's claim waits for it; one nobody claims expires",
+TEST_CASE("a state that comes before its host's claim waits for it, and one nobody claims expires",
           "[transport][validation]") {
   const auto yard = test::corridor_yard();
   auto network = transport::InprocNetwork::create();
