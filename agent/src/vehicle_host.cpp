@@ -120,7 +120,7 @@ bool VehicleHost::step(core::Tick k) {
   // recovers; it moves nothing for that one tick, which is always safe (a new arrival stays
   // outside, a recovered vehicle is stale and held anyway).
   const bool taking_over = k == *start_ && k > 0;
-  if (start_ > 0) take_over(snapshot, taking_over);
+  if (*start_ > 0) take_over(snapshot, taking_over);
   for (const auto& a : snapshot.arrivals) {
     if (!serves(a.vehicle)) continue;
     if (taking_over)
