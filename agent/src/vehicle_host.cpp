@@ -67,15 +67,17 @@ std::optional<core::VehicleState> VehicleHost::state_of(core::VehicleId vehicle)
 
 void VehicleHost::take_over(const core::Snapshot& snapshot, bool everything) {
   for (const auto& v : snapshot.vehicles) {
-    if (!serves(v.vehicle) || v.status == core::VehicleStatus::exited || agents_.count(v.vehicle) != 0U) continue;
-    // After the first tick, only vehicles no agent of this host knows: an arrival it missed
-    // while joining, which yardsim has stopped since.
+    if (!serves(v.vehicle) || v.status == core::VehicleStatus::exited || served_.count(v.vehicle) != 0U) continue;
+    // After the first tick, only vehicles this host has never served: an arrival it missed
+    // while joining, which yardsim has stopped since. Not one of its own that has left, whose
+    // last state yardsim may simply not have heard of in time.
     if (!everything && !core::is_stale(snapshot, v.vehicle)) continue;
     // yardsim's word on a vehicle it declared stopped is newer than the last agreed state.
     auto state = inbox_.stopped_state(v.vehicle);
     if (!state || state->tick < v.tick) state = v;
     if (state->status == core::VehicleStatus::exited) continue;
     agents_.try_emplace(v.vehicle, v.vehicle, *state);
+    served_.insert(v.vehicle);
     ++recovered_;
   }
 }
@@ -127,6 +129,7 @@ bool VehicleHost::step(core::Tick k) {
       agents_.try_emplace(a.vehicle, a.vehicle, core::arrived_vehicle(a));  // waits outside this tick
     else
       agents_.try_emplace(a.vehicle, a.vehicle);
+    served_.insert(a.vehicle);
   }
   std::optional<core::TickPlan> plan;
   std::optional<core::IsolatedView> view;

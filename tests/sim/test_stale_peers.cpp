@@ -195,6 +195,7 @@ TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles, and re
       world.start();
       core::Tick k = 0;
       int open_rounds = 0;  // rounds the oldest open tick has waited: the stand-in for --stop-after
+      std::optional<core::Tick> owed;
       for (;; ++k) {
         REQUIRE(k < 40'000);
         world.begin_tick(k);
@@ -210,8 +211,15 @@ TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles, and re
           behind = std::make_unique<agent::VehicleHost>(yard, *late_bus, upper);
         }
         if (behind) {
-          // Joining under way, it skips to the first whole tick it sees: up to two rounds.
-          for (int round = 0; round < 3 && !behind->step(k); ++round) {
+          if (owed) REQUIRE(behind->step(*std::exchange(owed, std::nullopt)));
+          // Back, it is late now and then too: a vehicle of its own that left on a late tick
+          // is stale for a tick and must not come back.
+          if (k > kRestarted + 20 && k % 4 == 1) {
+            owed = k;
+          } else {
+            // Joining under way, it skips to the first whole tick it sees: up to two rounds.
+            for (int round = 0; round < 3 && !behind->step(k); ++round) {
+            }
           }
         }
         const auto over = world.try_end_tick(k);
@@ -238,6 +246,8 @@ TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles, and re
       const auto report = test::check_trace(in);
       INFO((report.violations.empty() ? std::string() : report.violations.front()));
       CHECK(report.violation_count == 0);
+      CHECK(report.exited == summary.exited);
+      CHECK(report.exited <= report.vehicles);
     }
   }
 }

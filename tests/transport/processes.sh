@@ -7,10 +7,10 @@
 #   mismatch        an agent started with another seed refuses to run, saying so
 #   lossy-<vendor>  10 % of UDP datagrams dropped by nftables: the trace still equals in-process
 #   rogue-<vendor>  a hostile participant joins midway: identical trace, every rejection counted
-#   paced-late      paced at 1000x real time, one agent host stalls for 20 ms after 5 % of its
+#   paced-late      paced at 500x real time, one agent host stalls for 20 ms after 5 % of its
 #                   ticks: its vehicles turn stale, everyone plans around them; no collision,
 #                   no capacity violation, a valid trace, and the run completes
-#   restarted       paced at 1000x, agent host 1 of 3 killed with SIGKILL midway and started
+#   restarted       paced at 500x, agent host 1 of 3 killed with SIGKILL midway and started
 #                   again 1 s later: its vehicles are stopped obstacles meanwhile, the new
 #                   process takes them over, and the run completes with no collision
 #   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
@@ -88,7 +88,7 @@ PY
   paced-late)
     start=$(date +%s)
     "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor mixed \
-      --pace 1000 --slow "0.05 20" --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
+      --pace 500 --slow "0.05 20" --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
     "$build/tests/trace-check" "$dir/paced.jsonl"
     grep -h "stalled .* time(s)" "$dir/logs/agent-0.log"
     python3 - "$dir/summary.json" <<'PY'
@@ -106,13 +106,16 @@ PY
   restarted)
     start=$(date +%s)
     YARD_STOP_AFTER=0.3 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 \
-      --pace 1000 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
+      --pace 500 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
     launcher=$!
-    sleep 9
-    pkill -KILL -f "yard-agent.*--host 1/3"
+    sleep 18
+    # Only this test's host: other tests run in parallel, in other namespaces but not other
+    # process trees.
+    pkill -KILL -P "$launcher" -f "yard-agent.*--host 1/3"
     echo "killed agent host 1 at $(( $(date +%s) - start )) s"
-    # Back within 1 s (450 ticks at 1000x): its stopped vehicles block the one-way loop, and
-    # 805 ticks (30 min of yard time) without a move on the road is a gridlock.
+    # Back within 1 s (224 ticks at 500x): its stopped vehicles block the one-way loop, and 805
+    # ticks (30 min of yard time, 3.6 s here) without a move on the road is a gridlock. 500x,
+    # not faster, so that a loaded CI machine keeps up with the clock.
     sleep 1
     "$build/agent/yard-agent" --yard small --host 1/3 --policy orchestrated --seed 8 --transport cyclonedds \
       --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/restarted.log" &
@@ -155,9 +158,11 @@ PY
     YARD_TICK_TIMEOUT=5 "$src/deploy/run-local.sh" --yard medium --demand 160 --seed 2 --hosts 2 --logs "$dir/logs" \
       >"$dir/out" 2>"$dir/err" &
     launcher=$!
-    for _ in $(seq 100); do pgrep -f "yard-agent.*--host 1/2" >/dev/null && break; sleep 0.1; done
+    # Only this test's processes (children of its launcher): other tests run in parallel.
+    for _ in $(seq 100); do pgrep -P "$launcher" -f "yard-agent.*--host 1/2" >/dev/null && break; sleep 0.1; done
     sleep 2
-    pkill -KILL -f "yard-agent.*--host 1/2"
+    children=$(pgrep -P "$launcher" | tr '\n' ' ')
+    pkill -KILL -P "$launcher" -f "yard-agent.*--host 1/2"
     status=0
     wait $launcher || status=$?
     elapsed=$(( $(date +%s) - start ))
@@ -165,7 +170,9 @@ PY
     [ $status -ne 0 ] || { echo "yardsim did not fail" >&2; exit 1; }
     grep -q "no word from vehicles 88-175" "$dir/logs/yardsim.log" || { echo "no clear message" >&2; exit 1; }
     [ $elapsed -lt 60 ] || { echo "took $elapsed s" >&2; exit 1; }
-    if pgrep -f "yard-(agent|station).*--logs|yardsim run --yard medium" >/dev/null; then echo "processes left" >&2; exit 1; fi
+    for pid in $children; do
+      if kill -0 "$pid" 2>/dev/null; then echo "process $pid left: $(tr '\0' ' ' </proc/$pid/cmdline)" >&2; exit 1; fi
+    done
     echo "failed after $elapsed s as it should"
     ;;
   mismatch)

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "yard/core/isolated.hpp"
 #include "yard/core/orchestrated.hpp"
@@ -104,6 +105,7 @@ class VehicleHost {
   std::optional<core::VehicleState> last_exited_;
   std::optional<core::Tick> start_;
   std::size_t recovered_ = 0;
+  std::set<core::VehicleId> served_;  // every vehicle this host has had an agent for
   void take_over(const core::Snapshot& snapshot, bool everything);
 };
 
