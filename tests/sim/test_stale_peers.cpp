@@ -27,8 +27,11 @@ struct PacedOutcome {
 /// A paced run over inproc in which the host of the upper half of the vehicle ids decides
 /// some ticks only after the world has opened the next one, as a vehicle computer that
 /// falls behind. The world never waits for it: the clock is the loop.
+/// `stop_late`: yardsim declares the late host's vehicles stopped at once (as with a very
+/// short --stop-after), so they must come back by themselves when heard from again.
 PacedOutcome run_with_late_host(const core::Yard& yard, core::PolicyKind policy, std::uint64_t seed,
-                                std::uint32_t demand, const std::function<bool(core::Tick)>& late) {
+                                std::uint32_t demand, const std::function<bool(core::Tick)>& late,
+                                bool stop_late = false) {
   auto network = transport::InprocNetwork::create();
   auto world_bus = network->join();
   auto station_bus = network->join();
@@ -73,6 +76,13 @@ PacedOutcome run_with_late_host(const core::Yard& yard, core::PolicyKind policy,
     }
     const auto over = world.try_end_tick(k);
     if (over && *over) break;
+    if (stop_late && owed) {
+      // Stopped and checked as held before the late states come in: only a state of a tick
+      // already checked can bring them back.
+      (void)world.stop_silent(world.oldest_open_tick());
+      const auto after = world.try_end_tick(k);
+      if (after && *after) break;
+    }
   }
   world.finish(k);
   outcome.summary = world.summary();
@@ -117,6 +127,74 @@ TEST_CASE("a host that falls behind in a paced run is planned around, isolated a
       check_late_host(policy);
     }
   }
+}
+
+TEST_CASE("vehicles stopped while their host was only slow come back when it is heard from", "[sim][stale]") {
+  const auto yard = test::preset("small");
+  auto network = transport::InprocNetwork::create();
+  auto world_bus = network->join();
+  auto station_bus = network->join();
+  auto early_bus = network->join();
+  auto late_bus = network->join();
+  auto last_bus = network->join();
+  sim::WorldConfig config;
+  config.seed = 12;
+  config.demand = 80;
+  config.paced = true;
+  config.participants = 4;
+  std::ostringstream trace;
+  sim::TraceWriter writer(trace);
+  sim::World world(yard, *world_bus, config, &writer);
+  std::vector<core::StationId> all;
+  for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
+  station::StationHost stations(yard, *station_bus, all);
+  // The slow host serves ids 20-39, which have all arrived by tick 5000 (ids go by arrival):
+  // once they are stopped, yardsim waits for none of its vehicles.
+  REQUIRE(world.vehicle_capacity() > 60);
+  agent::VehicleHostConfig first;
+  first.last = 19;
+  agent::VehicleHostConfig middle = first;
+  middle.first = 20;
+  middle.last = 39;
+  agent::VehicleHostConfig rest = first;
+  rest.first = 40;
+  rest.last = world.vehicle_capacity() - 1;
+  agent::VehicleHost early(yard, *early_bus, first);
+  agent::VehicleHost behind(yard, *late_bus, middle);
+  agent::VehicleHost others(yard, *last_bus, rest);
+  world.start();
+  core::Tick k = 0;
+  std::optional<bool> over;
+  for (;; ++k) {
+    REQUIRE(k < 40'000);
+    if (k > 0) {
+      over = world.try_end_tick(k - 1);  // what yardsim's loop does until the clock opens k
+      if (over && *over) break;
+    }
+    world.begin_tick(k);
+    REQUIRE(stations.step(k));
+    REQUIRE(early.step(k));
+    REQUIRE(others.step(k));
+    over = world.try_end_tick(k);
+    if (over && *over) break;
+    if (k == 5000) {
+      // Its states of 5000 are slow to come: yardsim gives up on them and checks the tick
+      // without them, just before they arrive. From then on every state of this host
+      // arrives in time but after yardsim has checked that tick with what it had.
+      (void)world.stop_silent(world.oldest_open_tick());
+      over = world.try_end_tick(k);
+      if (over && *over) break;
+    }
+    REQUIRE(behind.step(k));
+  }
+  world.finish(k);
+  const auto& summary = world.summary();
+  CHECK(summary.stopped_vehicles > 0);
+  CHECK(summary.recovered_vehicles == summary.stopped_vehicles);
+  CHECK(summary.result == sim::RunResult::completed);
+  CHECK(summary.collisions == 0);
+  CHECK(summary.capacity_violations == 0);
+  CHECK(summary.exited + summary.failed_inspections == summary.arrivals);
 }
 
 TEST_CASE("without late hosts a paced world gives the lockstep trace", "[sim][stale]") {

@@ -105,7 +105,7 @@ PY
     ;;
   restarted)
     start=$(date +%s)
-    YARD_STOP_AFTER=0.3 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 \
+    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 \
       --pace 500 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
     launcher=$!
     sleep 18

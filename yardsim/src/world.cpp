@@ -322,7 +322,6 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
   }
   for (auto& r : arrived) {
     auto& s = r.sample;
-    if (s.tick <= processed_) continue;  // a copy sent again after a stall
     // The world checks content and sender, not the step: an impossible step of a host's own
     // vehicle is ground truth, counted as an illegal move.
     const auto verdict = validator_.check(r, nullptr, false);
@@ -334,6 +333,18 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
     if (!vehicles_[s.vehicle].arrived) {
       validator_.count(transport::Rejection::unknown_vehicle,
                        "VehicleState of vehicle " + std::to_string(s.vehicle) + ", which has not arrived");
+      continue;
+    }
+    if (s.tick <= processed_) {  // a copy sent again after a stall, or a late one
+      // A stopped vehicle whose host is alive but behind: its ticks were checked as held
+      // without it, and always would be unless the world waits for it again.
+      auto& v = vehicles_[s.vehicle];
+      if (v.stopped && s.tick >= v.stopped_at) {
+        v.stopped = false;
+        ++summary_.recovered_vehicles;
+        summary_.incidents.push_back("tick " + std::to_string(processed_ + 1) + ": stopped vehicle " +
+                                     std::to_string(s.vehicle) + " heard from again (its host was behind)");
+      }
       continue;
     }
     received_[s.tick][s.vehicle] = std::move(s);
@@ -384,6 +395,7 @@ std::string World::stop_silent(core::Tick t) {
     if (v.stopped || !expected_at(vehicle, t)) continue;
     if (heard != received_.end() && heard->second.count(vehicle) != 0U) continue;
     v.stopped = true;
+    v.stopped_at = t;
     stopped.push_back(vehicle);
     // Where it stands as of the newest tick opened, with every event sent to it since.
     bus_.publish(held_state(vehicle, std::max(t, sent_.tick.tick)));

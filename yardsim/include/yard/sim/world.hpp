@@ -104,6 +104,7 @@ class World {
     core::Tick task_end = -1;
     core::Tick exit_tick = -1;
     bool stopped = false;  // see stop_silent
+    core::Tick stopped_at = -1;
     // Events sent after the tick of `last`: whoever decides its next state applies them (its
     // agent, or the world itself while the vehicle is stopped).
     std::vector<core::TaskCompletion> completions_due;
