@@ -46,9 +46,7 @@ PacedOutcome run_with_late_host(const core::Yard& yard, core::PolicyKind policy,
   std::ostringstream trace;
   sim::TraceWriter writer(trace);
   sim::World world(yard, *world_bus, config, &writer);
-  std::vector<core::StationId> all;
-  for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
-  station::StationHost stations(yard, *station_bus, all);
+  station::StationHost stations(yard, *station_bus, test::every_station(yard));
   const auto split = world.vehicle_capacity() / 2;
   agent::VehicleHostConfig lower;
   lower.policy.policy = policy;
@@ -145,9 +143,7 @@ TEST_CASE("vehicles stopped while their host was only slow come back when it is 
   std::ostringstream trace;
   sim::TraceWriter writer(trace);
   sim::World world(yard, *world_bus, config, &writer);
-  std::vector<core::StationId> all;
-  for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
-  station::StationHost stations(yard, *station_bus, all);
+  station::StationHost stations(yard, *station_bus, test::every_station(yard));
   // The slow host serves ids 20-39, which have all arrived by tick 5000 (ids go by arrival):
   // once they are stopped, yardsim waits for none of its vehicles.
   REQUIRE(world.vehicle_capacity() > 60);
@@ -215,9 +211,7 @@ TEST_CASE("without late hosts a paced world gives the lockstep trace", "[sim][st
   std::ostringstream trace;
   sim::TraceWriter writer(trace);
   sim::World world(yard, *world_bus, config, &writer);
-  std::vector<core::StationId> all;
-  for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
-  station::StationHost stations(yard, *station_bus, all);
+  station::StationHost stations(yard, *station_bus, test::every_station(yard));
   agent::VehicleHostConfig host;
   agent::VehicleHost vehicles(yard, *vehicle_bus, host);
   world.start();
@@ -251,9 +245,7 @@ TEST_CASE("a vehicle host killed in a paced run leaves stopped obstacles, and re
       std::ostringstream trace;
       sim::TraceWriter writer(trace);
       sim::World world(yard, *world_bus, config, &writer);
-      std::vector<core::StationId> all;
-      for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
-      station::StationHost stations(yard, *station_bus, all);
+      station::StationHost stations(yard, *station_bus, test::every_station(yard));
       const auto split = world.vehicle_capacity() / 2;
       agent::VehicleHostConfig lower;
       lower.policy.policy = policy;

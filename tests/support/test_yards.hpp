@@ -2,6 +2,7 @@
 // Small hand-made yards for unit tests, as yard-file text.
 
 #include <string>
+#include <vector>
 
 #include "yard/config/yard_file.hpp"
 
@@ -34,6 +35,13 @@ inline core::Yard corridor_yard() {
 
 inline core::Yard preset(const std::string& name) {
   return config::load_yard_file(config::resolve_yard_path(name));
+}
+
+/// Every station id of `yard`, for a stations host that serves them all.
+inline std::vector<core::StationId> every_station(const core::Yard& yard) {
+  std::vector<core::StationId> all;
+  for (std::size_t i = 0; i < yard.stations().size(); ++i) all.push_back(static_cast<core::StationId>(i));
+  return all;
 }
 
 }  // namespace yard::test
