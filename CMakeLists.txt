@@ -35,6 +35,16 @@ endif()
 if(YARD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+    # -O1, as AddressSanitizer's documentation advises: at -O0 the sanitized simulation tests
+    # ran about 4x slower (145 s against 35 s for one of them) and made CI too long.
+    add_compile_options(-O1)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC 12 with -fsanitize=address at -O1 reports -Wmaybe-uninitialized inside <regex>
+      # (included by catch.hpp), where nothing is uninitialized.
+      add_compile_options(-Wno-maybe-uninitialized)
+    endif()
+  endif()
 endif()
 if(YARD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

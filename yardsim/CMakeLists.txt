@@ -4,6 +4,7 @@ add_library(yard_sim STATIC
   src/experiment.cpp
   src/random.cpp
   src/run.cpp
+  src/station_watch.cpp
   src/summary.cpp
   src/trace.cpp
   src/world.cpp

@@ -109,6 +109,14 @@ bool VehicleHost::step(core::Tick k) {
     if (k < *start_) return true;
   }
   if (!inbox_.ready_for(k, yard_.stations().size())) {
+    // Joining under way, a tick it cannot decide yet (a stale vehicle it has never seen) is
+    // one the run may have left behind: the next one will do, and what this one showed is
+    // kept (as agreed) for it.
+    if (k == *start_ && k > 0 && inbox_.tick(k + 1)) {
+      inbox_.forget_before(k);
+      start_ = k + 1;
+      return true;
+    }
     presence_->report_discovery();
     return false;
   }

@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
         *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
         yard::process::drive_options(
             participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
+    if (host.first_tick() && *host.first_tick() > 0) {
+      log->info("joined the run under way: decided from tick {} on, carrying on from the agreed statuses",
+                *host.first_tick());
+    }
     log->info("run over; dropped samples: {}", host.rejections().describe());
     return 0;
   } catch (const CLI::Error& e) {

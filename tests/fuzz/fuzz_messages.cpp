@@ -72,15 +72,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                             in.ConsumeIntegral<std::uint32_t>(),
                             in.ConsumeBool(),
                             in.ConsumeBool() ? run.run_id : in.ConsumeIntegral<std::uint64_t>(),
+                            {},
                             {}};
         const auto stale = in.ConsumeIntegralInRange<std::size_t>(0, 6);
         for (std::size_t i = 0; i < stale; ++i) t.stale.push_back(in.ConsumeIntegralInRange<core::VehicleId>(0, 40));
+        const auto stale_stations = in.ConsumeIntegralInRange<std::size_t>(0, 4);
+        for (std::size_t i = 0; i < stale_stations; ++i) {
+          t.stale_stations.push_back(in.ConsumeIntegralInRange<core::StationId>(0, 20));
+        }
         if (validator.check(transport::Received<core::TickMessage>{t, sender}) == transport::Verdict::accept) {
           if (sender != 1 || t.run_id != run.run_id) __builtin_trap();
           // An accepted stale list names known vehicles, once each, ascending, no more than expected.
           if (t.stale.size() > t.vehicles_expected) __builtin_trap();
           for (std::size_t i = 0; i < t.stale.size(); ++i) {
             if (t.stale[i] >= run.vehicle_capacity || (i > 0 && t.stale[i] <= t.stale[i - 1])) __builtin_trap();
+          }
+          for (std::size_t i = 0; i < t.stale_stations.size(); ++i) {
+            if (t.stale_stations[i] >= yard.stations().size() ||
+                (i > 0 && t.stale_stations[i] <= t.stale_stations[i - 1]))
+              __builtin_trap();
           }
           validator.saw_tick(t.tick);
         }

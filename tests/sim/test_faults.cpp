@@ -91,7 +91,7 @@ TEST_CASE("a delayed sample waits for the ticks it is delayed by", "[transport][
   auto receiver = transport::with_faults(network->join(), plan, "receiver");
   core::VehicleState s;
   s.vehicle = 7;
-  sender->publish(core::TickMessage{0, 0, 0, 0, 0, false, 0, {}});
+  sender->publish(core::TickMessage{0, 0, 0, 0, 0, false, 0, {}, {}});
   std::vector<core::TickMessage> ticks;
   receiver->take(ticks);  // may itself be delayed: only the newest tick seen matters
   sender->publish(s);
@@ -99,7 +99,7 @@ TEST_CASE("a delayed sample waits for the ticks it is delayed by", "[transport][
   receiver->take(got);
   CHECK(got.empty());
   for (core::Tick t = 1; t <= 4; ++t) {
-    sender->publish(core::TickMessage{t, 0, 0, 0, 0, false, 0, {}});
+    sender->publish(core::TickMessage{t, 0, 0, 0, 0, false, 0, {}, {}});
     receiver->take(ticks);
     receiver->take(got);
   }

@@ -101,11 +101,11 @@ TEST_CASE("each kind of bad sample is dropped and counted under its reason", "[t
   // A path through a station (off the road and back on) is fine.
   CHECK(v.check(state([](auto& s) { s.path = {{5, 2}, core::kOffRoad, {8, 2}}; }), &before) == Verdict::accept);
 
-  core::TickMessage tick{6, 0, 0, 0, 0, false, 77, {}};
+  core::TickMessage tick{6, 0, 0, 0, 0, false, 77, {}, {}};
   CHECK(v.check(from(tick, kWorld)) == Verdict::accept);
   CHECK(rejected_for(from(tick, kHost), Rejection::wrong_sender));
   // A paced tick's stale list: known vehicles, ascending, no more than were expected.
-  core::TickMessage paced{6, 0, 0, 0, 3, false, 77, {1, 4}};
+  core::TickMessage paced{6, 0, 0, 0, 3, false, 77, {1, 4}, {}};
   CHECK(v.check(from(paced, kWorld)) == Verdict::accept);
   paced.stale = {4, 1};
   CHECK(rejected_for(from(paced, kWorld), Rejection::out_of_range));
@@ -115,6 +115,17 @@ TEST_CASE("each kind of bad sample is dropped and counted under its reason", "[t
   CHECK(rejected_for(from(paced, kWorld), Rejection::out_of_range));
   paced.stale = {1, 10};
   CHECK(rejected_for(from(paced, kWorld), Rejection::unknown_vehicle));
+  // And its stale stations: known ones, ascending.
+  paced.stale = {1, 4};
+  const auto last_station = static_cast<core::StationId>(yard.stations().size() - 1);
+  paced.stale_stations = {0, last_station};
+  CHECK(v.check(from(paced, kWorld)) == Verdict::accept);
+  paced.stale_stations = {last_station, 0};
+  CHECK(rejected_for(from(paced, kWorld), Rejection::out_of_range));
+  paced.stale_stations = {0, 0};
+  CHECK(rejected_for(from(paced, kWorld), Rejection::out_of_range));
+  paced.stale_stations = {static_cast<core::StationId>(last_station + 1)};
+  CHECK(rejected_for(from(paced, kWorld), Rejection::unknown_station));
   tick.tick = 9;
   CHECK(rejected_for(from(tick, kWorld), Rejection::from_the_future));
   core::RunConfig other = test_run(yard);
@@ -144,7 +155,7 @@ TEST_CASE("each kind of bad sample is dropped and counted under its reason", "[t
   auto newcomer = stations;
   newcomer.name = "stations elsewhere";
   CHECK(rejected_for(from(newcomer, kStranger), Rejection::conflicting_claim));
-  CHECK(v.counts().total() == 25);  // 4 of them stale lists
+  CHECK(v.counts().total() == 28);  // 7 of them stale lists
   CHECK(v.counts().describe().find("bad_path 2") != std::string::npos);
 }
 
@@ -219,8 +230,8 @@ TEST_CASE("a state that comes before its host's claim waits for it, and one nobo
   world->publish(run);
   inbox.poll();
   REQUIRE(inbox.joined());
-  world->publish(core::TickMessage{0, 0, 0, 0, 0, false, 77, {}});
-  world->publish(core::TickMessage{1, 0, 0, 0, 1, false, 77, {}});
+  world->publish(core::TickMessage{0, 0, 0, 0, 0, false, 77, {}, {}});
+  world->publish(core::TickMessage{1, 0, 0, 0, 1, false, 77, {}, {}});
   host->publish(on_road({3, 2}, 0));
   auto impostor = on_road({3, 2}, 0);
   impostor.vehicle = 7;

@@ -101,16 +101,16 @@ bool Rogue::attack() {
   other_run.run_id = run_.run_id + 1;
   other_run.seed = run_.seed + 1;
   send("wrong run", other_run);
-  core::TickMessage stale_tick{k + 1, 0, 0, 0, 0, false, run_.run_id + 1, {}};
+  core::TickMessage stale_tick{k + 1, 0, 0, 0, 0, false, run_.run_id + 1, {}, {}};
   send("wrong run", stale_tick);
 
   auto future = forged();
   future.tick = k + 50;
   send("future", future);
-  send("future", core::TickMessage{k + 50, 0, 0, 0, 0, true, run_.run_id, {}});
+  send("future", core::TickMessage{k + 50, 0, 0, 0, 0, true, run_.run_id, {}, {}});
 
   // Plausible in every field, but yardsim is not who sends it.
-  send("forged yardsim", core::TickMessage{k + 1, 0, 0, 0, 0, true, run_.run_id, {}});
+  send("forged yardsim", core::TickMessage{k + 1, 0, 0, 0, 0, true, run_.run_id, {}, {}});
   send("forged yardsim", core::Arrival{victim->vehicle, k + 1, 10, 5'000'000, run_.run_id});
 
   auto unknown = forged();

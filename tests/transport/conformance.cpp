@@ -41,8 +41,8 @@ core::RunConfig sample_run_config() {
 }
 
 core::TickMessage sample_tick(core::Tick t) {
-  // The paced-mode stale list, with ids at both ends of their range.
-  return core::TickMessage{t, 3, 2, 1, 177, t % 2 == 1, 0xfeedface12345678ULL, {0, 7, 4095}};
+  // The paced-mode stale lists, with ids at both ends of their range.
+  return core::TickMessage{t, 3, 2, 1, 177, t % 2 == 1, 0xfeedface12345678ULL, {0, 7, 4095}, {0, 5, 63}};
 }
 
 core::Arrival sample_arrival(core::VehicleId v) {
@@ -120,7 +120,7 @@ bool match_event_topics(transport::Bus& from, transport::Bus& to) {
   std::vector<core::InspectionFailure> failures;
   constexpr core::VehicleId kProbe = 0xFFFFFF00;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (ticks.empty()) from.publish(core::TickMessage{-1, 0, 0, 0, 0, false, 0, {}});
+    if (ticks.empty()) from.publish(core::TickMessage{-1, 0, 0, 0, 0, false, 0, {}, {}});
     if (arrivals.empty()) from.publish(core::Arrival{kProbe, -1, 0, 0, 0});
     if (completions.empty()) from.publish(core::TaskCompletion{kProbe, 0, -1, 0});
     if (failures.empty()) from.publish(core::InspectionFailure{kProbe, 0, -1, 0});

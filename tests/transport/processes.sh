@@ -13,6 +13,10 @@
 #   restarted       paced at 500x, agent host 1 of 3 killed with SIGKILL midway and started
 #                   again 1 s later: its vehicles are stopped obstacles meanwhile, the new
 #                   process takes them over, and the run completes with no collision
+#   stations-restarted  paced at 500x, the yard-station process killed with SIGKILL midway
+#                   and started again 2 s later: its stations admit nobody new meanwhile,
+#                   the new process carries on from the agreed statuses, and the run completes
+#                   with no collision and no capacity violation
 #   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
 #                   both mixed, with 4 agent hosts: traces equal the in-process ones
 set -euo pipefail
@@ -137,6 +141,40 @@ assert s["recovered_vehicles"] == s["stopped_vehicles"], "not every stopped vehi
 assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
 PY
     echo "killed and restarted: safe and recovered, $(( $(date +%s) - start )) s"
+    ;;
+  stations-restarted)
+    start=$(date +%s)
+    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 2 \
+      --pace 500 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
+    launcher=$!
+    sleep 18
+    pkill -KILL -P "$launcher" -f "yard-station"
+    echo "killed the stations host at $(( $(date +%s) - start )) s"
+    # Down for 2 s (448 ticks at 500x), longer than --stop-after 1: yardsim declares every
+    # station stopped and publishes the statuses everyone last agreed on, which the new
+    # process carries on from. Shorter than the 805 ticks without a road move that make a
+    # gridlock.
+    sleep 2
+    "$build/station/yard-station" --yard small --all --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/restarted.log" &
+    restarted=$!
+    echo "restarted it at $(( $(date +%s) - start )) s"
+    wait $launcher || { tail -n 5 "$dir"/logs/*.log "$dir/restarted.log"; exit 1; }
+    wait $restarted || { cat "$dir/restarted.log"; exit 1; }
+    grep -h "under way\|run over" "$dir/restarted.log"
+    "$build/tests/trace-check" "$dir/paced.jsonl"
+    python3 - "$dir/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print({k: s.get(k) for k in ("result", "arrivals", "exited", "stale_station_ticks", "stopped_stations",
+                             "recovered_stations", "collisions", "capacity_violations", "illegal_moves", "incidents")})
+assert s["result"] == "completed", s["result"]
+assert s["collisions"] == 0 and s["capacity_violations"] == 0 and s["illegal_moves"] == 0, s
+assert s["stopped_stations"] == 7, "every station of the small yard should have been stopped"
+assert s["recovered_stations"] == s["stopped_stations"], "not every stopped station came back"
+assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
+PY
+    echo "stations killed and restarted: safe and recovered, $(( $(date +%s) - start )) s"
     ;;
   matrix)
     for spec in small:80 medium:160 large:225; do

@@ -1,6 +1,7 @@
 #include "yard/sim/run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -64,6 +65,13 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
   WorldConfig config = options.world;
   config.participants = static_cast<std::uint32_t>(options.external_participants);
   config.paced = options.pace > 0.0;
+  if (config.paced) {
+    // --stop-after in ticks of the clock: a station's silence holds up no tick, so the wall
+    // clock of an open tick cannot measure it as it does for vehicles.
+    const double tick_ms = static_cast<double>(core::kTickMilliseconds) / options.pace;
+    const double stop_ms = std::chrono::duration<double, std::milli>(options.stop_after).count();
+    config.station_stop_ticks = std::max<core::Tick>(1, static_cast<core::Tick>(std::ceil(stop_ms / tick_ms)));
+  }
   World world(yard, *world_bus, config, trace ? &*trace : nullptr);
   const auto start_deadline = Clock::now() + options.start_timeout;
   world.start();  // RunConfig is transient-local: processes joining later still get it

@@ -48,6 +48,9 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["stale_vehicle_ticks"] = s.stale_vehicle_ticks;
   j["stopped_vehicles"] = s.stopped_vehicles;
   j["recovered_vehicles"] = s.recovered_vehicles;
+  j["stale_station_ticks"] = s.stale_station_ticks;
+  j["stopped_stations"] = s.stopped_stations;
+  j["recovered_stations"] = s.recovered_stations;
   if (!s.incidents.empty()) j["incidents"] = s.incidents;
   auto& rejected = j["rejected"];
   rejected["total"] = s.rejected.total();
@@ -100,9 +103,19 @@ void print_text(std::ostream& out, const RunSummary& s) {
     out << "  late vehicles       " << s.stale_vehicle_ticks
         << " vehicle-tick(s) stale: a state missed its tick and everyone planned around it\n";
   }
+  if (s.stale_station_ticks > 0) {
+    out << "  late stations       " << s.stale_station_ticks
+        << " station-tick(s) stale: a status missed its tick and the station admitted nobody new\n";
+  }
   if (s.stopped_vehicles > 0) {
     out << "  agents lost         " << s.stopped_vehicles << " vehicle(s) stopped as obstacles, "
         << s.recovered_vehicles << " recovered\n";
+  }
+  if (s.stopped_stations > 0) {
+    out << "  stations lost       " << s.stopped_stations << " station(s) stopped admitting, " << s.recovered_stations
+        << " recovered\n";
+  }
+  if (!s.incidents.empty()) {
     for (const auto& line : s.incidents) out << "                      " << line << "\n";
   }
   if (s.rejected.total() > 0) out << "  dropped as invalid  " << s.rejected.describe() << "\n";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "station_watch.hpp"
 #include "yard/core/station_rules.hpp"
 #include "yard/sim/random.hpp"
 
@@ -62,7 +63,10 @@ World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, Tr
   run_id_ = run_config().run_id;
   // The world trusts no sender for what it publishes itself; it never reads those topics.
   validator_.join(run_config(), 0);
+  if (config_.paced) stations_ = std::make_unique<StationWatch>(yard, config_.station_stop_ticks);
 }
+
+World::~World() = default;
 
 core::RunConfig World::run_config() const {
   core::RunConfig c;
@@ -90,6 +94,9 @@ void World::begin_tick(core::Tick k) {
   tick.tick = k;
   tick.run_id = run_id_;
   validator_.saw_tick(k);
+  // Paced, whatever came in since the last look decides who is stale: a state or status that
+  // arrived while the world waited for the clock is in time.
+  if (config_.paced) take_samples();
   while (next_arrival_ < schedule_.size() && schedule_[next_arrival_].tick == k) {
     auto& a = schedule_[next_arrival_++];
     a.run_id = run_id_;
@@ -144,6 +151,18 @@ void World::begin_tick(core::Tick k) {
   }
   summary_.stale_vehicle_ticks += tick.stale.size();
   tick.vehicles_expected = expected;
+  if (stations_) {
+    auto opened = stations_->open_tick(k);
+    tick.stale_stations = std::move(opened.stale);
+    summary_.stale_station_ticks += tick.stale_stations.size();
+    summary_.stopped_stations += opened.stopped;
+    summary_.recovered_stations += opened.recovered;
+    for (auto& line : opened.incidents) summary_.incidents.push_back(std::move(line));
+    for (auto& held : opened.held) {
+      held.run_id = run_id_;
+      bus_.publish(held);
+    }
+  }
   bus_.publish(tick);
 }
 
@@ -303,22 +322,20 @@ bool World::end_tick(core::Tick k) {
   return *over;
 }
 
-std::optional<bool> World::try_end_tick(core::Tick k) {
+void World::take_samples() {
   std::vector<transport::Received<core::VehicleState>> arrived;
   bus_.receive(arrived);
-  {  // the world reads only vehicle states; drop the rest of what it received
+  {  // the world reads vehicle states and station statuses; drop the rest of what it received
     std::vector<core::RunConfig> a;
     std::vector<core::TickMessage> b;
     std::vector<core::Arrival> c;
     std::vector<core::TaskCompletion> d;
     std::vector<core::InspectionFailure> e;
-    std::vector<core::StationStatus> f;
     bus_.take(a);
     bus_.take(b);
     bus_.take(c);
     bus_.take(d);
     bus_.take(e);
-    bus_.take(f);
   }
   for (auto& r : arrived) {
     auto& s = r.sample;
@@ -349,8 +366,13 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
     }
     received_[s.tick][s.vehicle] = std::move(s);
   }
-  summary_.rejected = validator_.counts();
   take_participants();
+  take_station_statuses();
+  summary_.rejected = validator_.counts();
+}
+
+std::optional<bool> World::try_end_tick(core::Tick k) {
+  take_samples();
   while (!over_ && processed_ < k && complete(processed_ + 1)) {
     ++processed_;
     if (end_one_tick(processed_)) over_tick_ = processed_;
@@ -358,6 +380,17 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
   if (over_) return true;
   if (processed_ < k) return std::nullopt;
   return false;
+}
+
+void World::take_station_statuses() {
+  std::vector<transport::Received<core::StationStatus>> statuses;
+  bus_.receive(statuses);
+  // Only paced runs list late stations; in lockstep every host waits for every status.
+  if (!stations_) return;
+  for (const auto& r : statuses) {
+    // Held: a host whose claim has not reached the world yet; its next status comes in time.
+    if (validator_.check(r) == transport::Verdict::accept) stations_->take(r.sample);
+  }
 }
 
 bool World::expected_at(core::VehicleId id, core::Tick t) const {

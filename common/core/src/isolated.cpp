@@ -137,7 +137,8 @@ VehicleState IsolatedView::drive(VehicleState v) const {
       v.station = v.assignment;
       return advance_vehicle(yard_, snapshot_, v, kOffRoad);
     }
-    if (v.entry_request == v.assignment && v.request_since <= k - 2) {
+    // A silent station (stale, paced runs) has not said "full": wait for it to speak again.
+    if (v.entry_request == v.assignment && v.request_since <= k - 2 && !is_stale_station(snapshot_, v.assignment)) {
       v.tried_stations |= station_bit(v.assignment);  // full: drive on
       v.assignment = choose_target(v, here);
     } else {

@@ -56,6 +56,8 @@ void canonicalize(Snapshot& s, const Yard& yard) {
   std::sort(s.failures.begin(), s.failures.end(), by_vehicle);
   std::sort(s.stale.begin(), s.stale.end());
   s.stale.erase(std::unique(s.stale.begin(), s.stale.end()), s.stale.end());
+  std::sort(s.stale_stations.begin(), s.stale_stations.end());
+  s.stale_stations.erase(std::unique(s.stale_stations.begin(), s.stale_stations.end()), s.stale_stations.end());
   std::vector<StationStatus> stations(yard.stations().size());
   for (std::size_t i = 0; i < stations.size(); ++i) {
     stations[i].station = static_cast<StationId>(i);
@@ -141,6 +143,10 @@ std::uint64_t hash(const Snapshot& s) {
     h.value(s.stale.size());
     for (VehicleId id : s.stale) h.value(id);
   }
+  if (!s.stale_stations.empty()) {
+    h.value(s.stale_stations.size());
+    for (StationId id : s.stale_stations) h.value(id);
+  }
   return h.digest();
 }
 
@@ -193,6 +199,10 @@ std::vector<VehicleState> vehicles_at_tick(const Yard& yard, const Snapshot& s) 
 
 bool is_stale(const Snapshot& s, VehicleId vehicle) {
   return std::binary_search(s.stale.begin(), s.stale.end(), vehicle);
+}
+
+bool is_stale_station(const Snapshot& s, StationId station) {
+  return std::binary_search(s.stale_stations.begin(), s.stale_stations.end(), station);
 }
 
 std::vector<int> stale_cells(const Yard& yard, const VehicleState& v) {

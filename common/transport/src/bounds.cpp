@@ -16,6 +16,7 @@ void require(std::size_t size, std::size_t bound, const char* field) {
 
 void check_bounds(const core::TickMessage& s) {
   require(s.stale.size(), core::kMaxStaleVehicles, "Tick.stale");
+  require(s.stale_stations.size(), core::kMaxStations, "Tick.stale_stations");
 }
 
 void check_bounds(const core::VehicleState& s) {

@@ -7,6 +7,17 @@
 
 namespace yard::transport {
 
+LockstepInbox::LockstepInbox(Bus& bus, const core::Yard& yard) : bus_(bus), validator_(yard) {
+  // Before its first status a station is agreed to be what its host starts from: empty.
+  for (std::size_t i = 0; i < yard.stations().size(); ++i) {
+    core::StationStatus empty;
+    empty.station = static_cast<core::StationId>(i);
+    empty.tick = -1;
+    empty.capacity = static_cast<std::uint16_t>(yard.station(empty.station).capacity);
+    agreed_stations_.emplace(empty.station, empty);
+  }
+}
+
 void LockstepInbox::join(const Received<core::RunConfig>& run) {
   if (!validator_.joined()) validator_.join(run.sample, run.sender);
 }
@@ -58,6 +69,11 @@ void LockstepInbox::handle(const Received<core::VehicleState>& r) {
 
 void LockstepInbox::handle(const Received<core::StationStatus>& r) {
   const Verdict verdict = validator_.check(r);
+  if (verdict == Verdict::accept && r.sender == validator_.world()) {
+    auto& latest = stopped_stations_[r.sample.station];
+    if (r.sample.tick >= latest.tick) latest = r.sample;
+    return;
+  }
   if (verdict == Verdict::accept) stations_[r.sample.tick][r.sample.station] = r.sample;
   if (verdict == Verdict::hold) hold(held_statuses_, r);
   rejected(verdict);
@@ -129,6 +145,12 @@ std::optional<core::VehicleState> LockstepInbox::stopped_state(core::VehicleId v
   return it->second;
 }
 
+std::optional<core::StationStatus> LockstepInbox::stopped_status(core::StationId station) const {
+  auto it = stopped_stations_.find(station);
+  if (it == stopped_stations_.end()) return std::nullopt;
+  return it->second;
+}
+
 std::optional<core::TickMessage> LockstepInbox::tick(core::Tick k) const {
   auto it = ticks_.find(k);
   if (it == ticks_.end()) return std::nullopt;
@@ -186,7 +208,47 @@ bool LockstepInbox::ready_for(core::Tick k, std::size_t stations) const {
   if (!has_events_of(k)) return false;
   const auto t = tick(k);
   if (t->final_tick || k == 0) return true;
-  return fresh_state_count(k) + t->stale.size() >= t->vehicles_expected && station_status_count(k - 1) >= stations;
+  // A stale vehicle counts only with a state to stand for it: a host that joined under way
+  // waits for yardsim's word on one it never saw, or it would plan as if the vehicle were
+  // not there.
+  std::size_t known_stale = 0;
+  for (core::VehicleId id : t->stale) known_stale += agreed_.count(id) != 0U || stopped_.count(id) != 0U ? 1U : 0U;
+  return fresh_state_count(k) + known_stale >= t->vehicles_expected && station_count_for(k) >= stations;
+}
+
+std::vector<core::StationStatus> LockstepInbox::stations_for(core::Tick k) const {
+  const auto t = tick(k);
+  if (!t || t->stale_stations.empty()) return station_statuses(k - 1);
+  const auto& stale = t->stale_stations;
+  std::vector<core::StationStatus> out;
+  if (auto it = stations_.find(k - 1); it != stations_.end()) {
+    for (const auto& [id, s] : it->second) {
+      if (!std::binary_search(stale.begin(), stale.end(), id)) out.push_back(s);
+    }
+  }
+  for (core::StationId id : stale) {
+    const core::StationStatus* status = nullptr;
+    // The empty status a station starts from is agreed only by hosts that saw the run begin.
+    auto agreed = agreed_stations_.find(id);
+    if (agreed != agreed_stations_.end() && (agreed->second.tick >= 0 || first_tick_ == 0)) status = &agreed->second;
+    // yardsim's word, for a host that joined under way: newer than any status of the
+    // station's last outage, and equal to what everyone else agreed on in this one.
+    auto held = stopped_stations_.find(id);
+    if (held != stopped_stations_.end() && (status == nullptr || held->second.tick > status->tick)) {
+      status = &held->second;
+    }
+    if (status == nullptr) continue;
+    out.push_back(*status);
+    out.back().tick = k - 1;
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.station < b.station; });
+  return out;
+}
+
+std::size_t LockstepInbox::station_count_for(core::Tick k) const {
+  const auto t = tick(k);
+  if (!t || t->stale_stations.empty()) return station_status_count(k - 1);
+  return stations_for(k).size();
 }
 
 std::vector<core::VehicleState> LockstepInbox::vehicles_for(core::Tick k) const {
@@ -228,7 +290,11 @@ std::string LockstepInbox::missing_for(core::Tick k, std::size_t stations) const
   if (!t->final_tick && k > 0) {
     add("vehicle states of tick " + std::to_string(k - 1), fresh_state_count(k),
         t->vehicles_expected - std::min<std::size_t>(t->vehicles_expected, t->stale.size()));
-    add("station statuses of tick " + std::to_string(k - 1), station_status_count(k - 1), stations);
+    std::size_t unknown_stale = 0;
+    for (core::VehicleId id : t->stale) unknown_stale += agreed_.count(id) == 0U && stopped_.count(id) == 0U ? 1U : 0U;
+    add("yardsim's word on stale vehicles never seen by this host", t->stale.size() - unknown_stale, t->stale.size());
+    add("station statuses of tick " + std::to_string(k - 1) + " (or an agreed one for each stale station)",
+        station_count_for(k), stations);
   }
   return missing;
 }
@@ -242,7 +308,8 @@ core::Snapshot LockstepInbox::snapshot(const core::Yard& yard, core::Tick k) con
       if (agreed_.count(id) != 0U || stopped_.count(id) != 0U) s.stale.push_back(id);
     }
   }
-  s.stations = station_statuses(k - 1);
+  s.stations = stations_for(k);
+  if (const auto t = tick(k)) s.stale_stations = t->stale_stations;
   auto events_of = [k](const auto& by_tick, auto& out) {
     if (auto it = by_tick.find(k); it != by_tick.end()) {
       for (const auto& [vehicle, event] : it->second) out.push_back(event);
@@ -259,6 +326,14 @@ void LockstepInbox::forget_before(core::Tick k) {
   for (auto& v : vehicles_for(k)) {
     const auto id = v.vehicle;
     agreed_.insert_or_assign(id, std::move(v));
+  }
+  // Only statuses heard in time: a stale station's agreed status stays the one it was, with
+  // the tick it was decided in.
+  if (const auto t = tick(k); t && k > 0) {
+    for (const auto& status : station_statuses(k - 1)) {
+      if (std::binary_search(t->stale_stations.begin(), t->stale_stations.end(), status.station)) continue;
+      agreed_stations_.insert_or_assign(status.station, status);
+    }
   }
   if (auto it = arrivals_.find(k); it != arrivals_.end()) {
     for (const auto& [id, a] : it->second) {

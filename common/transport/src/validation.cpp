@@ -77,6 +77,10 @@ Verdict MessageValidator::check(const Received<core::TickMessage>& r) {
     if (t.stale[i] >= run_.vehicle_capacity) return reject(Rejection::unknown_vehicle, what);
     if (i > 0 && t.stale[i] <= t.stale[i - 1]) return reject(Rejection::out_of_range, what);
   }
+  for (std::size_t i = 0; i < t.stale_stations.size(); ++i) {
+    if (!known_station(t.stale_stations[i])) return reject(Rejection::unknown_station, what);
+    if (i > 0 && t.stale_stations[i] <= t.stale_stations[i - 1]) return reject(Rejection::out_of_range, what);
+  }
   // yardsim opens k+1 only once every participant has decided k.
   if (newest_tick_ >= 0 && t.tick > newest_tick_ + future_lead()) return reject(Rejection::from_the_future, what);
   if (r.sender != world_) return reject(Rejection::wrong_sender, what);
@@ -207,6 +211,7 @@ Verdict MessageValidator::check(const Received<core::StationStatus>& r) {
   const std::string what =
       "StationStatus of station " + std::to_string(r.sample.station) + " at tick " + std::to_string(r.sample.tick);
   if (auto why = content(r.sample)) return reject(*why, what);
+  if (r.sender == world_) return Verdict::accept;  // a stopped station (World::stop_silent)
   if (station_hosts_.count(r.sender) == 0U) return Verdict::hold;
   const auto [bound, fresh] = station_senders_.emplace(r.sample.station, r.sender);
   if (!fresh && bound->second != r.sender) return reject(Rejection::wrong_sender, what);

@@ -59,8 +59,10 @@ core::RunConfig from_c(const yard_RunConfig& in) {
   return out;
 }
 
-yard_Tick to_c(const core::TickMessage& in, std::vector<std::uint32_t>& stale) {
+yard_Tick to_c(const core::TickMessage& in, std::vector<std::uint32_t>& stale,
+               std::vector<std::uint32_t>& stale_stations) {
   stale.assign(in.stale.begin(), in.stale.end());
+  stale_stations.assign(in.stale_stations.begin(), in.stale_stations.end());
   yard_Tick out{};
   out.number = in.tick;
   out.arrivals = in.arrivals;
@@ -70,13 +72,19 @@ yard_Tick to_c(const core::TickMessage& in, std::vector<std::uint32_t>& stale) {
   out.final_tick = in.final_tick;
   out.run_id = in.run_id;
   out.stale = borrow<dds_sequence_unsigned_long>(stale);
+  out.stale_stations = borrow<dds_sequence_unsigned_long>(stale_stations);
   return out;
 }
 
 core::TickMessage from_c(const yard_Tick& in) {
-  core::TickMessage out{in.number, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick,
-                        in.run_id, {}};
+  core::TickMessage out{
+      in.number, in.arrivals, in.completions, in.failures, in.vehicles_expected, in.final_tick, in.run_id, {}, {}};
   out.stale.assign(in.stale._buffer, in.stale._buffer + in.stale._length);
+  // Validation rejects an id above the station range; narrowing here must not hide one.
+  for (std::uint32_t i = 0; i < in.stale_stations._length; ++i) {
+    const std::uint32_t id = in.stale_stations._buffer[i];
+    out.stale_stations.push_back(id > core::kNoStation ? core::kNoStation : static_cast<core::StationId>(id));
+  }
   return out;
 }
 

@@ -9,7 +9,9 @@ namespace yard::transport::cyclonedds {
 
 yard_RunConfig to_c(const core::RunConfig& in);
 core::RunConfig from_c(const yard_RunConfig& in);
-yard_Tick to_c(const core::TickMessage& in, std::vector<std::uint32_t>& stale);
+/// `stale` and `stale_stations` are scratch space that must outlive the returned struct.
+yard_Tick to_c(const core::TickMessage& in, std::vector<std::uint32_t>& stale,
+               std::vector<std::uint32_t>& stale_stations);
 core::TickMessage from_c(const yard_Tick& in);
 yard_Arrival to_c(const core::Arrival& in);
 core::Arrival from_c(const yard_Arrival& in);

@@ -125,7 +125,7 @@ class CycloneBus final : public Bus {
   }
   void publish(const core::TickMessage& s) override {
     check_bounds(s);
-    const auto c = cyclonedds::to_c(s, stale_);
+    const auto c = cyclonedds::to_c(s, stale_, stale_stations_);
     write(tick_, &c, "Tick");
   }
   void publish(const core::Arrival& s) override {
@@ -273,7 +273,7 @@ class CycloneBus final : public Bus {
   dds_entity_t waitset_ = 0;
   Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;
   std::vector<yard_Cell> cells_;
-  std::vector<std::uint32_t> stale_;
+  std::vector<std::uint32_t> stale_, stale_stations_;
   std::vector<yard_Occupant> occupants_, admitted_;
 };
 

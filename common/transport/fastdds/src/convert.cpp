@@ -72,14 +72,25 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.final_tick(in.final_tick);
   out.run_id(in.run_id);
   out.stale().assign(in.stale.begin(), in.stale.end());
+  out.stale_stations().assign(in.stale_stations.begin(), in.stale_stations.end());
   return out;
 }
 
 core::TickMessage from_dds(const ::yard::Tick& in) {
-  core::TickMessage out{
-      in.number(), in.arrivals(), in.completions(), in.failures(), in.vehicles_expected(), in.final_tick(), in.run_id(),
-      {}};
+  core::TickMessage out{in.number(),
+                        in.arrivals(),
+                        in.completions(),
+                        in.failures(),
+                        in.vehicles_expected(),
+                        in.final_tick(),
+                        in.run_id(),
+                        {},
+                        {}};
   out.stale.assign(in.stale().begin(), in.stale().end());
+  // Validation rejects an id above the station range; narrowing here must not hide one.
+  for (const std::uint32_t id : in.stale_stations()) {
+    out.stale_stations.push_back(id > core::kNoStation ? core::kNoStation : static_cast<core::StationId>(id));
+  }
   return out;
 }
 

@@ -4,6 +4,7 @@
 /// Not thread-safe; drive it from one thread.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "yard/core/station_rules.hpp"
@@ -25,13 +26,18 @@ class StationHost {
   /// Received samples dropped by validation, by reason.
   [[nodiscard]] const transport::RejectionCounts& rejections() const { return inbox_.rejections(); }
   /// Decides and publishes tick k if its Tick and events are here. Returns false if not yet.
+  /// A host that first sees a tick after 0 joined a run under way (it was restarted): it
+  /// returns true for every tick before the next one and, for a station yardsim has declared
+  /// stopped, carries on from the status yardsim kept (paced runs).
   bool step(core::Tick k);
+  /// The first tick this host decides: 0, or later for a host that joined under way.
+  [[nodiscard]] std::optional<core::Tick> first_tick() const { return start_; }
   [[nodiscard]] bool finished() const { return finished_; }
   /// Publishes the statuses of the last two decided ticks and the host's status again, for a
   /// participant that lost one (see transport::DriveOptions::resend).
   void resend();
   /// What deciding tick k still lacks, in words (for a stalled tick's log line).
-  [[nodiscard]] std::string waiting_for(core::Tick k) const { return inbox_.missing_for(k, 0); }
+  [[nodiscard]] std::string waiting_for(core::Tick k) const;
 
  private:
   const core::Yard& yard_;
@@ -39,6 +45,11 @@ class StationHost {
   transport::LockstepInbox inbox_;
   std::vector<core::StationId> stations_;
   std::vector<core::StationStatus> last_;
+  // Per station, the status everyone last decided from (see LockstepInbox::stations_for):
+  // the previous status for the next one while this host's own went unheard in time.
+  std::vector<std::optional<core::StationStatus>> agreed_;
+  std::optional<core::Tick> start_;
+  std::string lacking_;  // why the last step returned false, beyond what the inbox lacks
   bool finished_ = false;
   std::optional<transport::Presence> presence_;
   transport::RecentSamples<core::StationStatus> sent_;

@@ -50,6 +50,12 @@ struct RunSummary {
   /// those were heard from again (a restarted host recovered them). See World::stop_silent.
   std::uint32_t stopped_vehicles = 0;
   std::uint32_t recovered_vehicles = 0;
+  /// Paced runs: station-ticks listed as stale (a station whose status of k-1 had not reached
+  /// the world when tick k opened: it admitted nobody new in k), stations declared stopped
+  /// (their host fell silent) and stopped stations heard from again.
+  std::uint64_t stale_station_ticks = 0;
+  std::uint32_t stopped_stations = 0;
+  std::uint32_t recovered_stations = 0;
   /// What happened to them, one line per event ("tick 812: vehicles 18-35 stopped ...").
   std::vector<std::string> incidents;
   /// Injected faults (--drop ...) on the participants of this process: samples received,

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "yard/transport/validation.hpp"
 
 namespace yard::sim {
+
+class StationWatch;
 
 struct WorldConfig {
   std::uint32_t demand = 60;  ///< expected arrivals in the window (rate demand / 5 h)
@@ -35,6 +38,9 @@ struct WorldConfig {
   /// still checked tick by tick, in order, once every state of a tick is in; hosts need not
   /// acknowledge ticks.
   bool paced = false;
+  /// Paced runs: a station whose status has missed this many ticks in a row is declared
+  /// stopped (its host is gone; see StationWatch). 0: never.
+  core::Tick station_stop_ticks = 0;
 };
 
 /// Table I service times, minutes (mean, standard deviation), by station kind.
@@ -51,12 +57,18 @@ class World {
  public:
   /// `bus` and `trace` (may be null) must outlive the world.
   World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, TraceWriter* trace);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
 
   [[nodiscard]] core::RunConfig run_config() const;
   /// Publishes RunConfig and writes the trace header.
   void start();
   /// Publishes the events of tick k, then Tick k. Vehicles whose state of k-1 is not here yet
-  /// (paced runs only; in lockstep tick k-1 is complete by now) are listed in it as stale.
+  /// (paced runs only; in lockstep tick k-1 is complete by now) are listed in it as stale,
+  /// and so are stations whose status of k-1 is not; a station stale for
+  /// `WorldConfig::station_stop_ticks` ticks is declared stopped and its last agreed status
+  /// published, for a restarted station host to recover from.
   void begin_tick(core::Tick k);
   /// Reads the states that have arrived and checks ground truth, records metrics and the
   /// trace for every tick up to k whose states are all here, in order. Once tick k is done,
@@ -157,6 +169,10 @@ class World {
   std::deque<TaskEnd> task_ends_;  // announced, not traced yet
   core::Tick over_tick_ = -1;
   transport::MessageValidator validator_;
+  std::unique_ptr<StationWatch> stations_;  // paced runs only
+  void take_station_statuses();
+  // Reads the vehicle states, host statuses and station statuses that have arrived.
+  void take_samples();
 };
 
 }  // namespace yard::sim

@@ -87,6 +87,10 @@ struct TickMessage {
   /// anyone; every participant plans around where they could be instead (the stale-peer
   /// rule, DESIGN §5), and each of them holds still for this tick.
   std::vector<VehicleId> stale;
+  /// Paced runs only: stations whose status of tick-1 had not reached the world when it
+  /// opened this tick, ascending. Everyone deciding this tick uses the station's last agreed
+  /// status instead, so that it admits nobody new until it is heard from again.
+  std::vector<StationId> stale_stations;
   friend bool operator==(const TickMessage&, const TickMessage&) = default;
 };
 

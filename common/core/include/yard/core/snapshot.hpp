@@ -19,6 +19,10 @@ struct Snapshot {
   /// Paced runs: vehicles whose state of k-1 is missing, ascending. Each appears in
   /// `vehicles` with its last agreed state (an older tick) and is planned around, not planned.
   std::vector<VehicleId> stale;
+  /// Paced runs: stations whose status of k-1 is missing, ascending. Each appears in
+  /// `stations` with its last agreed status: it admits nobody new, and a vehicle at its gate
+  /// waits for it instead of taking the silence for "full".
+  std::vector<StationId> stale_stations;
 };
 
 /// Sorts every list into canonical order, so that the order in which messages arrived can
@@ -39,6 +43,8 @@ std::vector<VehicleState> vehicles_at_tick(const Yard& yard, const Snapshot& sna
 
 /// True when the snapshot lists `vehicle` as stale.
 bool is_stale(const Snapshot& snapshot, VehicleId vehicle);
+/// True when the snapshot lists `station` as stale.
+bool is_stale_station(const Snapshot& snapshot, StationId station);
 
 /// Road cells (yard indices, ascending) where a stale vehicle may be from now on, given its
 /// last agreed state: that cell and every cell one move from it, or the station's exit for

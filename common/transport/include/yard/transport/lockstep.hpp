@@ -22,7 +22,7 @@ namespace yard::transport {
 class LockstepInbox {
  public:
   /// `bus` and `yard` must outlive the inbox.
-  LockstepInbox(Bus& bus, const core::Yard& yard) : bus_(bus), validator_(yard) {}
+  LockstepInbox(Bus& bus, const core::Yard& yard);
 
   /// Joins the run of a RunConfig received before the inbox existed (process::join_run).
   /// Without it, the inbox joins the first RunConfig it receives.
@@ -38,6 +38,10 @@ class LockstepInbox {
   /// Where yardsim last said `vehicle` stands since it declared it stopped (paced runs: its
   /// agent went silent), for a restarted host to recover from.
   [[nodiscard]] std::optional<core::VehicleState> stopped_state(core::VehicleId vehicle) const;
+  /// The status yardsim last published for `station` since it declared it stopped (paced
+  /// runs: its host went silent): the one everyone last agreed on, for a restarted station
+  /// host to carry on from.
+  [[nodiscard]] std::optional<core::StationStatus> stopped_status(core::StationId station) const;
   /// The first Tick received, for a host joining a run that is already under way.
   [[nodiscard]] std::optional<core::Tick> first_tick() const { return first_tick_; }
 
@@ -56,9 +60,13 @@ class LockstepInbox {
   /// newest state of it that was not itself stale, or its arrival) and any state of k-1 it
   /// sent is ignored, so that every participant decides from the same facts.
   [[nodiscard]] std::vector<core::VehicleState> vehicles_for(core::Tick k) const;
+  /// The stations as everyone deciding tick k sees them, sorted by id: the statuses of k-1,
+  /// except that a station Tick k lists as stale appears with its last agreed status (or, for
+  /// a host that joined under way, yardsim's word on it), so that it admits nobody new.
+  [[nodiscard]] std::vector<core::StationStatus> stations_for(core::Tick k) const;
   /// True when everything deciding tick k needs is here: Tick k with all its events, the
   /// `vehicles_expected` vehicle states of k-1 (but those of the vehicles it lists as
-  /// stale) and, if `stations` > 0, that many statuses.
+  /// stale) and, if `stations` > 0, that many statuses (an agreed one for each stale station).
   [[nodiscard]] bool ready_for(core::Tick k, std::size_t stations) const;
   /// What ready_for(k, stations) still lacks, in words; empty when ready.
   [[nodiscard]] std::string missing_for(core::Tick k, std::size_t stations) const;
@@ -92,8 +100,11 @@ class LockstepInbox {
   // Per vehicle, the newest state every participant decided from (see vehicles_for).
   std::map<core::VehicleId, core::VehicleState> agreed_;
   std::map<core::VehicleId, core::VehicleState> stopped_;  // sent by yardsim
+  std::map<core::StationId, core::StationStatus> agreed_stations_;
+  std::map<core::StationId, core::StationStatus> stopped_stations_;  // sent by yardsim
   std::optional<core::Tick> first_tick_;
   [[nodiscard]] std::size_t fresh_state_count(core::Tick k) const;
+  [[nodiscard]] std::size_t station_count_for(core::Tick k) const;
 };
 
 /// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined
