@@ -162,9 +162,19 @@ bool VehicleHost::step(core::Tick k) {
   }
   sent_.record(std::move(decided));
   for (const auto& [id, agent] : agents_) {
-    if (agent.exited()) last_exited_ = agent.state();
+    if (!agent.exited()) continue;
+    last_exited_ = agent.state();
+    leaving_.emplace_back(k, id);
   }
   std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
+  // Soon after it left, nobody needs a vehicle's last states any more: every peer decided the
+  // tick after from them, and a resend covers only the last two ticks. Not much later
+  // either: a retired instance's samples stop leaving holes in the writer's history, which
+  // Fast DDS announces as GAPs of every missing sequence number at each heartbeat.
+  while (!leaving_.empty() && leaving_.front().first <= k - kRetireAfterTicks) {
+    bus_.retire_vehicle(leaving_.front().second);
+    leaving_.pop_front();
+  }
   inbox_.forget_before(k);
   presence_->decided(k, inbox_.run().run_id);
   return true;

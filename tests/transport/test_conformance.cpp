@@ -116,6 +116,34 @@ TEST_CASE("a late joiner gets the transient-local state", "[transport]") {
   CHECK(receive_until<core::StationStatus>(*late, stations, [](const auto& xs) { return xs.size() >= 3; }));
 }
 
+TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto early = test::open(backend);
+  for (core::VehicleId v = 0; v < 10; ++v) a->publish(test::sample_vehicle(v));
+  std::vector<core::VehicleState> seen_early;
+  auto ids_of = [](const std::vector<core::VehicleState>& xs) {
+    std::set<core::VehicleId> ids;
+    for (const auto& s : xs) ids.insert(s.vehicle);
+    return ids;
+  };
+  REQUIRE(
+      receive_until<core::VehicleState>(*early, seen_early, [&](const auto& xs) { return ids_of(xs).size() == 10; }));
+  for (core::VehicleId v = 0; v < 5; ++v) a->retire_vehicle(v);
+  // Fast DDS drops an unregistered instance's samples once every reader has acknowledged it.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto late = test::open(backend);
+  std::vector<core::VehicleState> seen_late;
+  CHECK(receive_until<core::VehicleState>(*late, seen_late, [&](const auto& xs) {
+    const auto ids = ids_of(xs);
+    return ids.size() >= 5 && ids.count(9) != 0U;
+  }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  late->take(seen_late);
+  const auto ids = ids_of(seen_late);
+  CHECK(ids == std::set<core::VehicleId>{5, 6, 7, 8, 9});
+}
+
 TEST_CASE("samples of one writer arrive in the order written", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);

@@ -34,6 +34,13 @@ struct History {
     samples.push_back(sample);
     while (samples.size() > static_cast<std::size_t>(depth)) samples.pop_front();
   }
+  /// Drops what `sender` published for `key` (Bus::retire_vehicle).
+  void forget(std::uint64_t key, SenderId sender) {
+    auto it = by_key.find(key);
+    if (it == by_key.end()) return;
+    std::erase_if(it->second, [sender](const auto& r) { return r.sender == sender; });
+    if (it->second.empty()) by_key.erase(it);
+  }
   void replay(std::vector<Received<T>>& into) const {
     for (const auto& [key, samples] : by_key) into.insert(into.end(), samples.begin(), samples.end());
   }
@@ -96,6 +103,10 @@ class InprocBus final : public Bus {
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
     deliver(s);
+  }
+  void retire_vehicle(core::VehicleId vehicle) override {
+    std::lock_guard lock(state_.mutex);
+    state_.vehicles.forget(vehicle, self_);
   }
 
   bool wait(std::chrono::milliseconds timeout) override {

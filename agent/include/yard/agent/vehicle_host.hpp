@@ -5,6 +5,7 @@
 /// Not thread-safe; drive a host from one thread.
 
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <map>
 #include <optional>
@@ -106,6 +107,10 @@ class VehicleHost {
   std::optional<core::Tick> start_;
   std::size_t recovered_ = 0;
   std::set<core::VehicleId> served_;  // every vehicle this host has had an agent for
+  // Vehicles that left, by the tick they left in, until their instance is retired
+  // (transport::Bus::retire_vehicle) kRetireAfterTicks later.
+  std::deque<std::pair<core::Tick, core::VehicleId>> leaving_;
+  static constexpr core::Tick kRetireAfterTicks = 16;
   void take_over(const core::Snapshot& snapshot, bool everything);
 };
 

@@ -172,6 +172,13 @@ class CycloneBus final : public Bus {
     const auto c = cyclonedds::to_c(s);
     write(participant_status_, &c, "ParticipantStatus");
   }
+  void retire_vehicle(core::VehicleId vehicle) override {
+    core::VehicleState key;
+    key.vehicle = vehicle;
+    const auto c = cyclonedds::to_c(key, cells_);
+    // An instance this writer never wrote has nothing to retire; that is not an error.
+    (void)dds_unregister_instance(vehicle_.writer, &c);
+  }
 
   bool wait(std::chrono::milliseconds timeout) override {
     const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));

@@ -138,6 +138,14 @@ class FastBus final : public Bus {
     check_bounds(s);
     write(participant_status_, fastdds::to_dds(s), "ParticipantStatus");
   }
+  void retire_vehicle(core::VehicleId vehicle) override {
+    core::VehicleState key;
+    key.vehicle = vehicle;
+    auto sample = fastdds::to_dds(key);
+    // Fast DDS removes the instance's samples from the history once every reader has
+    // acknowledged the unregistration. An instance never written has nothing to retire.
+    (void)vehicle_.writer->unregister_instance(&sample, dds::HANDLE_NIL);
+  }
 
   bool wait(std::chrono::milliseconds timeout) override {
     for (dds::DataReader* r : readers_) {

@@ -51,6 +51,13 @@ class Bus {
   virtual void publish(const core::VehicleState& sample) = 0;
   virtual void publish(const core::StationStatus& sample) = 0;
   virtual void publish(const core::ParticipantStatus& sample) = 0;
+  /// This participant will publish no more VehicleState of `vehicle` (it left the yard long
+  /// enough ago that nobody can still need its last states): its instance is unregistered
+  /// and its samples leave the writer's history, so that no late joiner is handed them and a
+  /// writer's history spans only the vehicles still in the yard. (Fast DDS computes GAPs
+  /// over every hole in that span at each heartbeat: with exited vehicles kept for good, a
+  /// medium-yard run slowed to seconds a tick; see docs/protocol.md.)
+  virtual void retire_vehicle(core::VehicleId vehicle) = 0;
 
   /// Appends every sample of the topic received since the last call, with its sender, in
   /// the order this participant received them (which callers must never let decide an
