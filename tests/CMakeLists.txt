@@ -19,6 +19,7 @@ add_executable(yard_tests
   sim/test_invariants.cpp
   sim/test_outcomes.cpp
   sim/test_stale_peers.cpp
+  sim/test_stale_stations.cpp
   sim/test_validation.cpp
 )
 target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
