@@ -213,6 +213,60 @@ TEST_CASE("participants come and go cleanly", "[transport]") {
   }
 }
 
+namespace {
+
+/// This binary started again as the peer of main.cpp (YARD_CONFORMANCE_PEER): another process
+/// that publishes vehicle 4242 and reads everything until `stop` sends it station status 242.
+class PeerProcess {
+ public:
+  PeerProcess() {
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    REQUIRE(n > 0);
+    self[n] = '\0';
+    std::vector<std::string> env_strings{"YARD_CONFORMANCE_PEER=1"};
+    for (char** e = environ; *e != nullptr; ++e) env_strings.emplace_back(*e);
+    std::vector<char*> env;
+    for (auto& s : env_strings) env.push_back(s.data());
+    env.push_back(nullptr);
+    char* argv[] = {self, nullptr};
+    REQUIRE(posix_spawn(&child_, self, nullptr, nullptr, argv, env.data()) == 0);
+  }
+  PeerProcess(const PeerProcess&) = delete;
+  PeerProcess& operator=(const PeerProcess&) = delete;
+  ~PeerProcess() {
+    if (child_ == 0) return;
+    kill(child_, SIGKILL);
+    waitpid(child_, nullptr, 0);
+  }
+
+  /// Until `bus` has heard the peer (so that it is matched both ways).
+  static bool heard_by(transport::Bus& bus) {
+    std::vector<core::VehicleState> got;
+    return receive_until<core::VehicleState>(bus, got, [](const auto& xs) {
+      return std::any_of(xs.begin(), xs.end(), [](const auto& s) { return s.vehicle == 4242; });
+    });
+  }
+
+  /// Signals the peer through `bus` and waits up to 30 s for it to exit 0.
+  void stop(transport::Bus& bus) {
+    bus.publish(test::sample_station(4242 % 1000));
+    int status = -1;
+    for (int i = 0; i < 300 && waitpid(child_, &status, WNOHANG) == 0; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    if (waitpid(child_, &status, WNOHANG) == 0) FAIL("the peer process did not stop within 30 s");
+    child_ = 0;
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+  }
+
+ private:
+  pid_t child_ = 0;
+};
+
+}  // namespace
+
 TEST_CASE("two processes exchange samples", "[transport]") {
   const auto backend = test::backend_from_environment();
   if (!transport::transport_features(backend.name).crosses_processes) {
@@ -220,35 +274,63 @@ TEST_CASE("two processes exchange samples", "[transport]") {
     return;
   }
   auto bus = test::open(backend);
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  REQUIRE(n > 0);
-  self[n] = '\0';
-  std::vector<std::string> env_strings{"YARD_CONFORMANCE_PEER=1"};
-  for (char** e = environ; *e != nullptr; ++e) env_strings.emplace_back(*e);
-  std::vector<char*> env;
-  for (auto& s : env_strings) env.push_back(s.data());
-  env.push_back(nullptr);
-  char* argv[] = {self, nullptr};
-  pid_t child = 0;
-  REQUIRE(posix_spawn(&child, self, nullptr, nullptr, argv, env.data()) == 0);
-  std::vector<core::VehicleState> got;
-  const bool heard = receive_until<core::VehicleState>(*bus, got, [](const auto& xs) {
-    return std::any_of(xs.begin(), xs.end(), [](const auto& s) { return s.vehicle == 4242; });
-  });
-  CHECK(heard);
-  bus->publish(test::sample_station(4242 % 1000));  // the peer's signal to stop
-  int status = -1;
-  for (int i = 0; i < 300 && waitpid(child, &status, WNOHANG) == 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  PeerProcess peer;
+  CHECK(PeerProcess::heard_by(*bus));
+  peer.stop(*bus);
+}
+
+// Fast DDS 2.9 lost track of unregistrations that one acknowledgement from another process
+// covered together: their samples stayed in the writer's history for good, or a later write
+// spun forever (see FastBus::retire_acknowledged).
+TEST_CASE("vehicles retired many at a time, read in another process, leave no state behind", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  if (!transport::transport_features(backend.name).crosses_processes) {
+    WARN(backend.name << " does not cross processes; nothing to check");
+    return;
   }
-  if (waitpid(child, &status, WNOHANG) == 0) {
-    kill(child, SIGKILL);
-    waitpid(child, &status, 0);
-    FAIL("the peer process did not stop within 30 s");
+  auto a = test::open(backend);
+  PeerProcess peer;
+  REQUIRE(PeerProcess::heard_by(*a));
+  constexpr core::VehicleId kFirst = 100;
+  constexpr core::VehicleId kPerRound = 20;
+  constexpr core::VehicleId kRounds = 3;
+  a->publish(test::sample_vehicle(7));  // never retired
+  for (core::VehicleId round = 0; round < kRounds; ++round) {
+    const core::VehicleId first = kFirst + round * kPerRound;
+    for (core::Tick t = 0; t < 70; ++t) {  // more than the state topics' depth of 64
+      for (core::VehicleId v = first; v < first + kPerRound; ++v) {
+        auto s = test::sample_vehicle(v);
+        s.tick = t;
+        a->publish(s);
+      }
+    }
+    for (core::VehicleId v = first; v < first + kPerRound; ++v) a->retire_vehicle(v);
   }
-  CHECK(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+  // The writer's participant goes on working for a while: a backend may hold retirements back
+  // until earlier ones are acknowledged.
+  auto idle = [&a](std::chrono::milliseconds how_long, transport::Bus* also) {
+    std::vector<core::VehicleState> ignored;
+    const auto deadline = std::chrono::steady_clock::now() + how_long;
+    while (std::chrono::steady_clock::now() < deadline) {
+      a->wait(std::chrono::milliseconds(20));
+      a->take(ignored);
+      if (also != nullptr) also->wait(std::chrono::milliseconds(1));
+    }
+  };
+  idle(std::chrono::seconds(3), nullptr);
+  auto late = test::open(backend);
+  std::vector<core::VehicleState> seen;
+  CHECK(receive_until<core::VehicleState>(*late, seen, [](const auto& xs) {
+    return std::any_of(xs.begin(), xs.end(), [](const auto& s) { return s.vehicle == 7; });
+  }));
+  idle(std::chrono::seconds(1), late.get());
+  late->take(seen);
+  std::set<core::VehicleId> retired_seen;
+  for (const auto& s : seen) {
+    if (s.vehicle >= kFirst && s.vehicle < kFirst + kRounds * kPerRound) retired_seen.insert(s.vehicle);
+  }
+  CHECK(retired_seen.empty());
+  peer.stop(*a);
 }
 
 TEST_CASE("Cyclone DDS and Fast DDS exchange every topic, both ways", "[mixed]") {

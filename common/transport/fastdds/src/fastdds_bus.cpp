@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <mutex>
 
 #include "convert.hpp"
@@ -25,6 +26,10 @@ namespace yard::transport {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
+
+/// How long retiring a vehicle may wait for the previous unregistration to be acknowledged
+/// (see FastBus::retire_acknowledged): about two heartbeats and the readers' answers.
+const eprosima::fastrtps::Duration_t kRetireWait(0, 150'000'000U);
 
 /// Profiles are process-wide in Fast DDS: load each file once, before any QoS is read.
 void load_profile(const std::string& path) {
@@ -139,15 +144,12 @@ class FastBus final : public Bus {
     write(participant_status_, fastdds::to_dds(s), "ParticipantStatus");
   }
   void retire_vehicle(core::VehicleId vehicle) override {
-    core::VehicleState key;
-    key.vehicle = vehicle;
-    auto sample = fastdds::to_dds(key);
-    // Fast DDS removes the instance's samples from the history once every reader has
-    // acknowledged the unregistration. An instance never written has nothing to retire.
-    (void)vehicle_.writer->unregister_instance(&sample, dds::HANDLE_NIL);
+    retiring_.push_back(vehicle);
+    retire_acknowledged(kRetireWait);
   }
 
   bool wait(std::chrono::milliseconds timeout) override {
+    retire_acknowledged(eprosima::fastrtps::Duration_t(0, 0));
     for (dds::DataReader* r : readers_) {
       if (r->get_unread_count() > 0) return true;
     }
@@ -190,6 +192,29 @@ class FastBus final : public Bus {
       least = std::min(least, static_cast<std::size_t>(n));
     }
     return least;
+  }
+
+  /// Fast DDS removes an unregistered instance's samples from the writer's history when every
+  /// reader has acknowledged the unregistration. Fast DDS 2.9 does that while it walks the
+  /// acknowledged changes, and when one acknowledgement covers two unregistrations it skips
+  /// some of them for good (their samples stay in the history, and its GAP announcements grow
+  /// with the run) or leaves the history inconsistent (a later write spun for minutes). Seen
+  /// with readers in other processes only; docs/protocol.md has the measurements. So at most
+  /// one unregistration is unacknowledged at any time; the others wait here, in order.
+  void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
+    while (!retiring_.empty()) {
+      if (unregistration_unacknowledged_ &&
+          vehicle_.writer->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) {
+        return;
+      }
+      core::VehicleState key;
+      key.vehicle = retiring_.front();
+      retiring_.pop_front();
+      auto sample = fastdds::to_dds(key);
+      // An instance never written has nothing to retire (precondition not met): nothing to wait for.
+      unregistration_unacknowledged_ =
+          vehicle_.writer->unregister_instance(&sample, dds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK;
+    }
   }
 
   template <typename PubSubType>
@@ -266,6 +291,9 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
+  /// Vehicles to retire, oldest first, and whether the last unregistration is unacknowledged.
+  std::deque<core::VehicleId> retiring_;
+  bool unregistration_unacknowledged_ = false;
 };
 
 }  // namespace
