@@ -202,11 +202,14 @@ class FastBus final : public Bus {
   /// with readers in other processes only; docs/protocol.md has the measurements. So at most
   /// one unregistration is unacknowledged at any time; the others wait here, in order.
   void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
-    while (!retiring_.empty()) {
-      if (unregistration_unacknowledged_ &&
-          vehicle_.writer->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) {
-        return;
+    while (true) {
+      if (unregistration_unacknowledged_) {
+        // With nothing queued there is nothing to wait for: only look.
+        const auto how_long = retiring_.empty() ? eprosima::fastrtps::Duration_t(0, 0) : max_wait;
+        if (vehicle_.writer->wait_for_acknowledgments(how_long) != ReturnCode_t::RETCODE_OK) return;
+        unregistration_unacknowledged_ = false;
       }
+      if (retiring_.empty()) return;
       core::VehicleState key;
       key.vehicle = retiring_.front();
       retiring_.pop_front();
