@@ -202,12 +202,15 @@ class FastBus final : public Bus {
   /// with readers in other processes only; docs/protocol.md has the measurements. So at most
   /// one unregistration is unacknowledged at any time; the others wait here, in order.
   void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
+    // One wait per call at most, so that a host with many vehicles queued is never held up
+    // for long; with nothing queued there is nothing to wait for, only a look.
+    auto how_long = max_wait;
     while (true) {
       if (unregistration_unacknowledged_) {
-        // With nothing queued there is nothing to wait for: only look.
-        const auto how_long = retiring_.empty() ? eprosima::fastrtps::Duration_t(0, 0) : max_wait;
+        if (retiring_.empty()) how_long = eprosima::fastrtps::Duration_t(0, 0);
         if (vehicle_.writer->wait_for_acknowledgments(how_long) != ReturnCode_t::RETCODE_OK) return;
         unregistration_unacknowledged_ = false;
+        how_long = eprosima::fastrtps::Duration_t(0, 0);
       }
       if (retiring_.empty()) return;
       core::VehicleState key;
