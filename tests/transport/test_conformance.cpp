@@ -240,6 +240,13 @@ class PeerProcess {
     waitpid(child_, nullptr, 0);
   }
 
+  /// Whether `backend` reaches another process at all; says so in the report when not.
+  static bool possible(const test::Backend& backend) {
+    if (transport::transport_features(backend.name).crosses_processes) return true;
+    WARN(backend.name << " does not cross processes; nothing to check");
+    return false;
+  }
+
   /// Until `bus` has heard the peer (so that it is matched both ways).
   static bool heard_by(transport::Bus& bus) {
     std::vector<core::VehicleState> got;
@@ -269,10 +276,7 @@ class PeerProcess {
 
 TEST_CASE("two processes exchange samples", "[transport]") {
   const auto backend = test::backend_from_environment();
-  if (!transport::transport_features(backend.name).crosses_processes) {
-    WARN(backend.name << " does not cross processes; nothing to check");
-    return;
-  }
+  if (!PeerProcess::possible(backend)) return;
   auto bus = test::open(backend);
   PeerProcess peer;
   CHECK(PeerProcess::heard_by(*bus));
@@ -284,10 +288,7 @@ TEST_CASE("two processes exchange samples", "[transport]") {
 // spun forever (see FastBus::retire_acknowledged).
 TEST_CASE("vehicles retired many at a time, read in another process, leave no state behind", "[transport]") {
   const auto backend = test::backend_from_environment();
-  if (!transport::transport_features(backend.name).crosses_processes) {
-    WARN(backend.name << " does not cross processes; nothing to check");
-    return;
-  }
+  if (!PeerProcess::possible(backend)) return;
   auto a = test::open(backend);
   PeerProcess peer;
   REQUIRE(PeerProcess::heard_by(*a));
