@@ -15,7 +15,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j2 -LE "slow|processes|hosts"
 # libFuzzer targets (clang, ASan+UBSan), each fuzzing for YARD_FUZZ_SECONDS (default 30).
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DYARD_FUZZ=ON -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON -DYARD_WITH_CYCLONEDDS=OFF -DYARD_WITH_FASTDDS=OFF \
+  -DYARD_FUZZ=ON -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
   -DYARD_BUILD_TESTS=OFF -DYARD_BUILD_BENCHMARKS=OFF -DYARD_FUZZ_SECONDS="${YARD_FUZZ_SECONDS:-30}" >/dev/null
-cmake --build build-fuzz -j2 --target fuzz-yard-file fuzz-messages
+cmake --build build-fuzz -j2 --target fuzz-yard-file fuzz-messages fuzz-wire
 ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz

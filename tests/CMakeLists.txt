@@ -72,6 +72,27 @@ foreach(backend IN LISTS conformance_backends)
   math(EXPR domain "${domain} + 1")
 endforeach()
 
+# Malformed bytes from a participant written with Fast DDS's own API, read by each DDS backend.
+if(YARD_WITH_FASTDDS)
+  add_executable(transport_malformed transport/test_malformed.cpp transport/conformance.cpp)
+  # The generated Fast DDS types and the backend's conversions, to make well-formed bytes.
+  target_include_directories(transport_malformed PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/fastdds/src
+                                                         ${PROJECT_BINARY_DIR}/common/transport/fastdds/generated)
+  target_link_libraries(transport_malformed PRIVATE yard::transports yard_transport_fastdds fastrtps fastcdr
+                                                    Catch2::Catch2 yard_warnings)
+  target_compile_options(transport_malformed PRIVATE -Wno-conversion -Wno-shadow)
+  foreach(backend IN LISTS conformance_backends)
+    if(NOT backend STREQUAL "inproc")
+      add_test(NAME "transport: ${backend} drops malformed samples"
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_malformed>)
+      set_tests_properties("transport: ${backend} drops malformed samples" PROPERTIES
+        ENVIRONMENT "YARD_TRANSPORT=${backend};YARD_DDS_DOMAIN=${domain};${profiles};${vendor_asan}" TIMEOUT 120
+        LABELS transport)
+      math(EXPR domain "${domain} + 1")
+    endif()
+  endforeach()
+endif()
+
 # A whole run over each DDS backend gives the in-process trace, byte for byte.
 foreach(backend IN ITEMS cyclonedds fastdds)
   if((backend STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (backend STREQUAL "fastdds" AND YARD_WITH_FASTDDS))
@@ -101,10 +122,14 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties("processes: ${process_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
   endforeach()
-  add_test(NAME "processes: equivalence matrix"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
-                   matrix ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties("processes: equivalence matrix" PROPERTIES TIMEOUT 1800 LABELS "transport;processes;slow")
+  # One test per vendor, so that ctest can run them beside the others.
+  foreach(vendor IN ITEMS cyclonedds fastdds mixed)
+    add_test(NAME "processes: equivalence matrix over ${vendor}"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
+                     matrix-${vendor} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties("processes: equivalence matrix over ${vendor}" PROPERTIES
+      TIMEOUT 1800 LABELS "transport;processes;slow")
+  endforeach()
 endif()
 
 # Across machines: four hosts made of network namespaces joined by veth, per vendor and profile.

@@ -5,8 +5,28 @@ target_link_libraries(fuzz-yard-file PRIVATE yard::config yard_warnings)
 add_executable(fuzz-messages fuzz_messages.cpp)
 target_link_libraries(fuzz-messages PRIVATE yard::transport yard::config yard_warnings)
 target_compile_definitions(fuzz-messages PRIVATE YARD_FUZZ_YARD="${PROJECT_SOURCE_DIR}/deploy/yards/small.yaml")
+set(fuzz_targets fuzz-yard-file fuzz-messages)
+
+# The vendors' own decoding of received bytes, and the backends' conversions, side by side.
+if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
+  find_package(CycloneDDS REQUIRED)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+  add_executable(fuzz-wire fuzz_wire.cpp wire_cyclonedds.cpp wire_fastdds.cpp)
+  # Both vendors generate a yard.h: each translation unit sees only its own.
+  set_source_files_properties(wire_cyclonedds.cpp PROPERTIES INCLUDE_DIRECTORIES
+    "${PROJECT_SOURCE_DIR}/common/transport/cyclonedds/src;${PROJECT_BINARY_DIR}/common/transport/cyclonedds")
+  # Vendor headers use implicit conversions throughout.
+  set_source_files_properties(wire_fastdds.cpp PROPERTIES INCLUDE_DIRECTORIES
+    "${PROJECT_SOURCE_DIR}/common/transport/fastdds/src;${PROJECT_BINARY_DIR}/common/transport/fastdds/generated"
+    COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")
+  target_link_libraries(fuzz-wire PRIVATE yard_transport_cyclonedds yard_transport_fastdds CycloneDDS::ddsc fastrtps
+                                          fastcdr yard::core yard_warnings)
+  list(APPEND fuzz_targets fuzz-wire)
+endif()
+
 set(YARD_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs as a ctest case")
-foreach(target IN ITEMS fuzz-yard-file fuzz-messages)
+foreach(target IN LISTS fuzz_targets)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   string(REPLACE "fuzz-" "" corpus ${target})

@@ -17,8 +17,8 @@
 #                   and started again 2 s later: its stations admit nobody new meanwhile,
 #                   the new process carries on from the agreed statuses, and the run completes
 #                   with no collision and no capacity violation
-#   matrix          every preset at its middle demand, both policies, over Cyclone DDS and over
-#                   both mixed, with 4 agent hosts: traces equal the in-process ones
+#   matrix-<vendor> every preset at its middle demand, both policies, with 4 agent hosts over
+#                   cyclonedds, fastdds or mixed: traces equal the in-process ones
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -176,18 +176,17 @@ assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
 PY
     echo "stations killed and restarted: safe and recovered, $(( $(date +%s) - start )) s"
     ;;
-  matrix)
+  matrix-*)
+    vendor=${case_name#matrix-}
     for spec in small:80 medium:160 large:225; do
       yard=${spec%:*} demand=${spec#*:}
       for policy in isolated orchestrated; do
         "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
-        for vendor in cyclonedds mixed; do  # Fast DDS alone: small yard only (equal-fastdds), see docs/protocol.md
-          start=$(date +%s)
-          "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \
-            --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
-          cmp "$dir/in.jsonl" "$dir/dds.jsonl"
-          echo "$yard $demand $policy over $vendor: identical, $(( $(date +%s) - start )) s, $(stalls) stalled ticks"
-        done
+        start=$(date +%s)
+        "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \
+          --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
+        cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+        echo "$yard $demand $policy over $vendor: identical, $(( $(date +%s) - start )) s, $(stalls) stalled ticks"
       done
     done
     ;;

@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "convert.hpp"
+#include "drops_malformed.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
 #include "yardPubSubTypes.h"
@@ -27,9 +28,9 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 
-/// How long retiring a vehicle may wait for the previous unregistration to be acknowledged
-/// (see FastBus::retire_acknowledged): about two heartbeats and the readers' answers.
-const eprosima::fastrtps::Duration_t kRetireWait(0, 150'000'000U);
+/// How long retiring a vehicle may wait for its unregistration to be acknowledged (see
+/// FastBus::retire_acknowledged): two heartbeats and the readers' answers.
+const eprosima::fastrtps::Duration_t kRetireWait(0, 600'000'000U);
 
 /// Profiles are process-wide in Fast DDS: load each file once, before any QoS is read.
 void load_profile(const std::string& path) {
@@ -195,19 +196,24 @@ class FastBus final : public Bus {
   }
 
   /// Fast DDS removes an unregistered instance's samples from the writer's history when every
-  /// reader has acknowledged the unregistration. Fast DDS 2.9 does that while it walks the
-  /// acknowledged changes, and when one acknowledgement covers two unregistrations it skips
-  /// some of them for good (their samples stay in the history, and its GAP announcements grow
-  /// with the run) or leaves the history inconsistent (a later write spun for minutes). Seen
-  /// with readers in other processes only; docs/protocol.md has the measurements. So at most
-  /// one unregistration is unacknowledged at any time; the others wait here, in order.
+  /// reader has acknowledged the unregistration: StatefulWriter::check_acked_status walks the
+  /// newly acknowledged changes backwards with a vector iterator, and the removal inside that
+  /// walk shifts the vector under it. Changes are then skipped (when one acknowledgement
+  /// covers two unregistrations, some instances' samples stay in the history for good and its
+  /// GAP announcements grow with the run) or, when every change left is newer than the last
+  /// acknowledgement, the walk stops at the first change and never ends: the writer's mutex
+  /// stays held and the host falls silent. That needs an acknowledgement spanning more than
+  /// the history's 64 samples per vehicle, which a 250 ms heartbeat gives a host with few
+  /// vehicles left. So an unregistration is followed by a wait for its acknowledgement, with
+  /// nothing else written meanwhile, and at most one is unacknowledged at any time (only after
+  /// a wait timed out is one left open; the next retirement waits for it first).
+  /// docs/protocol.md has the measurements.
   void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
     // One wait per call at most, so that a host with many vehicles queued is never held up
-    // for long; with nothing queued there is nothing to wait for, only a look.
+    // for long (a reader that died acknowledges nothing until its lease ends).
     auto how_long = max_wait;
     while (true) {
       if (unregistration_unacknowledged_) {
-        if (retiring_.empty()) how_long = eprosima::fastrtps::Duration_t(0, 0);
         if (vehicle_.writer->wait_for_acknowledgments(how_long) != ReturnCode_t::RETCODE_OK) return;
         unregistration_unacknowledged_ = false;
         how_long = eprosima::fastrtps::Duration_t(0, 0);
@@ -225,7 +231,7 @@ class FastBus final : public Bus {
 
   template <typename PubSubType>
   void open(Endpoint<PubSubType>& e, const char* name, const TopicQos& q) {
-    dds::TypeSupport type(new PubSubType());
+    dds::TypeSupport type(new fastdds::DropsMalformed<PubSubType>());
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw TransportError(std::string("[fastdds] cannot register the type of ") + name);
     }

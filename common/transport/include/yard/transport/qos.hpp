@@ -43,7 +43,9 @@ namespace yard::transport {
 /// Instances (vehicles, stations) one reader or writer may hold. Fast DDS defaults to 10 and
 /// silently drops every key after the 10th, so both DDS backends set it explicitly.
 inline constexpr int kMaxInstances = 4096;
-/// Reliable writers announce new data at least this often (Fast DDS default: 3 s, far too
-/// slow to repair a lost sample within a lockstep tick).
-inline constexpr int kHeartbeatMilliseconds = 50;
+/// Fast DDS reliable writers announce their history this often (its default, 3 s, is far
+/// too slow to repair a lost sample). Not shorter: Fast DDS 2.9 readers handle the GAPs of
+/// each announcement one sequence number at a time, and at 50 ms that handling took most of
+/// a medium-yard run's time (4-9 min against 74 s at 250 ms; docs/protocol.md).
+inline constexpr int kHeartbeatMilliseconds = 250;
 }  // namespace yard::transport

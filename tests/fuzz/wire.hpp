@@ -1,0 +1,31 @@
+#pragma once
+// The received bytes of one sample, decoded the way each vendor's reader decodes them (its
+// own generated deserializer), then converted to the domain struct by the backend's
+// conversion file. Used by fuzz_wire.cpp; each vendor lives in a translation unit of its own
+// because both generate a header named yard.h.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <variant>
+#include <vector>
+
+#include "yard/core/messages.hpp"
+
+namespace yard::fuzz {
+
+/// One alternative per topic of idl/yard.idl, in the order of topic_count.
+using WireMessage =
+    std::variant<core::RunConfig, core::TickMessage, core::Arrival, core::TaskCompletion, core::InspectionFailure,
+                 core::VehicleState, core::StationStatus, core::ParticipantStatus>;
+inline constexpr std::size_t kTopicCount = std::variant_size_v<WireMessage>;
+
+/// `body`: XCDR1 little-endian, without the 4-byte encapsulation header. Empty when the
+/// vendor rejects the bytes.
+std::optional<WireMessage> decode_with_cyclonedds(std::size_t topic, std::span<const std::uint8_t> body);
+std::optional<WireMessage> decode_with_fastdds(std::size_t topic, std::span<const std::uint8_t> body);
+
+/// The bytes a Cyclone DDS writer sends for `message` (body only, as above).
+std::vector<std::uint8_t> encode_with_cyclonedds(const WireMessage& message);
+
+}  // namespace yard::fuzz
