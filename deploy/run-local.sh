@@ -13,8 +13,9 @@
 # that share of its ticks (yard-agent --slow-share), so that its vehicles turn stale.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
 # take before yardsim gives up (default 30); YARD_STOP_AFTER the seconds a paced run lets a
-# vehicle's state be late before it is stopped as an obstacle (default 5); YARD_CYCLONEDDS_PROFILE replaces the Cyclone DDS
-# profile (default deploy/dds/cyclonedds-loopback.xml), e.g. with cyclonedds-lossy.xml.
+# vehicle's state be late before it is stopped as an obstacle (default 5); YARD_CYCLONEDDS_PROFILE
+# and YARD_FASTDDS_PROFILE replace the vendors' profiles (default deploy/dds/VENDOR-loopback.xml),
+# e.g. with cyclonedds-lossy.xml.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
@@ -61,7 +62,9 @@ vendor_of() {  # participant index -> transport
   if [ "$vendor" = mixed ]; then (( $1 % 2 == 0 )) && echo cyclonedds || echo fastdds; else echo "$vendor"; fi
 }
 profile_of() {
-  if [ "$1" = cyclonedds ] && [ -n "${YARD_CYCLONEDDS_PROFILE:-}" ]; then echo "$YARD_CYCLONEDDS_PROFILE"; else echo "$here/dds/$1-loopback.xml"; fi
+  if [ "$1" = cyclonedds ] && [ -n "${YARD_CYCLONEDDS_PROFILE:-}" ]; then echo "$YARD_CYCLONEDDS_PROFILE"
+  elif [ "$1" = fastdds ] && [ -n "${YARD_FASTDDS_PROFILE:-}" ]; then echo "$YARD_FASTDDS_PROFILE"
+  else echo "$here/dds/$1-loopback.xml"; fi
 }
 
 v=$(vendor_of 0)

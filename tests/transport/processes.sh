@@ -13,6 +13,7 @@
 #   restarted       paced at 500x, agent host 1 of 3 killed with SIGKILL midway and started
 #                   again 1 s later: its vehicles are stopped obstacles meanwhile, the new
 #                   process takes them over, and the run completes with no collision
+#   restarted-two   the same with hosts 1 and 2 of 6 killed at once and both started again
 #   stations-restarted  paced at 500x, the yard-station process killed with SIGKILL midway
 #                   and started again 2 s later: its stations admit nobody new meanwhile,
 #                   the new process carries on from the agreed statuses, and the run completes
@@ -107,27 +108,39 @@ assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
 PY
     echo "paced with a late host: safe, $(( $(date +%s) - start )) s"
     ;;
-  restarted)
+  restarted|restarted-two)
+    # restarted: host 1 of 3 killed and started again. restarted-two: hosts 1 and 2 of 6 at
+    # the same moment (vehicles 9-17 and 18-26; ids arrive in order, and 18 s in both have
+    # vehicles in the yard), so that each restarted host takes over vehicles while those of
+    # the other are still stopped.
+    if [ "$case_name" = restarted ]; then hosts=3 killed_hosts="1"; else hosts=6 killed_hosts="1 2"; fi
     start=$(date +%s)
-    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 \
+    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts $hosts \
       --pace 500 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
     launcher=$!
     sleep 18
-    # Only this test's host: other tests run in parallel, in other namespaces but not other
+    # Only this test's hosts: other tests run in parallel, in other namespaces but not other
     # process trees.
-    pkill -KILL -P "$launcher" -f "yard-agent.*--host 1/3"
-    echo "killed agent host 1 at $(( $(date +%s) - start )) s"
+    for h in $killed_hosts; do pkill -KILL -P "$launcher" -f "yard-agent.*--host $h/$hosts"; done
+    echo "killed agent host(s) $killed_hosts of $hosts at $(( $(date +%s) - start )) s"
     # Back within 1 s (224 ticks at 500x): its stopped vehicles block the one-way loop, and 805
     # ticks (30 min of yard time, 3.6 s here) without a move on the road is a gridlock. 500x,
     # not faster, so that a loaded CI machine keeps up with the clock.
     sleep 1
-    "$build/agent/yard-agent" --yard small --host 1/3 --policy orchestrated --seed 8 --transport cyclonedds \
-      --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/restarted.log" &
-    restarted=$!
-    echo "restarted it at $(( $(date +%s) - start )) s"
-    wait $launcher || { tail -n 5 "$dir"/logs/*.log "$dir/restarted.log"; exit 1; }
-    wait $restarted || { cat "$dir/restarted.log"; exit 1; }
-    grep -h "taking over\|took over\|run over" "$dir/restarted.log"
+    restarted=""
+    for h in $killed_hosts; do
+      "$build/agent/yard-agent" --yard small --host $h/$hosts --policy orchestrated --seed 8 --transport cyclonedds \
+        --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/restarted-$h.log" &
+      restarted="$restarted $!"
+    done
+    echo "restarted at $(( $(date +%s) - start )) s"
+    wait $launcher || { tail -n 5 "$dir"/logs/*.log "$dir"/restarted-*.log; exit 1; }
+    for pid in $restarted; do wait $pid || { cat "$dir"/restarted-*.log; exit 1; }; done
+    grep -h "taking over\|took over\|run over" "$dir"/restarted-*.log
+    for h in $killed_hosts; do
+      grep -q "took over [1-9][0-9]* vehicle" "$dir/restarted-$h.log" ||
+        { echo "restarted host $h took over no vehicle: was it killed with none in the yard?" >&2; exit 1; }
+    done
     "$build/tests/trace-check" "$dir/paced.jsonl"
     python3 - "$dir/summary.json" <<'PY'
 import json, sys
@@ -136,7 +149,7 @@ print({k: s.get(k) for k in ("result", "arrivals", "exited", "stopped_vehicles",
                              "capacity_violations", "illegal_moves", "incidents")})
 assert s["result"] == "completed", s["result"]
 assert s["collisions"] == 0 and s["capacity_violations"] == 0 and s["illegal_moves"] == 0, s
-assert s["stopped_vehicles"] > 0, "nothing was stopped: was host 1 killed with vehicles in the yard?"
+assert s["stopped_vehicles"] > 0, "nothing was stopped: were the hosts killed with vehicles in the yard?"
 assert s["recovered_vehicles"] == s["stopped_vehicles"], "not every stopped vehicle was taken over again"
 assert s["exited"] + s["failed_inspections"] == s["arrivals"], s
 PY

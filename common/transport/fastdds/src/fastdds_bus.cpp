@@ -178,7 +178,7 @@ class FastBus final : public Bus {
            (profile_.empty() ? std::string("(defaults)") : profile_) + "; state topics " +
            transport::describe(kStateQos) + "; RunConfig " + transport::describe(kConfigQos) + "; events " +
            transport::describe(kEventQos) + "; max instances " + std::to_string(kMaxInstances) + ", heartbeat " +
-           std::to_string(kHeartbeatMilliseconds) + " ms";
+           std::to_string(heartbeat_milliseconds_) + " ms";
   }
 
  private:
@@ -239,8 +239,13 @@ class FastBus final : public Bus {
     if (e.topic == nullptr) throw TransportError(std::string("[fastdds] cannot create topic ") + name);
     dds::DataWriterQos writer_qos = publisher_->get_default_datawriter_qos();
     apply(writer_qos, q);
-    writer_qos.reliable_writer_qos().times.heartbeatPeriod =
-        eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
+    // A profile's data_writer <times><heartbeatPeriod> wins, for whoever tunes it for their
+    // network; otherwise Fast DDS's own 3 s default becomes kHeartbeatMilliseconds.
+    auto& heartbeat = writer_qos.reliable_writer_qos().times.heartbeatPeriod;
+    if (heartbeat == dds::DataWriterQos().reliable_writer_qos().times.heartbeatPeriod) {
+      heartbeat = eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
+    }
+    heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
     if (e.writer == nullptr) throw TransportError(std::string("[fastdds] cannot create the writer of ") + name);
     dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
@@ -306,6 +311,8 @@ class FastBus final : public Bus {
   /// Vehicles to retire, oldest first, and whether the last unregistration is unacknowledged.
   std::deque<core::VehicleId> retiring_;
   bool unregistration_unacknowledged_ = false;
+  /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
+  std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };
 
 }  // namespace

@@ -1,0 +1,125 @@
+// World's view of the other participants: which hosts joined and how far each has got,
+// whose states are missing, and the vehicles it stops and holds for a host gone silent
+// (paced runs, DESIGN §5 stale-peer rule). The rest of World is in world.cpp.
+#include <algorithm>
+#include <stdexcept>
+
+#include "yard/core/snapshot.hpp"
+#include "yard/sim/world.hpp"
+
+namespace yard::sim {
+
+void World::take_participants() {
+  std::vector<transport::Received<core::ParticipantStatus>> statuses;
+  bus_.receive(statuses);
+  for (auto& r : statuses) {
+    if (validator_.check(r) != transport::Verdict::accept) continue;
+    auto& known = hosts_[r.sample.name];
+    if (r.sample.tick >= known.tick || known.name.empty()) known = r.sample;
+  }
+  // Every host the run expects is known: a participant with a new name is an impostor.
+  if (hosts_.size() >= config_.participants) validator_.close_roster();
+  summary_.rejected = validator_.counts();
+}
+
+bool World::all_joined() {
+  take_participants();
+  if (hosts_.size() < config_.participants) return false;
+  const std::size_t everyone = std::size_t{config_.participants} + 1;
+  if (bus_.matched_readers() < everyone || bus_.matched_writers() < everyone) return false;
+  return std::all_of(hosts_.begin(), hosts_.end(), [everyone](const auto& entry) {
+    return entry.second.matched_readers >= everyone && entry.second.matched_writers >= everyone;
+  });
+}
+
+std::string World::participants() const {
+  const std::size_t everyone = std::size_t{config_.participants} + 1;
+  auto matches = [everyone](std::size_t readers, std::size_t writers) {
+    if (readers >= everyone && writers >= everyone) return std::string();
+    return " (matched " + std::to_string(readers) + " readers and " + std::to_string(writers) + " writers of " +
+           std::to_string(everyone) + ")";
+  };
+  std::string text = "yardsim" + matches(bus_.matched_readers(), bus_.matched_writers());
+  for (const auto& [name, p] : hosts_) {
+    text += ", " + name + " at tick " + std::to_string(p.tick) + matches(p.matched_readers, p.matched_writers);
+  }
+  return text;
+}
+
+std::string World::hosts_behind(core::Tick k) const {
+  std::string text;
+  for (const auto& [name, p] : hosts_) {
+    if (p.tick < k) text += (text.empty() ? "" : ", ") + name + " (last decided tick " + std::to_string(p.tick) + ")";
+  }
+  return text;
+}
+
+std::string World::missing_states(core::Tick k) const {
+  std::string missing;
+  auto it = received_.find(k);
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    if (!vehicles_[id].active) continue;
+    if (it != received_.end() && it->second.count(static_cast<core::VehicleId>(id)) != 0U) continue;
+    missing += (missing.empty() ? "" : ", ") + std::to_string(id);
+  }
+  return missing;
+}
+
+bool World::expected_at(core::VehicleId id, core::Tick t) const {
+  // Every vehicle sends a state each tick from its arrival up to the tick it leaves in. Ticks
+  // are checked in order, so a departure after the last checked tick is not known yet.
+  const auto& v = vehicles_[id];
+  return v.arrived && schedule_[id].tick <= t && (v.exit_tick < 0 || v.exit_tick >= t);
+}
+
+core::VehicleState World::held_state(core::VehicleId id, core::Tick t) const {
+  const auto& v = vehicles_[id];
+  core::VehicleState held = v.has_last ? v.last : core::arrived_vehicle(schedule_[id]);
+  core::Snapshot events;
+  events.tick = t;
+  for (const auto& c : v.completions_due) {
+    if (c.tick <= t) events.completions.push_back(c);
+  }
+  for (const auto& f : v.failures_due) {
+    if (f.tick <= t) events.failures.push_back(f);
+  }
+  held = core::apply_events(yard_, events, held);
+  held.tick = t;
+  held.path.clear();
+  held.plan_blocked = true;
+  held.run_id = run_id_;
+  return held;
+}
+
+std::string World::stop_silent(core::Tick t) {
+  std::vector<core::VehicleId> stopped;
+  const auto heard = received_.find(t);
+  for (std::size_t id = 0; id < vehicles_.size(); ++id) {
+    const auto vehicle = static_cast<core::VehicleId>(id);
+    auto& v = vehicles_[id];
+    if (v.stopped || !expected_at(vehicle, t)) continue;
+    if (heard != received_.end() && heard->second.count(vehicle) != 0U) continue;
+    v.stopped = true;
+    v.stopped_at = t;
+    stopped.push_back(vehicle);
+    // Where it stands as of the newest tick opened, with every event sent to it since.
+    bus_.publish(held_state(vehicle, std::max(t, sent_.tick.tick)));
+  }
+  if (stopped.empty()) return {};
+  summary_.stopped_vehicles += static_cast<std::uint32_t>(stopped.size());
+  std::string ids;
+  for (std::size_t i = 0; i < stopped.size(); ++i) {
+    // Runs of consecutive ids as ranges: a host serves a range.
+    std::size_t j = i;
+    while (j + 1 < stopped.size() && stopped[j + 1] == stopped[j] + 1) ++j;
+    ids += (ids.empty() ? "" : ", ") + std::to_string(stopped[i]) +
+           (j > i ? "-" + std::to_string(stopped[j]) : std::string());
+    i = j;
+  }
+  std::string line = "tick " + std::to_string(t) + ": no state from vehicle(s) " + ids +
+                     " in time; stopped where they were, planned around as obstacles until heard from again";
+  summary_.incidents.push_back(line);
+  return line;
+}
+
+}  // namespace yard::sim
