@@ -122,13 +122,16 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties("processes: ${process_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
   endforeach()
-  # One test per vendor, so that ctest can run them beside the others.
+  # One test per vendor and preset, so that ctest spreads them over its slots; the cost makes
+  # a fresh build directory (no timings yet) start these long ones first.
   foreach(vendor IN ITEMS cyclonedds fastdds mixed)
-    add_test(NAME "processes: equivalence matrix over ${vendor}"
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
-                     matrix-${vendor} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-    set_tests_properties("processes: equivalence matrix over ${vendor}" PROPERTIES
-      TIMEOUT 1800 LABELS "transport;processes;slow")
+    foreach(yard IN ITEMS small medium large)
+      add_test(NAME "processes: equivalence matrix over ${vendor}, ${yard}"
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
+                       matrix-${vendor}-${yard} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+      set_tests_properties("processes: equivalence matrix over ${vendor}, ${yard}" PROPERTIES
+        TIMEOUT 1200 COST 300 LABELS "transport;processes;slow")
+    endforeach()
   endforeach()
 endif()
 

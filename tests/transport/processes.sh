@@ -18,8 +18,8 @@
 #                   and started again 2 s later: its stations admit nobody new meanwhile,
 #                   the new process carries on from the agreed statuses, and the run completes
 #                   with no collision and no capacity violation
-#   matrix-<vendor> every preset at its middle demand, both policies, with 4 agent hosts over
-#                   cyclonedds, fastdds or mixed: traces equal the in-process ones
+#   matrix-<vendor>[-<yard>]  every preset (or one) at its middle demand, both policies, with
+#                   4 agent hosts over cyclonedds, fastdds or mixed: traces equal in-process
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -190,9 +190,12 @@ PY
     echo "stations killed and restarted: safe and recovered, $(( $(date +%s) - start )) s"
     ;;
   matrix-*)
-    vendor=${case_name#matrix-}
+    # matrix-VENDOR or matrix-VENDOR-YARD (one preset only, so that ctest spreads the work).
+    vendor=${case_name#matrix-} only=""
+    case $vendor in *-*) only=${vendor#*-} vendor=${vendor%%-*} ;; esac
     for spec in small:80 medium:160 large:225; do
       yard=${spec%:*} demand=${spec#*:}
+      [ -z "$only" ] || [ "$only" = "$yard" ] || continue
       for policy in isolated orchestrated; do
         "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
         start=$(date +%s)

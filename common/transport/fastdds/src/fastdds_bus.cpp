@@ -204,21 +204,21 @@ class FastBus final : public Bus {
   /// acknowledgement, the walk stops at the first change and never ends: the writer's mutex
   /// stays held and the host falls silent. That needs an acknowledgement spanning more than
   /// the history's 64 samples per vehicle, which a 250 ms heartbeat gives a host with few
-  /// vehicles left. So an unregistration is followed by a wait for its acknowledgement, with
+  /// vehicles left. So each unregistration is followed by a wait for its acknowledgement, with
   /// nothing else written meanwhile, and at most one is unacknowledged at any time (only after
-  /// a wait timed out is one left open; the next retirement waits for it first).
-  /// docs/protocol.md has the measurements.
+  /// a wait timed out is one left open, and the vehicles queued behind it wait for a later
+  /// retirement). docs/protocol.md has the measurements.
+  /// `max_wait` zero (from wait()) only looks whether the open one is acknowledged by now.
   void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
-    // One wait per call at most, so that a host with many vehicles queued is never held up
-    // for long (a reader that died acknowledges nothing until its lease ends).
-    auto how_long = max_wait;
+    const bool may_wait = max_wait.seconds != 0 || max_wait.nanosec != 0;
     while (true) {
       if (unregistration_unacknowledged_) {
-        if (vehicle_.writer->wait_for_acknowledgments(how_long) != ReturnCode_t::RETCODE_OK) return;
+        // A reader that died acknowledges nothing until its lease ends: give up for this call
+        // at the first wait that times out, so that no call holds a host up for long.
+        if (vehicle_.writer->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) return;
         unregistration_unacknowledged_ = false;
-        how_long = eprosima::fastrtps::Duration_t(0, 0);
       }
-      if (retiring_.empty()) return;
+      if (retiring_.empty() || !may_wait) return;
       core::VehicleState key;
       key.vehicle = retiring_.front();
       retiring_.pop_front();
