@@ -63,6 +63,15 @@ find_package(Threads REQUIRED)
 add_subdirectory(common/core)
 add_subdirectory(common/config)
 add_subdirectory(common/transport)
+# DDS backends are plugin modules (yard/transport/plugin.hpp): in the build tree and installed
+# at lib/yardmesh. The build id, kept for the life of the build tree, lets a loader refuse a
+# module of another build.
+set(YARD_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/lib/yardmesh)
+set(YARD_PLUGIN_INSTALL_DIR lib/yardmesh)
+if(NOT YARD_PLUGIN_BUILD_ID)
+  string(RANDOM LENGTH 16 ALPHABET 0123456789abcdef random_id)
+  set(YARD_PLUGIN_BUILD_ID "yardmesh-${PROJECT_VERSION}-${random_id}" CACHE INTERNAL "identity of this build tree's plugins")
+endif()
 if(YARD_WITH_CYCLONEDDS)
   add_subdirectory(common/transport/cyclonedds)
 endif()

@@ -93,6 +93,36 @@ if(YARD_WITH_FASTDDS)
   endforeach()
 endif()
 
+# DDS backends load as modules only when chosen (yard/transport/plugin.hpp). The foreign
+# folder holds a module of "another build" named like Cyclone DDS's and a file that is no
+# library named like Fast DDS's.
+set(foreign_plugins ${CMAKE_CURRENT_BINARY_DIR}/foreign-plugins)
+add_library(yard_foreign_transport_plugin MODULE support/foreign_plugin.cpp)
+target_link_libraries(yard_foreign_transport_plugin PRIVATE yard::transport yard_warnings)
+target_compile_definitions(yard_foreign_transport_plugin PRIVATE YARD_PLUGIN_BUILD_ID="another-build")
+target_link_options(yard_foreign_transport_plugin PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(yard_foreign_transport_plugin PROPERTIES PREFIX "" OUTPUT_NAME yardmesh-transport-cyclonedds
+  LIBRARY_OUTPUT_DIRECTORY ${foreign_plugins} CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+file(WRITE ${foreign_plugins}/yardmesh-transport-fastdds.so "not a shared library\n")
+add_executable(transport_plugins transport/test_plugins.cpp)
+target_link_libraries(transport_plugins PRIVATE yard::transports Catch2::Catch2 yard_warnings)
+add_dependencies(transport_plugins yard_foreign_transport_plugin)
+set(plugin_cases foreign)
+if(YARD_WITH_CYCLONEDDS)
+  list(APPEND plugin_cases cyclonedds)
+endif()
+if(YARD_WITH_FASTDDS)
+  list(APPEND plugin_cases fastdds)
+endif()
+foreach(case IN LISTS plugin_cases)
+  add_test(NAME "transport: plugins, ${case}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_plugins> "[${case}]")
+  set_tests_properties("transport: plugins, ${case}" PROPERTIES
+    ENVIRONMENT "YARD_DDS_DOMAIN=${domain};YARD_FOREIGN_PLUGIN_DIR=${foreign_plugins};${profiles};${vendor_asan}"
+    TIMEOUT 120 LABELS transport)
+  math(EXPR domain "${domain} + 1")
+endforeach()
+
 # A whole run over each DDS backend gives the in-process trace, byte for byte.
 foreach(backend IN ITEMS cyclonedds fastdds)
   if((backend STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (backend STREQUAL "fastdds" AND YARD_WITH_FASTDDS))
@@ -122,6 +152,12 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties("processes: ${process_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
   endforeach()
+  # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
+  # takes seconds (deploy/dds/fastdds-lossy.xml): in the slow set, started early.
+  add_test(NAME "processes: lossy-fastdds"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
+                   lossy-fastdds ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("processes: lossy-fastdds" PROPERTIES TIMEOUT 1200 COST 300 LABELS "transport;processes;slow")
   # One test per vendor and preset, so that ctest spreads them over its slots; the cost makes
   # a fresh build directory (no timings yet) start these long ones first.
   foreach(vendor IN ITEMS cyclonedds fastdds mixed)

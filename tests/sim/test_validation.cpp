@@ -212,8 +212,14 @@ TEST_CASE("a rogue participant in a live run changes nothing and is counted", "[
   CHECK(attacked == clean);
   INFO("dropped: " << rogue_rejected.describe());
   for (std::size_t i = 0; i < transport::kRejectionKinds; ++i) {
-    INFO(transport::to_string(static_cast<Rejection>(i)));
-    CHECK(rogue_rejected.by_reason[i] > 0);
+    const auto reason = static_cast<Rejection>(i);
+    INFO(transport::to_string(reason));
+    // In one process messages are never bytes, so none can be undecodable (transport tests).
+    if (reason == Rejection::undecodable) {
+      CHECK(rogue_rejected[reason] == 0);
+    } else {
+      CHECK(rogue_rejected[reason] > 0);
+    }
   }
 }
 

@@ -15,6 +15,15 @@ common=(--transport cyclonedds --profile "$profile")
 "$build/agent/yard-agent" --yard small --host-range 1-1000 "${common[@]}" 2>/dev/null &
 "$dir/example/vehicle-main" small 0 cyclonedds "$profile" >"$dir/vehicle.out" 2>"$dir/vehicle.err" &
 vehicle=$!
+# The vehicle's library loads the Cyclone DDS module installed beside it, not the build tree's,
+# and no Fast DDS library at all.
+module="$dir/prefix/lib/yardmesh/yardmesh-transport-cyclonedds.so"
+for _ in $(seq 100); do grep -q "$module" "/proc/$vehicle/maps" 2>/dev/null && break; sleep 0.1; done
+grep -q "$module" "/proc/$vehicle/maps" || { echo "embed: vehicle-main did not map $module" >&2; exit 1; }
+if grep -q -e libfastrtps -e yardmesh-transport-fastdds "/proc/$vehicle/maps"; then
+  echo "embed: vehicle-main mapped Fast DDS while running on Cyclone DDS" >&2
+  exit 1
+fi
 "$build/yardsim/yardsim" run --yard small --demand 40 --seed 4 "${common[@]}" --external 3 --json >"$dir/summary.json"
 wait $vehicle
 cat "$dir/vehicle.out"

@@ -160,6 +160,9 @@ TEST_CASE("malformed samples from a foreign participant are dropped, the rest ar
     CHECK_FALSE(t.final_tick);
   }
   CHECK(numbers == sent);
+  // Fast DDS's readers hand each one to the backend's deserializer, which counts it; Cyclone
+  // DDS drops them inside its own and tells no one (Bus::undecodable_samples).
+  CHECK(bus->undecodable_samples() == (backend.name == "fastdds" ? sent.size() : 0U));
 
   // And the bus still works both ways afterwards.
   bus->publish(yard::test::sample_tick(99));

@@ -81,7 +81,7 @@ PathPlan SpaceTimeAStar::plan(const Yard& yard_, const PathQuery& q, const Reser
     std::fill(visited_.begin(), visited_.end(), 0);
     generation_ = 1;
   }
-  auto seen = [&](int node, int rel) -> std::uint32_t& {
+  auto seen = [&](int node, int rel) -> std::uint8_t& {
     return visited_[static_cast<std::size_t>(rel) * static_cast<std::size_t>(yard_.cell_count() + 1) +
                     static_cast<std::size_t>(node)];
   };
@@ -136,7 +136,7 @@ PathPlan SpaceTimeAStar::plan(const Yard& yard_, const PathQuery& q, const Reser
     const Tick next_tick = tick + 1;
     // A copy: clang 14 cannot capture a structured binding.
     auto push = [&, parent = index](int next) {
-      std::uint32_t& mark = seen(next, next_rel);
+      std::uint8_t& mark = seen(next, next_rel);
       if (mark == generation_) return;
       const int nh = h_of(next);
       if (nh >= kUnreachable) return;

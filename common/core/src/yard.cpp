@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -111,23 +112,26 @@ int Yard::capacity_of(StationKind kind) const {
   return total;
 }
 
-std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
-  std::vector<YardIssue> issues;
-  auto add = [&](std::string key, std::string message) { issues.push_back({std::move(key), std::move(message)}); };
-  if (spec.name.empty()) add("name", "a yard needs a name");
-  if (spec.map.empty()) {
-    add("map", "the map is empty");
-    return issues;
-  }
-  const std::size_t width = spec.map.front().size();
-  std::map<char, int> symbol_cells;
+namespace {
+
+using AddIssue = std::function<void(std::string key, std::string message)>;
+
+/// What the map says before any station is read.
+struct MapCensus {
+  std::size_t width = 0;
+  std::map<char, int> symbol_cells;  ///< bay symbol -> number of cells
+};
+
+MapCensus check_map(const YardSpec& spec, const AddIssue& add) {
+  MapCensus census;
+  census.width = spec.map.front().size();
   int entrances = 0;
   int exits = 0;
   for (std::size_t y = 0; y < spec.map.size(); ++y) {
     const auto& row = spec.map[y];
-    if (row.size() != width) {
+    if (row.size() != census.width) {
       add("map", "row " + std::to_string(y) + " has " + std::to_string(row.size()) + " cells, row 0 has " +
-                     std::to_string(width));
+                     std::to_string(census.width));
     }
     for (char c : row) {
       if (c == 'E')
@@ -135,15 +139,20 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
       else if (c == 'X')
         ++exits;
       else if (c != '#' && !is_road_symbol(c))
-        ++symbol_cells[c];
+        ++census.symbol_cells[c];
     }
   }
-  if (width == 0) add("map", "the map has empty rows");
-  if (width > 4000 || spec.map.size() > 4000) add("map", "the map is larger than 4000 x 4000 cells");
+  if (census.width == 0) add("map", "the map has empty rows");
+  if (census.width > 4000 || spec.map.size() > 4000) add("map", "the map is larger than 4000 x 4000 cells");
   if (entrances != 1) add("map", "needs exactly one entrance 'E', found " + std::to_string(entrances));
   if (exits != 1) add("map", "needs exactly one exit 'X', found " + std::to_string(exits));
-  if (spec.stations.size() > kMaxStations) add("stations", "at most " + std::to_string(kMaxStations) + " stations");
+  return census;
+}
 
+/// Names, symbols, capacities against bay cells, and gates and exits on a road beside their
+/// own bays, each lane cell used once; then that every bay symbol and every kind has a station.
+void check_stations(const YardSpec& spec, const MapCensus& census, const AddIssue& add) {
+  if (spec.stations.size() > kMaxStations) add("stations", "at most " + std::to_string(kMaxStations) + " stations");
   auto at = [&](Cell c) -> char {
     if (c.y < 0 || c.x < 0 || static_cast<std::size_t>(c.y) >= spec.map.size()) return '#';
     const auto& row = spec.map[static_cast<std::size_t>(c.y)];
@@ -164,7 +173,8 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
       add(key + ".symbol", std::string("symbol '") + s.symbol + "' is used by another station");
     }
     kinds_present.insert(static_cast<int>(s.kind));
-    const int bays = symbol_cells.count(s.symbol) != 0U ? symbol_cells[s.symbol] : 0;
+    const auto bay_cells = census.symbol_cells.find(s.symbol);
+    const int bays = bay_cells != census.symbol_cells.end() ? bay_cells->second : 0;
     if (s.capacity <= 0) add(key + ".capacity", "capacity must be positive, got " + std::to_string(s.capacity));
     if (bays != s.capacity) {
       add(key + ".capacity", "capacity " + std::to_string(s.capacity) + " but the map has " + std::to_string(bays) +
@@ -185,7 +195,7 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
     check_lane_cell(s.gate, "gate");
     check_lane_cell(s.exit, "exit");
   }
-  for (const auto& [symbol, count] : symbol_cells) {
+  for (const auto& [symbol, count] : census.symbol_cells) {
     if (symbols.count(symbol) == 0U) {
       add("map", std::string("symbol '") + symbol + "' (" + std::to_string(count) + " cells) names no station");
     }
@@ -195,37 +205,15 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
       add("stations", std::string("no ") + to_string(static_cast<StationKind>(k)) + " station");
     }
   }
-  if (!issues.empty()) return issues;
+}
 
-  // Geometry is sound: check that the one-way roads connect everything a circuit needs.
-  Yard yard;
-  yard.width_ = static_cast<int>(width);
-  yard.height_ = static_cast<int>(spec.map.size());
-  yard.map_ = spec.map;
-  yard.kinds_.assign(static_cast<std::size_t>(yard.width_ * yard.height_), CellKind::blocked);
-  for (int y = 0; y < yard.height_; ++y) {
-    for (int x = 0; x < yard.width_; ++x) {
-      const char c = spec.map[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
-      auto& kind = yard.kinds_[static_cast<std::size_t>(y * yard.width_ + x)];
-      if (c == 'E')
-        kind = CellKind::entrance;
-      else if (c == 'X')
-        kind = CellKind::exit;
-      else if (is_road_symbol(c))
-        kind = CellKind::road;
-      else if (c != '#')
-        kind = CellKind::bay;
-      if (c == 'E') yard.entrance_ = Cell{static_cast<std::int16_t>(x), static_cast<std::int16_t>(y)};
-      if (c == 'X') yard.exit_ = Cell{static_cast<std::int16_t>(x), static_cast<std::int16_t>(y)};
-    }
-  }
-  for (const auto& s : spec.stations)
-    yard.stations_.push_back(Station{s.name, s.kind, s.symbol, s.capacity, s.gate, s.exit, {}});
-  yard.build_moves();
-  yard.build_distances();
-  const int entrance = yard.index(yard.entrance_);
-  for (std::size_t i = 0; i < yard.stations_.size(); ++i) {
-    const auto& s = yard.stations_[i];
+/// That the one-way roads lead from the entrance to every gate, and from every station's
+/// exit to every gate and to the yard exit.
+void check_reachability(const Yard& yard, const AddIssue& add) {
+  const int entrance = yard.index(yard.entrance());
+  const auto& stations = yard.stations();
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    const auto& s = stations[i];
     const std::string key = "stations[" + std::to_string(i) + "]";
     if (yard.distance_to_gate(static_cast<StationId>(i), entrance) >= kUnreachable) {
       add(key + ".gate", "station [" + s.name + "] is unreachable: no road leads from the entrance to its gate");
@@ -234,19 +222,81 @@ std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
     if (yard.distance_to_exit(exit_index) >= kUnreachable) {
       add(key + ".exit", "from the exit of [" + s.name + "] no road leads to the yard exit");
     }
-    for (std::size_t j = 0; j < yard.stations_.size(); ++j) {
+    for (std::size_t j = 0; j < stations.size(); ++j) {
       if (yard.distance_to_gate(static_cast<StationId>(j), exit_index) >= kUnreachable) {
-        add(key + ".exit",
-            "from the exit of [" + s.name + "] no road leads to the gate of [" + yard.stations_[j].name + "]");
+        add(key + ".exit", "from the exit of [" + s.name + "] no road leads to the gate of [" + stations[j].name + "]");
       }
     }
   }
+}
+
+/// Driving ticks of the mean circuit: the nearest station of each task kind in the order of
+/// the paper's list, loading last; entering and leaving a station take one tick each.
+Tick circuit_travel(const Yard& yard) {
+  int at = yard.index(yard.entrance());
+  Tick travel = 0;
+  for (StationKind kind :
+       {StationKind::charging, StationKind::inspection, StationKind::cleaning, StationKind::loading}) {
+    int best = kUnreachable;
+    StationId chosen = kNoStation;
+    for (StationId id : yard.stations_of(kind)) {
+      const int d = yard.distance_to_gate(id, at);
+      if (d < best) {
+        best = d;
+        chosen = id;
+      }
+    }
+    travel += best + 2;
+    at = yard.index(yard.station(chosen).exit);
+  }
+  return travel + yard.distance_to_exit(at) + 1;
+}
+
+std::uint64_t content_hash(const Yard& yard) {
+  Fnv1a h;
+  h.text(yard.name());
+  for (const auto& row : yard.map()) h.text(row);
+  for (const auto& s : yard.stations()) {
+    h.text(s.name);
+    h.value(s.kind);
+    h.value(s.capacity);
+    h.value(s.gate.x);
+    h.value(s.gate.y);
+    h.value(s.exit.x);
+    h.value(s.exit.y);
+  }
+  return h.digest();
+}
+
+}  // namespace
+
+std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
+  std::vector<YardIssue> issues;
+  const AddIssue add = [&](std::string key, std::string message) {
+    issues.push_back({std::move(key), std::move(message)});
+  };
+  if (spec.name.empty()) add("name", "a yard needs a name");
+  if (spec.map.empty()) {
+    add("map", "the map is empty");
+    return issues;
+  }
+  const MapCensus census = check_map(spec, add);
+  check_stations(spec, census, add);
+  // Roads are only worth following once the geometry is sound.
+  if (issues.empty()) check_reachability(lay_out(spec), add);
   return issues;
 }
 
 Yard Yard::build(const YardSpec& spec) {
   auto issues = validate(spec);
   if (!issues.empty()) throw YardError(std::move(issues));
+  Yard yard = lay_out(spec);
+  yard.circuit_travel_ticks_ = circuit_travel(yard);
+  yard.hash_ = content_hash(yard);
+  return yard;
+}
+
+Yard Yard::lay_out(const YardSpec& spec) {
   Yard yard;
   yard.name_ = spec.name;
   yard.description_ = spec.description;
@@ -281,41 +331,6 @@ Yard Yard::build(const YardSpec& spec) {
   }
   yard.build_moves();
   yard.build_distances();
-
-  // Mean circuit travel: the nearest station of each task kind in the order of the paper's
-  // list, loading last. Entering and leaving a station take one tick each.
-  int at = yard.index(yard.entrance_);
-  Tick travel = 0;
-  for (StationKind kind :
-       {StationKind::charging, StationKind::inspection, StationKind::cleaning, StationKind::loading}) {
-    int best = kUnreachable;
-    StationId chosen = kNoStation;
-    for (StationId id : yard.stations_of(kind)) {
-      const int d = yard.distance_to_gate(id, at);
-      if (d < best) {
-        best = d;
-        chosen = id;
-      }
-    }
-    travel += best + 2;
-    at = yard.index(yard.stations_[chosen].exit);
-  }
-  travel += yard.distance_to_exit(at) + 1;
-  yard.circuit_travel_ticks_ = travel;
-
-  Fnv1a h;
-  h.text(yard.name_);
-  for (const auto& row : yard.map_) h.text(row);
-  for (const auto& s : yard.stations_) {
-    h.text(s.name);
-    h.value(s.kind);
-    h.value(s.capacity);
-    h.value(s.gate.x);
-    h.value(s.gate.y);
-    h.value(s.exit.x);
-    h.value(s.exit.y);
-  }
-  yard.hash_ = h.digest();
   return yard;
 }
 

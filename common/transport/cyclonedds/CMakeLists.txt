@@ -1,5 +1,6 @@
-# yard::transport_cyclonedds: the Cyclone DDS backend. The C types are generated from
-# idl/yard.idl at build time by idlc (never committed) and compiled into this library only.
+# yard::transport_cyclonedds: the Cyclone DDS backend, which processes load as the module of
+# plugin/. The C types are generated from idl/yard.idl at build time by idlc (never committed)
+# and compiled into this library only.
 find_package(CycloneDDS REQUIRED)
 idlc_generate(TARGET yard_idl_cyclonedds FILES ${PROJECT_SOURCE_DIR}/idl/yard.idl)
 
@@ -15,3 +16,4 @@ target_compile_options(yard_transport_cyclonedds PRIVATE $<$<COMPILE_LANGUAGE:CX
 if(YARD_WARNINGS_AS_ERRORS)
   target_compile_options(yard_transport_cyclonedds PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
+add_subdirectory(plugin)

@@ -1,5 +1,6 @@
-# yard::transport_fastdds: the Fast DDS backend. Types are generated from idl/yard.idl at
-# build time by fastddsgen (needs a Java runtime; never committed) into the build tree.
+# yard::transport_fastdds: the Fast DDS backend, which processes load as the module of plugin/.
+# Types are generated from idl/yard.idl at build time by fastddsgen (needs a Java runtime;
+# never committed) into the build tree.
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
@@ -31,3 +32,4 @@ target_include_directories(yard_transport_fastdds PUBLIC $<BUILD_INTERFACE:${CMA
 target_link_libraries(yard_transport_fastdds PUBLIC yard::transport PRIVATE yard_idl_fastdds fastrtps fastcdr yard_warnings)
 # Vendor headers use implicit conversions throughout; check only our own code for them.
 target_compile_options(yard_transport_fastdds PRIVATE -Wno-conversion -Wno-shadow)
+add_subdirectory(plugin)

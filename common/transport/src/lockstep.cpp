@@ -88,6 +88,7 @@ void LockstepInbox::poll() {
   }
   if (!validator_.joined()) {
     // Claims may come before the run; they wait on the bus, like everything else, until then.
+    count_undecodable();
     return;
   }
   std::vector<Received<core::TickMessage>> ticks;
@@ -137,6 +138,17 @@ void LockstepInbox::poll() {
   std::vector<Received<core::StationStatus>> statuses;
   bus_.receive(statuses);
   for (const auto& r : statuses) handle(r);
+  count_undecodable();
+}
+
+void LockstepInbox::count_undecodable() {
+  // Such samples never become messages, so check() never sees them; the backend counts them.
+  const std::uint64_t undecodable = bus_.undecodable_samples();
+  if (undecodable <= undecodable_counted_) return;
+  validator_.count(Rejection::undecodable, "a sample whose bytes do not decode as its topic's type",
+                   undecodable - undecodable_counted_);
+  undecodable_counted_ = undecodable;
+  rejected(Verdict::reject);
 }
 
 std::optional<core::VehicleState> LockstepInbox::stopped_state(core::VehicleId vehicle) const {

@@ -8,7 +8,7 @@ namespace {
 
 constexpr const char* kRejectionNames[kRejectionKinds] = {
     "wrong_run",     "wrong_sender",    "conflicting_claim", "unknown_vehicle", "unknown_station", "cell_off_grid",
-    "cell_not_road", "impossible_move", "bad_path",          "out_of_range",    "from_the_future"};
+    "cell_not_road", "impossible_move", "bad_path",          "out_of_range",    "from_the_future", "undecodable"};
 
 constexpr std::int32_t kMaxTrustMicro = 10'000'000;
 constexpr std::uint8_t kLastStatus = static_cast<std::uint8_t>(core::VehicleStatus::stranded);

@@ -290,8 +290,4 @@ std::unique_ptr<Bus> make_cyclonedds_bus(const BusOptions& options) {
   return std::make_unique<CycloneBus>(options);
 }
 
-void register_cyclonedds_transport() {
-  register_transport("cyclonedds", make_cyclonedds_bus, TransportFeatures{true, false});
-}
-
 }  // namespace yard::transport

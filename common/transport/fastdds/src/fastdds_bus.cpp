@@ -13,6 +13,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <mutex>
@@ -173,6 +174,9 @@ class FastBus final : public Bus {
       return r->get_subscription_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
     });
   }
+  [[nodiscard]] std::uint64_t undecodable_samples() const override {
+    return undecodable_.load(std::memory_order_relaxed);
+  }
   [[nodiscard]] std::string describe() const override {
     return "fastdds domain " + std::to_string(domain_) + ", profile " +
            (profile_.empty() ? std::string("(defaults)") : profile_) + "; state topics " +
@@ -231,7 +235,7 @@ class FastBus final : public Bus {
 
   template <typename PubSubType>
   void open(Endpoint<PubSubType>& e, const char* name, const TopicQos& q) {
-    dds::TypeSupport type(new fastdds::DropsMalformed<PubSubType>());
+    dds::TypeSupport type(new fastdds::DropsMalformed<PubSubType>(&undecodable_));
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw TransportError(std::string("[fastdds] cannot register the type of ") + name);
     }
@@ -293,6 +297,8 @@ class FastBus final : public Bus {
 
   int domain_;
   std::string profile_;
+  // Counted by the registered types' deserializers (DropsMalformed), on whichever thread takes.
+  std::atomic<std::uint64_t> undecodable_{0};
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
@@ -319,10 +325,6 @@ class FastBus final : public Bus {
 
 std::unique_ptr<Bus> make_fastdds_bus(const BusOptions& options) {
   return std::make_unique<FastBus>(options);
-}
-
-void register_fastdds_transport() {
-  register_transport("fastdds", make_fastdds_bus, TransportFeatures{true, false});
 }
 
 }  // namespace yard::transport

@@ -84,8 +84,12 @@ class SpaceTimeAStar {
   int cell_count_;
   Tick max_horizon_;
   int offroad_;  // node id of "off the road"
-  std::vector<std::uint32_t> visited_;
-  std::uint32_t generation_ = 0;
+  /// visited_[t][cell] == generation_ marks a state this search has reached. One byte a
+  /// state keeps the table small enough to stay in cache and out of a vehicle computer's
+  /// memory budget (the medium yard's was 428 KB at four bytes); the table is cleared once
+  /// every 255 searches when the generation wraps.
+  std::vector<std::uint8_t> visited_;
+  std::uint8_t generation_ = 0;
   std::vector<Node> arena_;
 };
 

@@ -146,6 +146,9 @@ class Yard {
 
  private:
   Yard() = default;
+  /// Cells, stations with their bays, moves and distance fields of a spec whose geometry
+  /// validate() found sound (every bay symbol names a station, one entrance, one exit).
+  static Yard lay_out(const YardSpec& spec);
   void build_moves();
   void build_distances();
 

@@ -89,6 +89,12 @@ class Bus {
   /// reader drops samples from writers it has not matched.
   [[nodiscard]] virtual std::size_t matched_writers() const = 0;
 
+  /// Received samples whose bytes did not decode as their topic's type, dropped by the backend
+  /// before they became messages, since this bus was made. Cyclone DDS drops those inside its
+  /// own deserializer and reports them nowhere, so its backend (like inproc, which has no
+  /// bytes) says 0. Thread-safe.
+  [[nodiscard]] virtual std::uint64_t undecodable_samples() const { return 0; }
+
   /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
   virtual bool wait(std::chrono::milliseconds timeout) = 0;
 

@@ -80,12 +80,15 @@ class LockstepInbox {
   void handle(const Received<core::VehicleState>& r);
   void handle(const Received<core::StationStatus>& r);
   void rejected(Verdict verdict);
+  /// Adds the samples the bus dropped as undecodable since the last call to the rejections.
+  void count_undecodable();
   template <typename T>
   void hold(std::vector<Received<T>>& held, const Received<T>& r);
 
   Bus& bus_;
   MessageValidator validator_;
   RejectionCounts reported_;
+  std::uint64_t undecodable_counted_ = 0;
   // States and statuses whose sender has not claimed their key yet, in arrival order.
   std::vector<Received<core::VehicleState>> held_states_;
   std::vector<Received<core::StationStatus>> held_statuses_;

@@ -30,8 +30,9 @@ enum class Rejection : std::uint8_t {
   bad_path,           ///< planned path with a cell off the map or the road, or a jump
   out_of_range,       ///< an enumeration, count, bay, trust, charge or tick outside its range
   from_the_future,    ///< a tick beyond the newest Tick seen plus one
+  undecodable,        ///< bytes that do not decode as the topic's type, dropped by the backend
 };
-inline constexpr std::size_t kRejectionKinds = 11;
+inline constexpr std::size_t kRejectionKinds = 12;
 const char* to_string(Rejection reason);
 
 struct RejectionCounts {
@@ -102,8 +103,8 @@ class MessageValidator {
   void close_roster() { roster_closed_ = true; }
 
   /// Counts a rejection decided outside check() (a held sample that never got a claimant).
-  void count(Rejection reason, const std::string& what) {
-    ++counts_.by_reason[static_cast<std::size_t>(reason)];
+  void count(Rejection reason, const std::string& what, std::uint64_t samples = 1) {
+    counts_.by_reason[static_cast<std::size_t>(reason)] += samples;
     last_ = what + ": " + to_string(reason);
   }
   [[nodiscard]] const RejectionCounts& counts() const { return counts_; }

@@ -14,7 +14,4 @@ namespace yard::transport {
 /// process); otherwise CYCLONEDDS_URI or Cyclone's defaults apply. Throws TransportError.
 std::unique_ptr<Bus> make_cyclonedds_bus(const BusOptions& options);
 
-/// Adds "cyclonedds" to the registry.
-void register_cyclonedds_transport();
-
 }  // namespace yard::transport

@@ -13,7 +13,4 @@ namespace yard::transport {
 /// default participant profile then applies. Throws TransportError.
 std::unique_ptr<Bus> make_fastdds_bus(const BusOptions& options);
 
-/// Adds "fastdds" to the registry.
-void register_fastdds_transport();
-
 }  // namespace yard::transport
