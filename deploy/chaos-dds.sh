@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Chaos matrix over DDS, as separate processes: yards x UDP loss rates x seeds x policies.
-# Each run is deploy/run-local.sh (yardsim, yard-station, K yard-agent hosts over Cyclone DDS)
-# inside its own network namespace (Cyclone profile deploy/dds/cyclonedds-lossy.xml), where
-# nftables drops the given share of every UDP
-# datagram leaving any socket (this kernel has no netem), compared with the in-process run of
+# Each run is deploy/run-local.sh (yardsim, yard-station, K yard-agent hosts over --vendor)
+# inside its own network namespace (profiles deploy/dds/cyclonedds-lossy.xml and
+# fastdds-lossy.xml), where nftables drops the given share of every UDP datagram leaving any
+# socket (this kernel has no netem), compared with the in-process run of
 # the same seed. Prints one Markdown row per yard, rate and policy: runs, collisions, capacity
 # violations, failed runs (in brackets: in process), throughput relative to in-process, traces
 # equal, datagrams dropped, stalled ticks and the slowest run's wall time. Needs root (unshare, nft).
@@ -51,7 +51,7 @@ nft add table inet yard_chaos
 nft add chain inet yard_chaos out '{ type filter hook output priority 0; }'
 nft add rule inet yard_chaos out meta l4proto udp numgen random mod 100 '<' "$rate" counter drop
 start=$(date +%s)
-YARD_CYCLONEDDS_PROFILE=$here/dds/cyclonedds-lossy.xml YARD_BIN=$bin "$here/run-local.sh" --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" \
+YARD_CYCLONEDDS_PROFILE=$here/dds/cyclonedds-lossy.xml YARD_FASTDDS_PROFILE=$here/dds/fastdds-lossy.xml YARD_BIN=$bin "$here/run-local.sh" --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" \
   --hosts "$hosts" --vendor "$vendor" --trace "$out.jsonl" --json --logs "$out.logs" >"$out.json"
 echo $(( $(date +%s) - start )) >"$out.seconds"
 nft list ruleset | grep -o 'counter packets [0-9]*' | grep -o '[0-9]*$' >"$out.dropped"
