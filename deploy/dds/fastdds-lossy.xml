@@ -7,7 +7,9 @@
      orchestrated seed 8, 3 agent hosts, 10 % UDP loss: 287 s with a 20 ms heartbeat, 155 s
      with 10 ms, 691 s with 5 ms (more heartbeats, more of them lost, more CPU); with the
      250 ms default it had reached only tick 1,091 of about 11,750 after 5 minutes
-     (docs/reliability.md). Not for loss-free runs: the heartbeats cost CPU for nothing there. -->
+     (docs/reliability.md). Only for bounded test runs: every heartbeat also announces the
+     history's missing sequence numbers as GAPs, which Fast DDS 2.9 readers handle one number
+     (and one system call) at a time, so a long drained run slows to a crawl as they add up. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
