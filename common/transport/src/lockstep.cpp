@@ -224,8 +224,29 @@ bool LockstepInbox::ready_for(core::Tick k, std::size_t stations) const {
   // waits for yardsim's word on one it never saw, or it would plan as if the vehicle were
   // not there.
   std::size_t known_stale = 0;
-  for (core::VehicleId id : t->stale) known_stale += agreed_.count(id) != 0U || stopped_.count(id) != 0U ? 1U : 0U;
+  for (core::VehicleId id : t->stale) known_stale += stand_in_for(id) != nullptr ? 1U : 0U;
   return fresh_state_count(k) + known_stale >= t->vehicles_expected && station_count_for(k) >= stations;
+}
+
+const core::VehicleState* LockstepInbox::stand_in_for(core::VehicleId vehicle) const {
+  if (auto it = agreed_.find(vehicle); it != agreed_.end()) return &it->second;
+  // Only a host that joined under way lacks an agreed state: it has yardsim's word.
+  if (auto held = stopped_.find(vehicle); held != stopped_.end()) return &held->second;
+  return nullptr;
+}
+
+const core::StationStatus* LockstepInbox::stand_in_for_station(core::StationId station) const {
+  const core::StationStatus* status = nullptr;
+  // The empty status a station starts from is agreed only by hosts that saw the run begin.
+  auto agreed = agreed_stations_.find(station);
+  if (agreed != agreed_stations_.end() && (agreed->second.tick >= 0 || first_tick_ == 0)) status = &agreed->second;
+  // yardsim's word, for a host that joined under way: newer than any status of the
+  // station's last outage, and equal to what everyone else agreed on in this one.
+  auto held = stopped_stations_.find(station);
+  if (held != stopped_stations_.end() && (status == nullptr || held->second.tick > status->tick)) {
+    status = &held->second;
+  }
+  return status;
 }
 
 std::vector<core::StationStatus> LockstepInbox::stations_for(core::Tick k) const {
@@ -239,16 +260,7 @@ std::vector<core::StationStatus> LockstepInbox::stations_for(core::Tick k) const
     }
   }
   for (core::StationId id : stale) {
-    const core::StationStatus* status = nullptr;
-    // The empty status a station starts from is agreed only by hosts that saw the run begin.
-    auto agreed = agreed_stations_.find(id);
-    if (agreed != agreed_stations_.end() && (agreed->second.tick >= 0 || first_tick_ == 0)) status = &agreed->second;
-    // yardsim's word, for a host that joined under way: newer than any status of the
-    // station's last outage, and equal to what everyone else agreed on in this one.
-    auto held = stopped_stations_.find(id);
-    if (held != stopped_stations_.end() && (status == nullptr || held->second.tick > status->tick)) {
-      status = &held->second;
-    }
+    const core::StationStatus* status = stand_in_for_station(id);
     if (status == nullptr) continue;
     out.push_back(*status);
     out.back().tick = k - 1;
@@ -273,12 +285,7 @@ std::vector<core::VehicleState> LockstepInbox::vehicles_for(core::Tick k) const 
     }
   }
   for (core::VehicleId id : t->stale) {
-    if (auto it = agreed_.find(id); it != agreed_.end()) {
-      out.push_back(it->second);
-    } else if (auto held = stopped_.find(id); held != stopped_.end()) {
-      // Only a host that joined under way lacks an agreed state: it has yardsim's word.
-      out.push_back(held->second);
-    }
+    if (const core::VehicleState* state = stand_in_for(id)) out.push_back(*state);
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.vehicle < b.vehicle; });
   return out;

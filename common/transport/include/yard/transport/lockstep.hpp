@@ -82,6 +82,11 @@ class LockstepInbox {
   void rejected(Verdict verdict);
   /// Adds the samples the bus dropped as undecodable since the last call to the rejections.
   void count_undecodable();
+  /// What stands for a vehicle a Tick lists as stale: its last agreed state, else yardsim's
+  /// word on it (a host that joined under way); null when this host has neither yet.
+  [[nodiscard]] const core::VehicleState* stand_in_for(core::VehicleId vehicle) const;
+  /// The same for a stale station: the newer of its agreed status and yardsim's word.
+  [[nodiscard]] const core::StationStatus* stand_in_for_station(core::StationId station) const;
   template <typename T>
   void hold(std::vector<Received<T>>& held, const Received<T>& r);
 
