@@ -107,13 +107,10 @@ file(WRITE ${foreign_plugins}/yardmesh-transport-fastdds.so "not a shared librar
 add_executable(transport_plugins transport/test_plugins.cpp)
 target_link_libraries(transport_plugins PRIVATE yard::transports Catch2::Catch2 yard_warnings)
 add_dependencies(transport_plugins yard_foreign_transport_plugin)
-set(plugin_cases foreign)
-if(YARD_WITH_CYCLONEDDS)
-  list(APPEND plugin_cases cyclonedds)
-endif()
-if(YARD_WITH_FASTDDS)
-  list(APPEND plugin_cases fastdds)
-endif()
+# Every DDS backend built (the conformance list without inproc), and the foreign folder.
+set(plugin_cases ${conformance_backends})
+list(REMOVE_ITEM plugin_cases inproc)
+list(APPEND plugin_cases foreign)
 foreach(case IN LISTS plugin_cases)
   add_test(NAME "transport: plugins, ${case}"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_plugins> "[${case}]")

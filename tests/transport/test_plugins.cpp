@@ -39,27 +39,28 @@ std::string error_of_make_bus(const std::string& name) {
   return "";
 }
 
+/// A participant over `name` maps its module and `library` (the vendor's), and neither the
+/// other module nor `other_library`; nothing of the vendor is mapped before.
+void check_maps_only(const std::string& name, const std::string& library, const std::string& other,
+                     const std::string& other_library) {
+  yard::transport::register_builtin_transports();
+  REQUIRE(own_mappings().find(library) == std::string::npos);
+  auto bus = make_bus(name, options_from_environment());
+  const std::string maps = own_mappings();
+  CHECK(maps.find("yardmesh-transport-" + name + ".so") != std::string::npos);
+  CHECK(maps.find(library) != std::string::npos);
+  CHECK(maps.find(other_library) == std::string::npos);
+  CHECK(maps.find("yardmesh-transport-" + other + ".so") == std::string::npos);
+}
+
 }  // namespace
 
 TEST_CASE("a Cyclone DDS participant maps no Fast DDS library", "[plugins][cyclonedds]") {
-  yard::transport::register_builtin_transports();
-  REQUIRE(own_mappings().find("libddsc") == std::string::npos);
-  auto bus = make_bus("cyclonedds", options_from_environment());
-  const std::string maps = own_mappings();
-  CHECK(maps.find("yardmesh-transport-cyclonedds.so") != std::string::npos);
-  CHECK(maps.find("libddsc") != std::string::npos);
-  CHECK(maps.find("libfastrtps") == std::string::npos);
-  CHECK(maps.find("yardmesh-transport-fastdds.so") == std::string::npos);
+  check_maps_only("cyclonedds", "libddsc", "fastdds", "libfastrtps");
 }
 
 TEST_CASE("a Fast DDS participant maps no Cyclone DDS library", "[plugins][fastdds]") {
-  yard::transport::register_builtin_transports();
-  REQUIRE(own_mappings().find("libfastrtps") == std::string::npos);
-  auto bus = make_bus("fastdds", options_from_environment());
-  const std::string maps = own_mappings();
-  CHECK(maps.find("yardmesh-transport-fastdds.so") != std::string::npos);
-  CHECK(maps.find("libfastrtps") != std::string::npos);
-  CHECK(maps.find("libddsc") == std::string::npos);
+  check_maps_only("fastdds", "libfastrtps", "cyclonedds", "libddsc");
 }
 
 TEST_CASE("modules of another build, or not modules at all, are refused by name", "[plugins][foreign]") {

@@ -272,27 +272,34 @@ std::uint64_t content_hash(const Yard& yard) {
 
 std::vector<YardIssue> Yard::validate(const YardSpec& spec) {
   std::vector<YardIssue> issues;
+  checked_layout(spec, issues);
+  return issues;
+}
+
+Yard Yard::build(const YardSpec& spec) {
+  std::vector<YardIssue> issues;
+  auto yard = checked_layout(spec, issues);
+  if (!issues.empty()) throw YardError(std::move(issues));
+  yard->circuit_travel_ticks_ = circuit_travel(*yard);
+  yard->hash_ = content_hash(*yard);
+  return std::move(*yard);
+}
+
+std::optional<Yard> Yard::checked_layout(const YardSpec& spec, std::vector<YardIssue>& issues) {
   const AddIssue add = [&](std::string key, std::string message) {
     issues.push_back({std::move(key), std::move(message)});
   };
   if (spec.name.empty()) add("name", "a yard needs a name");
   if (spec.map.empty()) {
     add("map", "the map is empty");
-    return issues;
+    return std::nullopt;
   }
   const MapCensus census = check_map(spec, add);
   check_stations(spec, census, add);
   // Roads are only worth following once the geometry is sound.
-  if (issues.empty()) check_reachability(lay_out(spec), add);
-  return issues;
-}
-
-Yard Yard::build(const YardSpec& spec) {
-  auto issues = validate(spec);
-  if (!issues.empty()) throw YardError(std::move(issues));
+  if (!issues.empty()) return std::nullopt;
   Yard yard = lay_out(spec);
-  yard.circuit_travel_ticks_ = circuit_travel(yard);
-  yard.hash_ = content_hash(yard);
+  check_reachability(yard, add);
   return yard;
 }
 

@@ -146,6 +146,9 @@ class Yard {
 
  private:
   Yard() = default;
+  /// Appends every problem of `spec` to `issues`; the laid-out yard once its geometry is
+  /// sound (its roads may still be the problem), so that build() lays it out only once.
+  static std::optional<Yard> checked_layout(const YardSpec& spec, std::vector<YardIssue>& issues);
   /// Cells, stations with their bays, moves and distance fields of a spec whose geometry
   /// validate() found sound (every bay symbol names a station, one entrance, one exit).
   static Yard lay_out(const YardSpec& spec);

@@ -10,7 +10,6 @@
 
 #include <cstddef>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 
 #include "yard/transport/registry.hpp"
