@@ -168,6 +168,15 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   endforeach()
 endif()
 
+# A reader built from idl/yard.idl alone with each vendor's own generator decodes a live run.
+if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
+  add_test(NAME "processes: readers from outside the project decode a live run"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/outside-reader.sh
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("processes: readers from outside the project decode a live run" PROPERTIES
+    TIMEOUT 600 LABELS "transport;processes")
+endif()
+
 # Across machines: four hosts made of network namespaces joined by veth, per vendor and profile.
 foreach(vendor IN ITEMS cyclonedds fastdds)
   if((vendor STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (vendor STREQUAL "fastdds" AND YARD_WITH_FASTDDS))

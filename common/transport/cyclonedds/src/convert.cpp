@@ -92,21 +92,21 @@ yard_Arrival to_c(const core::Arrival& in) {
   return yard_Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro, in.run_id};
 }
 core::Arrival from_c(const yard_Arrival& in) {
-  return core::Arrival{in.vehicle, in.tick, in.charge_need, in.trust_micro, in.run_id};
+  return core::Arrival{in.vehicle, in.tick_number, in.charge_need, in.trust_micro, in.run_id};
 }
 
 yard_TaskCompletion to_c(const core::TaskCompletion& in) {
   return yard_TaskCompletion{in.vehicle, in.station, in.tick, in.run_id};
 }
 core::TaskCompletion from_c(const yard_TaskCompletion& in) {
-  return core::TaskCompletion{in.vehicle, in.station, in.tick, in.run_id};
+  return core::TaskCompletion{in.vehicle, in.station, in.tick_number, in.run_id};
 }
 
 yard_InspectionFailure to_c(const core::InspectionFailure& in) {
   return yard_InspectionFailure{in.vehicle, in.station, in.tick, in.run_id};
 }
 core::InspectionFailure from_c(const yard_InspectionFailure& in) {
-  return core::InspectionFailure{in.vehicle, in.station, in.tick, in.run_id};
+  return core::InspectionFailure{in.vehicle, in.station, in.tick_number, in.run_id};
 }
 
 yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cells) {
@@ -114,8 +114,8 @@ yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cel
   for (core::Cell c : in.path) cells.push_back(cell(c));
   yard_VehicleState out{};
   out.vehicle = in.vehicle;
-  out.tick = in.tick;
-  out.cell = cell(in.cell);
+  out.tick_number = in.tick;
+  out.position = cell(in.cell);
   out.status = static_cast<std::uint8_t>(in.status);
   out.station = in.station;
   out.bay = in.bay;
@@ -142,8 +142,8 @@ yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cel
 core::VehicleState from_c(const yard_VehicleState& in) {
   core::VehicleState out;
   out.vehicle = in.vehicle;
-  out.tick = in.tick;
-  out.cell = cell(in.cell);
+  out.tick = in.tick_number;
+  out.cell = cell(in.position);
   out.status = static_cast<core::VehicleStatus>(in.status);
   out.station = in.station;
   out.bay = in.bay;
@@ -176,7 +176,7 @@ yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant
   for (const auto& o : in.admitted) admitted_buffer.push_back(yard_Occupant{o.vehicle, o.bay});
   yard_StationStatus out{};
   out.station = in.station;
-  out.tick = in.tick;
+  out.tick_number = in.tick;
   out.capacity = in.capacity;
   out.occupants = borrow<dds_sequence_yard_Occupant>(occupants_buffer);
   out.admitted = borrow<dds_sequence_yard_Occupant>(admitted_buffer);
@@ -187,7 +187,7 @@ yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant
 core::StationStatus from_c(const yard_StationStatus& in) {
   core::StationStatus out;
   out.station = in.station;
-  out.tick = in.tick;
+  out.tick = in.tick_number;
   out.capacity = in.capacity;
   out.occupants = occupants(in.occupants);
   out.admitted = occupants(in.admitted);
@@ -201,7 +201,7 @@ yard_ParticipantStatus to_c(const core::ParticipantStatus& in) {
   out.role = static_cast<std::uint8_t>(in.role);
   out.first_vehicle = in.first_vehicle;
   out.last_vehicle = in.last_vehicle;
-  out.tick = in.tick;
+  out.tick_number = in.tick;
   out.run_id = in.run_id;
   out.matched_readers = in.matched_readers;
   out.matched_writers = in.matched_writers;
@@ -214,7 +214,7 @@ core::ParticipantStatus from_c(const yard_ParticipantStatus& in) {
   out.role = static_cast<core::ParticipantRole>(in.role);
   out.first_vehicle = in.first_vehicle;
   out.last_vehicle = in.last_vehicle;
-  out.tick = in.tick;
+  out.tick = in.tick_number;
   out.run_id = in.run_id;
   out.matched_readers = in.matched_readers;
   out.matched_writers = in.matched_writers;

@@ -97,7 +97,7 @@ core::TickMessage from_dds(const ::yard::Tick& in) {
 ::yard::Arrival to_dds(const core::Arrival& in) {
   ::yard::Arrival out;
   out.vehicle(in.vehicle);
-  out.tick(in.tick);
+  out.tick_number(in.tick);
   out.charge_need(in.charge_need);
   out.trust_micro(in.trust_micro);
   out.run_id(in.run_id);
@@ -105,40 +105,40 @@ core::TickMessage from_dds(const ::yard::Tick& in) {
 }
 
 core::Arrival from_dds(const ::yard::Arrival& in) {
-  return core::Arrival{in.vehicle(), in.tick(), in.charge_need(), in.trust_micro(), in.run_id()};
+  return core::Arrival{in.vehicle(), in.tick_number(), in.charge_need(), in.trust_micro(), in.run_id()};
 }
 
 ::yard::TaskCompletion to_dds(const core::TaskCompletion& in) {
   ::yard::TaskCompletion out;
   out.vehicle(in.vehicle);
   out.station(in.station);
-  out.tick(in.tick);
+  out.tick_number(in.tick);
   out.run_id(in.run_id);
   return out;
 }
 
 core::TaskCompletion from_dds(const ::yard::TaskCompletion& in) {
-  return core::TaskCompletion{in.vehicle(), in.station(), in.tick(), in.run_id()};
+  return core::TaskCompletion{in.vehicle(), in.station(), in.tick_number(), in.run_id()};
 }
 
 ::yard::InspectionFailure to_dds(const core::InspectionFailure& in) {
   ::yard::InspectionFailure out;
   out.vehicle(in.vehicle);
   out.station(in.station);
-  out.tick(in.tick);
+  out.tick_number(in.tick);
   out.run_id(in.run_id);
   return out;
 }
 
 core::InspectionFailure from_dds(const ::yard::InspectionFailure& in) {
-  return core::InspectionFailure{in.vehicle(), in.station(), in.tick(), in.run_id()};
+  return core::InspectionFailure{in.vehicle(), in.station(), in.tick_number(), in.run_id()};
 }
 
 ::yard::VehicleState to_dds(const core::VehicleState& in) {
   ::yard::VehicleState out;
   out.vehicle(in.vehicle);
-  out.tick(in.tick);
-  out.cell(cell(in.cell));
+  out.tick_number(in.tick);
+  out.position(cell(in.cell));
   out.status(static_cast<std::uint8_t>(in.status));
   out.station(in.station);
   out.bay(in.bay);
@@ -166,8 +166,8 @@ core::InspectionFailure from_dds(const ::yard::InspectionFailure& in) {
 core::VehicleState from_dds(const ::yard::VehicleState& in) {
   core::VehicleState out;
   out.vehicle = in.vehicle();
-  out.tick = in.tick();
-  out.cell = cell(in.cell());
+  out.tick = in.tick_number();
+  out.cell = cell(in.position());
   out.status = static_cast<core::VehicleStatus>(in.status());
   out.station = in.station();
   out.bay = in.bay();
@@ -195,7 +195,7 @@ core::VehicleState from_dds(const ::yard::VehicleState& in) {
 ::yard::StationStatus to_dds(const core::StationStatus& in) {
   ::yard::StationStatus out;
   out.station(in.station);
-  out.tick(in.tick);
+  out.tick_number(in.tick);
   out.capacity(in.capacity);
   out.occupants(occupants(in.occupants));
   out.admitted(occupants(in.admitted));
@@ -206,7 +206,7 @@ core::VehicleState from_dds(const ::yard::VehicleState& in) {
 core::StationStatus from_dds(const ::yard::StationStatus& in) {
   core::StationStatus out;
   out.station = in.station();
-  out.tick = in.tick();
+  out.tick = in.tick_number();
   out.capacity = in.capacity();
   out.occupants = occupants(in.occupants());
   out.admitted = occupants(in.admitted());
@@ -220,7 +220,7 @@ core::StationStatus from_dds(const ::yard::StationStatus& in) {
   out.role(static_cast<std::uint8_t>(in.role));
   out.first_vehicle(in.first_vehicle);
   out.last_vehicle(in.last_vehicle);
-  out.tick(in.tick);
+  out.tick_number(in.tick);
   out.run_id(in.run_id);
   out.matched_readers(in.matched_readers);
   out.matched_writers(in.matched_writers);
@@ -233,7 +233,7 @@ core::ParticipantStatus from_dds(const ::yard::ParticipantStatus& in) {
   out.role = static_cast<core::ParticipantRole>(in.role());
   out.first_vehicle = in.first_vehicle();
   out.last_vehicle = in.last_vehicle();
-  out.tick = in.tick();
+  out.tick = in.tick_number();
   out.run_id = in.run_id();
   out.matched_readers = in.matched_readers();
   out.matched_writers = in.matched_writers();
