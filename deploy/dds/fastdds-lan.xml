@@ -6,10 +6,6 @@
       <transport_descriptor>
         <transport_id>yard_udp</transport_id>
         <type>UDPv4</type>
-        <!-- 4 MiB socket buffers: Fast DDS sends a datagram per sample and reader, and the
-             system default (212 KiB) overflows within a tick: docs/protocol.md, "Profiles". -->
-        <sendBufferSize>4194304</sendBufferSize>
-        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="yard_lan" is_default_profile="true">

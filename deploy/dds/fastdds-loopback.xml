@@ -7,10 +7,6 @@
       <transport_descriptor>
         <transport_id>yard_udp_loopback</transport_id>
         <type>UDPv4</type>
-        <!-- 4 MiB socket buffers: Fast DDS sends a datagram per sample and reader, and the
-             system default (212 KiB) overflows within a tick: docs/protocol.md, "Profiles". -->
-        <sendBufferSize>4194304</sendBufferSize>
-        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <set>
 #include <string>
@@ -26,8 +27,12 @@ namespace {
 using namespace yard;
 using Clock = std::chrono::steady_clock;
 
+// The loopback profile of deploy/dds/, or the file YARD_CYCLONEDDS_PROFILE /
+// YARD_FASTDDS_PROFILE names (as for deploy/run-local.sh); host processes inherit both.
 std::string profile_for(const std::string& backend) {
   if (backend == "inproc") return "";
+  const char* chosen = std::getenv(backend == "fastdds" ? "YARD_FASTDDS_PROFILE" : "YARD_CYCLONEDDS_PROFILE");
+  if (chosen != nullptr && *chosen != '\0') return chosen;
   return std::string(YARD_DDS_PROFILE_DIR) + "/" + backend + "-loopback.xml";
 }
 

@@ -1,0 +1,29 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- For bench_transport only (YARD_FASTDDS_PROFILE): deploy/dds/fastdds-loopback.xml with 4 MiB
+     socket buffers. Without them the lockstep tick from 4 host processes over Fast DDS never
+     completes (datagrams overflow the 212 KiB default receive buffer). Not shipped as a
+     deploy profile: with these buffers, the Fast DDS equivalence matrix stalled in CI-like
+     runs, two tests side by side (docs/performance.md, "Fast DDS and socket buffers"). -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>yard_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="yard_loopback" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>yard_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
