@@ -2,8 +2,8 @@
 <!-- For bench_transport only (YARD_FASTDDS_PROFILE): deploy/dds/fastdds-loopback.xml with 4 MiB
      socket buffers. Without them the lockstep tick from 4 host processes over Fast DDS never
      completes (datagrams overflow the 212 KiB default receive buffer). Not shipped as a
-     deploy profile: with these buffers, the Fast DDS equivalence matrix stalled in CI-like
-     runs, two tests side by side (docs/performance.md, "Fast DDS and socket buffers"). -->
+     deploy profile yet: the Fast DDS equivalence matrix stalled in CI runs with and without
+     these buffers (docs/performance.md, "Fast DDS and socket buffers"). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
