@@ -6,6 +6,7 @@ readers of different vendors must have decoded the same samples field for field.
 
   outside_check.py TRACE YARD SEED DEMAND POLICY_CODE READER_OUTPUT...
 """
+import bisect
 import json
 import sys
 from collections import defaultdict
@@ -49,12 +50,8 @@ def load_trace(path):
 
 def state_at(lines, tick):
     """The trace's state of a vehicle at `tick`: its last line at or before it."""
-    found = None
-    for record in lines:
-        if record["t"] > tick:
-            break
-        found = record
-    return found
+    at = bisect.bisect_right(lines, tick, key=lambda record: record["t"])
+    return lines[at - 1] if at else None
 
 
 def check_reader(path, expected, trace):
