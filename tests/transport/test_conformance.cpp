@@ -144,6 +144,57 @@ TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transp
   CHECK(ids == std::set<core::VehicleId>{5, 6, 7, 8, 9});
 }
 
+// A backend may serve a long run's states through more than one writer (Fast DDS replaces its
+// state writers every so many ticks, see FastBus::rotate): a late joiner must still get every
+// vehicle's newest state, nothing from long ago, and all of it from the one participant.
+TEST_CASE("a late joiner gets the newest state of a vehicle written for 1,000 ticks", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto early = test::open(backend);
+  constexpr core::Tick kTicks = 1000;
+  std::vector<core::VehicleState> ignored;
+  for (core::Tick t = 0; t < kTicks; ++t) {
+    for (core::VehicleId v = 1; v <= 2; ++v) {
+      auto s = test::sample_vehicle(v);
+      s.tick = t;
+      a->publish(s);
+    }
+    a->take(ignored);
+    early->take(ignored);
+    // About a second in all, so that a writer created on the way has time to be discovered.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  auto late = test::open(backend);
+  std::vector<transport::Received<core::VehicleState>> seen;
+  auto ticks_of = [&seen](core::VehicleId v) {
+    std::set<core::Tick> ticks;
+    for (const auto& r : seen) {
+      if (r.sample.vehicle == v) ticks.insert(r.sample.tick);
+    }
+    return ticks;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  auto complete = [&] { return ticks_of(1).count(kTicks - 1) != 0U && ticks_of(2).count(kTicks - 1) != 0U; };
+  while (!complete() && std::chrono::steady_clock::now() < deadline) {
+    late->wait(std::chrono::milliseconds(20));
+    late->receive(seen);
+    a->take(ignored);
+  }
+  CHECK(complete());
+  // What else comes with it (the backend's history for late joiners) is in by now.
+  late->wait(std::chrono::milliseconds(200));
+  late->receive(seen);
+  for (core::VehicleId v = 1; v <= 2; ++v) {
+    const auto ticks = ticks_of(v);
+    REQUIRE_FALSE(ticks.empty());
+    INFO("vehicle " << v << ": oldest tick " << *ticks.begin());
+    CHECK(*ticks.begin() >= kTicks / 2);
+  }
+  std::set<transport::SenderId> senders;
+  for (const auto& r : seen) senders.insert(r.sender);
+  CHECK(senders.size() == 1);
+}
+
 TEST_CASE("samples of one writer arrive in the order written", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <deque>
 #include <mutex>
+#include <utility>
 
 #include "convert.hpp"
 #include "drops_malformed.hpp"
@@ -60,12 +61,23 @@ void apply(Qos& qos, const TopicQos& q) {
   qos.data_sharing().off();
 }
 
-/// One topic with its writer and reader.
+/// How many ticks a state topic's writer serves before a fresh one takes over (see
+/// FastBus::rotate). At least the state topics' depth, so that the current and the previous
+/// writer together always hold the last kStateQos.depth ticks of every key for late joiners.
+constexpr core::Tick kWriterTicks = 128;
+static_assert(kWriterTicks >= kStateQos.depth);
+
+/// One topic with its writer and reader. A state topic also has the writer it replaced
+/// (kept until the next rotation, for its history) and the one about to replace it.
 template <typename PubSubType>
 struct Endpoint {
   dds::Topic* topic = nullptr;
   dds::DataWriter* writer = nullptr;
   dds::DataReader* reader = nullptr;
+  dds::DataWriterQos writer_qos;
+  dds::DataWriter* previous = nullptr;
+  dds::DataWriter* next = nullptr;
+  core::Tick serving_since = 0;  ///< first tick `writer` wrote
 };
 
 class FastBus final : public Bus {
@@ -116,10 +128,12 @@ class FastBus final : public Bus {
   void publish(const core::InspectionFailure& s) override { write(failure_, fastdds::to_dds(s), "InspectionFailure"); }
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
+    rotate(vehicle_, s.tick);
     write(vehicle_, fastdds::to_dds(s), "VehicleState");
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
+    rotate(station_, s.tick);
     write(station_, fastdds::to_dds(s), "StationStatus");
   }
 
@@ -143,10 +157,14 @@ class FastBus final : public Bus {
   }
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
+    rotate(participant_status_, s.tick);
     write(participant_status_, fastdds::to_dds(s), "ParticipantStatus");
   }
   void retire_vehicle(core::VehicleId vehicle) override {
-    retiring_.push_back(vehicle);
+    // The writer it replaced may still hold the vehicle's states too (see rotate).
+    for (dds::DataWriter* w : {vehicle_.previous, vehicle_.writer}) {
+      if (w != nullptr) retiring_.push_back({w, vehicle});
+    }
     retire_acknowledged(kRetireWait);
   }
 
@@ -162,12 +180,7 @@ class FastBus final : public Bus {
   }
 
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
-  [[nodiscard]] std::size_t matched_readers() const override {
-    return least_over(writers_, [](dds::DataWriter* w) -> std::int64_t {
-      dds::PublicationMatchedStatus status;
-      return w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
-    });
-  }
+  [[nodiscard]] std::size_t matched_readers() const override { return least_over(writers_, matched_readers_of); }
   [[nodiscard]] std::size_t matched_writers() const override {
     return least_over(readers_, [](dds::DataReader* r) -> std::int64_t {
       dds::SubscriptionMatchedStatus status;
@@ -199,6 +212,42 @@ class FastBus final : public Bus {
     return least;
   }
 
+  /// Fast DDS 2.9 leaves single samples behind in a keyed writer's history: a state of a
+  /// vehicle still in the yard, thousands of ticks older than the 64 its instance keeps, and
+  /// filed under the right instance (a late joiner sees its key), so keep-last never replaces
+  /// it. Every heartbeat then announces each sequence number written since as a GAP, and every
+  /// reader handles those one by one with a system call each: the cost grows with the run
+  /// until the readers' receive threads fall behind, their socket buffers overflow and ticks
+  /// stall (docs/protocol.md, Known defects, item 3). A fresh writer has a fresh history, so a
+  /// state topic's writer is replaced every kWriterTicks ticks: the next one is created ahead
+  /// and takes over once it has matched as many readers as the current one (its first samples
+  /// must not wait for discovery); the one it replaces stays for kWriterTicks more, so that
+  /// late joiners still get the last 64 ticks, and is then deleted with whatever it left.
+  template <typename PubSubType>
+  void rotate(Endpoint<PubSubType>& e, core::Tick tick) {
+    if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
+    if (tick - e.serving_since < kWriterTicks) return;
+    if (e.next == nullptr) {
+      e.next = publisher_->create_datawriter(e.topic, e.writer_qos);
+      if (e.next == nullptr) return;  // try again with the next sample; the current one serves on
+    }
+    if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
+    if (e.previous != nullptr) {
+      if (unregistration_writer_ == e.previous) unregistration_writer_ = nullptr;
+      publisher_->delete_datawriter(e.previous);
+    }
+    e.previous = e.writer;
+    e.writer = e.next;
+    e.next = nullptr;
+    e.serving_since = tick;
+    std::replace(writers_.begin(), writers_.end(), e.previous, e.writer);
+  }
+
+  [[nodiscard]] static std::int64_t matched_readers_of(dds::DataWriter* writer) {
+    dds::PublicationMatchedStatus status;
+    return writer->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
+  }
+
   /// Fast DDS removes an unregistered instance's samples from the writer's history when every
   /// reader has acknowledged the unregistration: StatefulWriter::check_acked_status walks the
   /// newly acknowledged changes backwards with a vector iterator, and the removal inside that
@@ -216,20 +265,24 @@ class FastBus final : public Bus {
   void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
     const bool may_wait = max_wait.seconds != 0 || max_wait.nanosec != 0;
     while (true) {
-      if (unregistration_unacknowledged_) {
+      if (unregistration_writer_ != nullptr) {
         // A reader that died acknowledges nothing until its lease ends: give up for this call
         // at the first wait that times out, so that no call holds a host up for long.
-        if (vehicle_.writer->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) return;
-        unregistration_unacknowledged_ = false;
+        if (unregistration_writer_->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) return;
+        unregistration_writer_ = nullptr;
       }
       if (retiring_.empty() || !may_wait) return;
-      core::VehicleState key;
-      key.vehicle = retiring_.front();
+      const auto [writer, vehicle] = retiring_.front();
       retiring_.pop_front();
+      // A writer deleted since took the vehicle's states with it.
+      if (writer != vehicle_.writer && writer != vehicle_.previous) continue;
+      core::VehicleState key;
+      key.vehicle = vehicle;
       auto sample = fastdds::to_dds(key);
       // An instance never written has nothing to retire (precondition not met): nothing to wait for.
-      unregistration_unacknowledged_ =
-          vehicle_.writer->unregister_instance(&sample, dds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK;
+      if (writer->unregister_instance(&sample, dds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK) {
+        unregistration_writer_ = writer;
+      }
     }
   }
 
@@ -250,6 +303,12 @@ class FastBus final : public Bus {
       heartbeat = eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
     }
     heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
+    // A synchronous writer sends every sample as a datagram of its own to every reader, so a
+    // host's states of one tick arrive as a burst of hundreds of datagrams that overflows the
+    // readers' socket buffers (docs/protocol.md, Known defects, item 4). The asynchronous
+    // writer's sending thread packs the samples queued meanwhile into one datagram per reader.
+    writer_qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+    e.writer_qos = writer_qos;
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
     if (e.writer == nullptr) throw TransportError(std::string("[fastdds] cannot create the writer of ") + name);
     dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
@@ -288,6 +347,14 @@ class FastBus final : public Bus {
       subscriber_->delete_datareader(r);
     }
     for (dds::DataWriter* w : writers_) publisher_->delete_datawriter(w);
+    auto delete_rotated = [this](auto& e) {
+      for (dds::DataWriter* w : {e.previous, e.next}) {
+        if (w != nullptr) publisher_->delete_datawriter(w);
+      }
+    };
+    delete_rotated(vehicle_);
+    delete_rotated(station_);
+    delete_rotated(participant_status_);
     if (subscriber_ != nullptr) participant_->delete_subscriber(subscriber_);
     if (publisher_ != nullptr) participant_->delete_publisher(publisher_);
     for (dds::Topic* t : topics_) participant_->delete_topic(t);
@@ -314,9 +381,10 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  /// Vehicles to retire, oldest first, and whether the last unregistration is unacknowledged.
-  std::deque<core::VehicleId> retiring_;
-  bool unregistration_unacknowledged_ = false;
+  /// Vehicles to retire with the writer to retire them from, oldest first, and the writer
+  /// whose last unregistration is unacknowledged (none: nullptr).
+  std::deque<std::pair<dds::DataWriter*, core::VehicleId>> retiring_;
+  dds::DataWriter* unregistration_writer_ = nullptr;
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };
