@@ -149,14 +149,19 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties("processes: ${process_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
   endforeach()
+  # Paced at 500x, a tick is 4.5 ms of wall time: beside another run of processes on 2 cores,
+  # every host turned late, not only the slowed one, and that run ended in gridlock (it
+  # completes alone). So it runs alone.
+  set_tests_properties("processes: paced-late" PROPERTIES RUN_SERIAL TRUE)
   # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
   # takes seconds (deploy/dds/fastdds-lossy.xml): in the slow set, started early.
   add_test(NAME "processes: lossy-fastdds"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                    lossy-fastdds ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties("processes: lossy-fastdds" PROPERTIES TIMEOUT 1200 COST 300 LABELS "transport;processes;slow")
-  # One test per vendor and preset, so that ctest spreads them over its slots; the cost makes
-  # a fresh build directory (no timings yet) start these long ones first.
+  # One test per vendor and preset, so that ctest spreads them over its slots, each with one
+  # policy (processes.sh picks it so that every vendor and every preset runs both); the cost
+  # makes a fresh build directory (no timings yet) start these long ones first.
   foreach(vendor IN ITEMS cyclonedds fastdds mixed)
     foreach(yard IN ITEMS small medium large)
       add_test(NAME "processes: equivalence matrix over ${vendor}, ${yard}"

@@ -19,8 +19,10 @@
 #                   and started again 2 s later: its stations admit nobody new meanwhile,
 #                   the new process carries on from the agreed statuses, and the run completes
 #                   with no collision and no capacity violation
-#   matrix-<vendor>[-<yard>]  every preset (or one) at its middle demand, both policies, with
-#                   4 agent hosts over cyclonedds, fastdds or mixed: traces equal in-process
+#   matrix-<vendor>[-<yard>]  every preset at its middle demand with both policies, or one preset
+#                   with the policy the grid gives it (so that ctest's cells cover each vendor
+#                   and each preset with both policies at half the time), with 4 agent hosts
+#                   over cyclonedds, fastdds or mixed: traces equal in-process
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -200,10 +202,16 @@ PY
     # matrix-VENDOR or matrix-VENDOR-YARD (one preset only, so that ctest spreads the work).
     vendor=${case_name#matrix-} only=""
     case $vendor in *-*) only=${vendor#*-} vendor=${vendor%%-*} ;; esac
+    policies=(isolated orchestrated) vendor_index=0
+    case $vendor in fastdds) vendor_index=1 ;; mixed) vendor_index=2 ;; esac
+    yard_index=0
     for spec in small:80 medium:160 large:225; do
       yard=${spec%:*} demand=${spec#*:}
+      yard_index=$((yard_index + 1))
       [ -z "$only" ] || [ "$only" = "$yard" ] || continue
-      for policy in isolated orchestrated; do
+      cell=("${policies[@]}")
+      [ -z "$only" ] || cell=("${policies[$(( (vendor_index + yard_index) % 2 ))]}")
+      for policy in "${cell[@]}"; do
         "$build/yardsim/yardsim" run --yard $yard --demand $demand --policy $policy --seed 3 --trace "$dir/in.jsonl" --json >/dev/null
         start=$(date +%s)
         "$src/deploy/run-local.sh" --yard $yard --demand $demand --policy $policy --seed 3 --hosts 4 --vendor $vendor \

@@ -9,7 +9,10 @@ namespace yard::transport {
 struct TopicQos {
   bool reliable = true;
   bool transient_local = false;  ///< late joiners get the last samples of every instance
-  int depth = 1;                 ///< keep-last depth per instance (the writer's, for late joiners)
+  /// Keep-last depth per instance at writers: what a writer can still repair. Fast DDS also
+  /// hands all of it to a late joiner; Cyclone DDS hands a late joiner its durability-service
+  /// depth (default 1), the newest sample of each instance.
+  int depth = 1;
   /// Keep-last depth per instance at readers. Deeper than the writer's for state topics: all
   /// writers of a key share the reader's history, so a participant that floods a vehicle's
   /// key would otherwise push the real sample out before it is taken.
