@@ -303,10 +303,11 @@ class FastBus final : public Bus {
       heartbeat = eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
     }
     heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
-    // A synchronous writer sends every sample as a datagram of its own to every reader, so a
-    // host's states of one tick arrive as a burst of hundreds of datagrams that overflows the
-    // readers' socket buffers (docs/protocol.md, Known defects, item 4). The asynchronous
-    // writer's sending thread packs the samples queued meanwhile into one datagram per reader.
+    // A synchronous writer sends every sample as a datagram of its own to every reader from
+    // the writing thread. With asynchronous writers Fast DDS's sending thread does it, and a
+    // medium run over Fast DDS lost far fewer datagrams in the readers' socket buffers (it did
+    // not pack samples together). Measured since: with writers replaced (rotate), synchronous
+    // ones did better still; they wait for a CI run (docs/protocol.md, Known defects, item 4).
     writer_qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
     e.writer_qos = writer_qos;
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
