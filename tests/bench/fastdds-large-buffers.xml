@@ -3,7 +3,9 @@
      socket buffers. Without them the lockstep tick from 4 host processes over Fast DDS never
      completes (datagrams overflow the 212 KiB default receive buffer). Not shipped as a
      deploy profile yet: the Fast DDS equivalence matrix stalled in CI runs with and without
-     these buffers (docs/performance.md, "Fast DDS and socket buffers"). -->
+     these buffers, for another cause found in session 10 (docs/protocol.md, Known defects,
+     item 3), and the buffers have not been tried since (docs/performance.md, "Fast DDS and
+     socket buffers"). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
