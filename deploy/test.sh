@@ -11,7 +11,13 @@ ctest --test-dir build --output-on-failure -j2
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
   -DYARD_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j2
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# intercept_tls_get_addr=0: up to GCC 13, the sanitizer's __tls_get_addr hook takes a dynamic
+# TLS block that malloc happened to place 16 bytes past a 4 KiB boundary for a pre-2.25 glibc
+# block with a header, and reads an address and a length from the two words before it; the
+# leak check at exit then scans that range and dies ("Tracer caught signal 11") after a test
+# passed. The DDS vendors' dlopen'ed modules have such blocks on every thread. Without the
+# hook the blocks are still found: they are heap blocks that each thread's TLS points to.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -LE "slow|processes|hosts"
 # libFuzzer targets (clang, ASan+UBSan), each fuzzing for YARD_FUZZ_SECONDS (default 30).
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \

@@ -59,9 +59,11 @@ set(profiles
   "YARD_DDS_PROFILE_fastdds=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
 # Debian's libfastrtps 2.9 frees a statistics reader with the wrong sized delete; that one
 # ASan check is off in processes that create Fast DDS entities, nothing else is.
+# intercept_tls_get_addr=0: see deploy/test.sh (the vendors' modules are dlopen'ed, so their
+# thread-locals are dynamic TLS, which GCC 12's leak checker can misread and crash on).
 set(vendor_asan "")
 if(YARD_SANITIZE)
-  set(vendor_asan "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=1")
+  set(vendor_asan "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0")
 endif()
 set(domain 11)
 foreach(backend IN LISTS conformance_backends)
