@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -125,8 +126,12 @@ TEST_CASE("malformed samples from a foreign participant are dropped, the rest ar
   }
   REQUIRE(status.current_count >= 1);
   // Matched at the writer does not mean matched at the reader yet: wait for a first
-  // well-formed sample before sending what is checked.
-  RawSample first{well_formed(yard::test::sample_tick(1))};
+  // well-formed sample before sending what is checked. It is written again on every turn of
+  // the wait, so more copies of it may still arrive after the first; they are told from the
+  // checked ticks by number.
+  constexpr yard::core::Tick kWarmUp = 1;
+  constexpr yard::core::Tick kFirstChecked = 10;
+  RawSample first{well_formed(yard::test::sample_tick(kWarmUp))};
   std::vector<yard::core::TickMessage> got;
   const bool heard = yard::test::receive_until<yard::core::TickMessage>(*bus, got, [&](const auto& ticks) {
     if (!ticks.empty()) return true;
@@ -138,7 +143,7 @@ TEST_CASE("malformed samples from a foreign participant are dropped, the rest ar
 
   const std::size_t offset = final_tick_offset();
   std::vector<yard::core::Tick> sent;
-  for (yard::core::Tick k = 10; k < 16; ++k) {
+  for (yard::core::Tick k = kFirstChecked; k < kFirstChecked + 6; ++k) {
     auto tick = yard::test::sample_tick(k);
     tick.final_tick = false;
     RawSample bad{well_formed(tick)};
@@ -148,14 +153,17 @@ TEST_CASE("malformed samples from a foreign participant are dropped, the rest ar
     REQUIRE(writer->write(&good));
     sent.push_back(k);
   }
-  const bool all = yard::test::receive_until<yard::core::TickMessage>(
-      *bus, got, [&](const auto& ticks) { return ticks.size() >= sent.size(); });
+  auto checked = [](const yard::core::TickMessage& t) { return t.tick != kWarmUp; };
+  const bool all = yard::test::receive_until<yard::core::TickMessage>(*bus, got, [&](const auto& ticks) {
+    return static_cast<std::size_t>(std::count_if(ticks.begin(), ticks.end(), checked)) >= sent.size();
+  });
   // A little longer, in case a malformed sample would still come through after the others.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   bus->take(got);
   CHECK(all);
   std::vector<yard::core::Tick> numbers;
   for (const auto& t : got) {
+    if (!checked(t)) continue;
     numbers.push_back(t.tick);
     CHECK_FALSE(t.final_tick);
   }
