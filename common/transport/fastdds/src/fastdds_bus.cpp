@@ -233,7 +233,7 @@ class FastBus final : public Bus {
     }
     if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
     if (e.previous != nullptr) {
-      if (unregistration_writer_ == e.previous) unregistration_writer_ = nullptr;
+      std::erase(unacknowledged_, e.previous);
       publisher_->delete_datawriter(e.previous);
     }
     e.previous = e.writer;
@@ -258,30 +258,41 @@ class FastBus final : public Bus {
   /// stays held and the host falls silent. That needs an acknowledgement spanning more than
   /// the history's 64 samples per vehicle, which a 250 ms heartbeat gives a host with few
   /// vehicles left. So each unregistration is followed by a wait for its acknowledgement, with
-  /// nothing else written meanwhile, and at most one is unacknowledged at any time (only after
-  /// a wait timed out is one left open, and the vehicles queued behind it wait for a later
-  /// retirement). docs/protocol.md has the measurements.
-  /// `max_wait` zero (from wait()) only looks whether the open one is acknowledged by now.
+  /// nothing else written meanwhile, and each writer has at most one unacknowledged at any
+  /// time (only after a wait timed out is one left open, and the vehicles queued behind it
+  /// wait for a later retirement). The walk is per writer: the current and the previous writer
+  /// (see rotate) each get their unregistration before either is waited for, so that their
+  /// acknowledgements, which come with each writer's next heartbeat, arrive in one wait
+  /// rather than one after the other (two heartbeats of a whole host's standstill).
+  /// docs/protocol.md has the measurements.
+  /// `max_wait` zero (from wait()) only looks whether the open ones are acknowledged by now.
   void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
     const bool may_wait = max_wait.seconds != 0 || max_wait.nanosec != 0;
     while (true) {
-      if (unregistration_writer_ != nullptr) {
-        // A reader that died acknowledges nothing until its lease ends: give up for this call
-        // at the first wait that times out, so that no call holds a host up for long.
-        if (unregistration_writer_->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) return;
-        unregistration_writer_ = nullptr;
+      // A reader that died acknowledges nothing until its lease ends: give up for this call
+      // at the first wait that times out, so that no call holds a host up for long.
+      while (!unacknowledged_.empty()) {
+        if (unacknowledged_.front()->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) return;
+        unacknowledged_.erase(unacknowledged_.begin());
       }
       if (retiring_.empty() || !may_wait) return;
-      const auto [writer, vehicle] = retiring_.front();
-      retiring_.pop_front();
-      // A writer deleted since took the vehicle's states with it.
-      if (writer != vehicle_.writer && writer != vehicle_.previous) continue;
-      core::VehicleState key;
-      key.vehicle = vehicle;
-      auto sample = fastdds::to_dds(key);
-      // An instance never written has nothing to retire (precondition not met): nothing to wait for.
-      if (writer->unregister_instance(&sample, dds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK) {
-        unregistration_writer_ = writer;
+      // The oldest queued vehicle of each writer, in queue order.
+      for (auto it = retiring_.begin(); it != retiring_.end();) {
+        const auto [writer, vehicle] = *it;
+        if (std::find(unacknowledged_.begin(), unacknowledged_.end(), writer) != unacknowledged_.end()) {
+          ++it;
+          continue;
+        }
+        it = retiring_.erase(it);
+        // A writer deleted since took the vehicle's states with it.
+        if (writer != vehicle_.writer && writer != vehicle_.previous) continue;
+        core::VehicleState key;
+        key.vehicle = vehicle;
+        auto sample = fastdds::to_dds(key);
+        // An instance never written has nothing to retire (precondition not met): nothing to wait for.
+        if (writer->unregister_instance(&sample, dds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK) {
+          unacknowledged_.push_back(writer);
+        }
       }
     }
   }
@@ -303,12 +314,11 @@ class FastBus final : public Bus {
       heartbeat = eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
     }
     heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
-    // A synchronous writer sends every sample as a datagram of its own to every reader from
-    // the writing thread. With asynchronous writers Fast DDS's sending thread does it, and a
-    // medium run over Fast DDS lost far fewer datagrams in the readers' socket buffers (it did
-    // not pack samples together). Measured since: with writers replaced (rotate), synchronous
-    // ones did better still; they wait for a CI run (docs/protocol.md, Known defects, item 4).
-    writer_qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+    // Synchronous writers (Fast DDS's default): each sample goes out from the writing thread.
+    // Asynchronous ones were tried while writers' histories grew (before rotate): fewer
+    // datagrams were lost then, but once writers were replaced synchronous ones did better, in
+    // whole runs and in the process benchmark (docs/performance.md, session 10).
+    writer_qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
     e.writer_qos = writer_qos;
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
     if (e.writer == nullptr) throw TransportError(std::string("[fastdds] cannot create the writer of ") + name);
@@ -382,10 +392,10 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  /// Vehicles to retire with the writer to retire them from, oldest first, and the writer
-  /// whose last unregistration is unacknowledged (none: nullptr).
+  /// Vehicles to retire with the writer to retire them from, oldest first, and the writers
+  /// whose last unregistration is unacknowledged (at most the current and the previous one).
   std::deque<std::pair<dds::DataWriter*, core::VehicleId>> retiring_;
-  dds::DataWriter* unregistration_writer_ = nullptr;
+  std::vector<dds::DataWriter*> unacknowledged_;
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };
