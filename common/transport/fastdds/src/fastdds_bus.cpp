@@ -315,9 +315,10 @@ class FastBus final : public Bus {
     }
     heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
     // Synchronous writers (Fast DDS's default): each sample goes out from the writing thread.
-    // Asynchronous ones were tried while writers' histories grew (before rotate): fewer
-    // datagrams were lost then, but once writers were replaced synchronous ones did better, in
-    // whole runs and in the process benchmark (docs/performance.md, session 10).
+    // Asynchronous ones deadlock: when an acknowledgement handled on their sending thread
+    // removes an unregistered instance's samples, that thread waits for a mutex it holds
+    // (docs/protocol.md, Known defects, item 2). Once writers were replaced (rotate),
+    // synchronous ones were also faster, in whole runs and in the process benchmark.
     writer_qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
     e.writer_qos = writer_qos;
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
