@@ -153,7 +153,8 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   endforeach()
   # Paced at 500x, a tick is 4.5 ms of wall time: beside another run of processes on 2 cores,
   # every host turned late, not only the slowed one, and that run ended in gridlock (it
-  # completes alone). So it runs alone.
+  # completes alone). So it runs alone, and over Cyclone DDS only: over mixed vendors it
+  # gridlocked in CI even alone (tests/transport/processes.sh).
   set_tests_properties("processes: paced-late" PROPERTIES RUN_SERIAL TRUE)
   # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
   # takes seconds (deploy/dds/fastdds-lossy.xml): in the slow set, started early.
