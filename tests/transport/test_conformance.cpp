@@ -116,6 +116,23 @@ TEST_CASE("a late joiner gets the transient-local state", "[transport]") {
   CHECK(receive_until<core::StationStatus>(*late, stations, [](const auto& xs) { return xs.size() >= 3; }));
 }
 
+/// Publishes `vehicles` for kTicksAfterRetiring ticks from `first_tick`, a tick every 2 ms
+/// (time for a writer created on the way to be discovered), taking what `readers` received.
+void keep_publishing(transport::Bus& bus, const std::vector<core::VehicleId>& vehicles, core::Tick first_tick,
+                     const std::vector<transport::Bus*>& readers) {
+  std::vector<core::VehicleState> ignored;
+  for (core::Tick t = first_tick; t < first_tick + transport::kTicksAfterRetiring; ++t) {
+    for (const core::VehicleId v : vehicles) {
+      auto s = test::sample_vehicle(v);
+      s.tick = t;
+      bus.publish(s);
+    }
+    bus.take(ignored);
+    for (transport::Bus* reader : readers) reader->take(ignored);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
 TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);
@@ -130,8 +147,9 @@ TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transp
   REQUIRE(
       receive_until<core::VehicleState>(*early, seen_early, [&](const auto& xs) { return ids_of(xs).size() == 10; }));
   for (core::VehicleId v = 0; v < 5; ++v) a->retire_vehicle(v);
-  // Fast DDS drops an unregistered instance's samples once every reader has acknowledged it.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The yard moves on: Fast DDS lets a retired vehicle's states go with its writers, which
+  // are replaced as the ticks go by (FastBus::rotate).
+  keep_publishing(*a, {5, 6, 7, 8, 9}, 5001, {early.get()});
   auto late = test::open(backend);
   std::vector<core::VehicleState> seen_late;
   CHECK(receive_until<core::VehicleState>(*late, seen_late, [&](const auto& xs) {
@@ -336,7 +354,7 @@ TEST_CASE("two processes exchange samples", "[transport]") {
 
 // Fast DDS 2.9 lost track of unregistrations that one acknowledgement from another process
 // covered together: their samples stayed in the writer's history for good, or a later write
-// spun forever (see FastBus::retire_acknowledged).
+// spun forever (see FastBus::retire_vehicle, which therefore no longer unregisters).
 TEST_CASE("vehicles retired many at a time, read in another process, leave no state behind", "[transport]") {
   const auto backend = test::backend_from_environment();
   if (!PeerProcess::possible(backend)) return;
@@ -358,8 +376,7 @@ TEST_CASE("vehicles retired many at a time, read in another process, leave no st
     }
     for (core::VehicleId v = first; v < first + kPerRound; ++v) a->retire_vehicle(v);
   }
-  // The writer's participant goes on working for a while: a backend may hold retirements back
-  // until earlier ones are acknowledged.
+  keep_publishing(*a, {7}, 70, {});
   auto idle = [&a](std::chrono::milliseconds how_long, transport::Bus* also) {
     std::vector<core::VehicleState> ignored;
     const auto deadline = std::chrono::steady_clock::now() + how_long;
@@ -369,7 +386,7 @@ TEST_CASE("vehicles retired many at a time, read in another process, leave no st
       if (also != nullptr) also->wait(std::chrono::milliseconds(1));
     }
   };
-  idle(std::chrono::seconds(3), nullptr);
+  idle(std::chrono::seconds(1), nullptr);
   auto late = test::open(backend);
   std::vector<core::VehicleState> seen;
   CHECK(receive_until<core::VehicleState>(*late, seen, [](const auto& xs) {

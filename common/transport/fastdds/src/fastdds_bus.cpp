@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <deque>
 #include <mutex>
 #include <utility>
 
@@ -29,10 +28,6 @@ namespace yard::transport {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
-
-/// How long retiring a vehicle may wait for its unregistration to be acknowledged (see
-/// FastBus::retire_acknowledged): two heartbeats and the readers' answers.
-const eprosima::fastrtps::Duration_t kRetireWait(0, 600'000'000U);
 
 /// Profiles are process-wide in Fast DDS: load each file once, before any QoS is read.
 void load_profile(const std::string& path) {
@@ -66,6 +61,8 @@ void apply(Qos& qos, const TopicQos& q) {
 /// writer together always hold the last kStateQos.depth ticks of every key for late joiners.
 constexpr core::Tick kWriterTicks = 128;
 static_assert(kWriterTicks >= kStateQos.depth);
+// A retired vehicle's states leave with the writer rotated out after the one that wrote them.
+static_assert(2 * kWriterTicks < kTicksAfterRetiring);
 
 /// One topic with its writer and reader. A state topic also has the writer it replaced
 /// (kept until the next rotation, for its history) and the one about to replace it.
@@ -160,16 +157,19 @@ class FastBus final : public Bus {
     rotate(participant_status_, s.tick);
     write(participant_status_, fastdds::to_dds(s), "ParticipantStatus");
   }
-  void retire_vehicle(core::VehicleId vehicle) override {
-    // The writer it replaced may still hold the vehicle's states too (see rotate).
-    for (dds::DataWriter* w : {vehicle_.previous, vehicle_.writer}) {
-      if (w != nullptr) retiring_.push_back({w, vehicle});
-    }
-    retire_acknowledged(kRetireWait);
+  void retire_vehicle(core::VehicleId /*vehicle*/) override {
+    // Nothing to do: the vehicle's states leave with the writers that hold them, within two
+    // rotations (rotate). Unregistering the instance is what Fast DDS 2.9 cannot be trusted
+    // with: when the readers' acknowledgement of an unregistration removes the instance's
+    // samples (StatefulWriter::check_acked_status), the walk over the history can skip
+    // samples, spin for good holding the writer's mutex, or, on the thread that sends
+    // (asynchronous writers, and synchronous ones whose sample could not go out at once),
+    // wait for a mutex that very thread holds. gdb caught the last one in a synchronous run;
+    // the waits that kept the first two away stood a whole host still for up to a heartbeat
+    // per retired vehicle (docs/protocol.md, Known defects, item 2).
   }
 
   bool wait(std::chrono::milliseconds timeout) override {
-    retire_acknowledged(eprosima::fastrtps::Duration_t(0, 0));
     for (dds::DataReader* r : readers_) {
       if (r->get_unread_count() > 0) return true;
     }
@@ -222,7 +222,8 @@ class FastBus final : public Bus {
   /// state topic's writer is replaced every kWriterTicks ticks: the next one is created ahead
   /// and takes over once it has matched as many readers as the current one (its first samples
   /// must not wait for discovery); the one it replaces stays for kWriterTicks more, so that
-  /// late joiners still get the last 64 ticks, and is then deleted with whatever it left.
+  /// late joiners still get the last 64 ticks, and is then deleted with whatever it left,
+  /// the states of the vehicles retired meanwhile included (retire_vehicle).
   template <typename PubSubType>
   void rotate(Endpoint<PubSubType>& e, core::Tick tick) {
     if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
@@ -232,10 +233,7 @@ class FastBus final : public Bus {
       if (e.next == nullptr) return;  // try again with the next sample; the current one serves on
     }
     if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
-    if (e.previous != nullptr) {
-      std::erase(unacknowledged_, e.previous);
-      publisher_->delete_datawriter(e.previous);
-    }
+    if (e.previous != nullptr) publisher_->delete_datawriter(e.previous);
     e.previous = e.writer;
     e.writer = e.next;
     e.next = nullptr;
@@ -246,55 +244,6 @@ class FastBus final : public Bus {
   [[nodiscard]] static std::int64_t matched_readers_of(dds::DataWriter* writer) {
     dds::PublicationMatchedStatus status;
     return writer->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
-  }
-
-  /// Fast DDS removes an unregistered instance's samples from the writer's history when every
-  /// reader has acknowledged the unregistration: StatefulWriter::check_acked_status walks the
-  /// newly acknowledged changes backwards with a vector iterator, and the removal inside that
-  /// walk shifts the vector under it. Changes are then skipped (when one acknowledgement
-  /// covers two unregistrations, some instances' samples stay in the history for good and its
-  /// GAP announcements grow with the run) or, when every change left is newer than the last
-  /// acknowledgement, the walk stops at the first change and never ends: the writer's mutex
-  /// stays held and the host falls silent. That needs an acknowledgement spanning more than
-  /// the history's 64 samples per vehicle, which a 250 ms heartbeat gives a host with few
-  /// vehicles left. So each unregistration is followed by a wait for its acknowledgement, with
-  /// nothing else written meanwhile, and each writer has at most one unacknowledged at any
-  /// time (only after a wait timed out is one left open, and the vehicles queued behind it
-  /// wait for a later retirement). The walk is per writer: the current and the previous writer
-  /// (see rotate) each get their unregistration before either is waited for, so that their
-  /// acknowledgements, which come with each writer's next heartbeat, arrive in one wait
-  /// rather than one after the other (two heartbeats of a whole host's standstill).
-  /// docs/protocol.md has the measurements.
-  /// `max_wait` zero (from wait()) only looks whether the open ones are acknowledged by now.
-  void retire_acknowledged(const eprosima::fastrtps::Duration_t& max_wait) {
-    const bool may_wait = max_wait.seconds != 0 || max_wait.nanosec != 0;
-    while (true) {
-      // A reader that died acknowledges nothing until its lease ends: give up for this call
-      // at the first wait that times out, so that no call holds a host up for long.
-      while (!unacknowledged_.empty()) {
-        if (unacknowledged_.front()->wait_for_acknowledgments(max_wait) != ReturnCode_t::RETCODE_OK) return;
-        unacknowledged_.erase(unacknowledged_.begin());
-      }
-      if (retiring_.empty() || !may_wait) return;
-      // The oldest queued vehicle of each writer, in queue order.
-      for (auto it = retiring_.begin(); it != retiring_.end();) {
-        const auto [writer, vehicle] = *it;
-        if (std::find(unacknowledged_.begin(), unacknowledged_.end(), writer) != unacknowledged_.end()) {
-          ++it;
-          continue;
-        }
-        it = retiring_.erase(it);
-        // A writer deleted since took the vehicle's states with it.
-        if (writer != vehicle_.writer && writer != vehicle_.previous) continue;
-        core::VehicleState key;
-        key.vehicle = vehicle;
-        auto sample = fastdds::to_dds(key);
-        // An instance never written has nothing to retire (precondition not met): nothing to wait for.
-        if (writer->unregister_instance(&sample, dds::HANDLE_NIL) == ReturnCode_t::RETCODE_OK) {
-          unacknowledged_.push_back(writer);
-        }
-      }
-    }
   }
 
   template <typename PubSubType>
@@ -315,10 +264,8 @@ class FastBus final : public Bus {
     }
     heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
     // Synchronous writers (Fast DDS's default): each sample goes out from the writing thread.
-    // Asynchronous ones deadlock: when an acknowledgement handled on their sending thread
-    // removes an unregistered instance's samples, that thread waits for a mutex it holds
-    // (docs/protocol.md, Known defects, item 2). Once writers were replaced (rotate),
-    // synchronous ones were also faster, in whole runs and in the process benchmark.
+    // Once writers were replaced (rotate), they were faster than asynchronous ones, in whole
+    // runs and in the process benchmark (docs/protocol.md, Known defects, item 4).
     writer_qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
     e.writer_qos = writer_qos;
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);
@@ -393,10 +340,6 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  /// Vehicles to retire with the writer to retire them from, oldest first, and the writers
-  /// whose last unregistration is unacknowledged (at most the current and the previous one).
-  std::deque<std::pair<dds::DataWriter*, core::VehicleId>> retiring_;
-  std::vector<dds::DataWriter*> unacknowledged_;
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };

@@ -13,6 +13,11 @@
 
 namespace yard::transport {
 
+/// Ticks of a participant's own VehicleState after which no late joiner is handed a vehicle
+/// it retired (Bus::retire_vehicle): two of Fast DDS's writer rotations of 128 ticks, and
+/// time for the next writer to be discovered.
+inline constexpr core::Tick kTicksAfterRetiring = 320;
+
 /// Who sent a sample, as far as the receiving participant can tell senders apart: for DDS
 /// the sending participant's RTPS GUID prefix folded to 64 bits (one value for all its
 /// topics, and the same whichever vendor received it), for inproc the sending Bus. 0 means
@@ -52,11 +57,14 @@ class Bus {
   virtual void publish(const core::StationStatus& sample) = 0;
   virtual void publish(const core::ParticipantStatus& sample) = 0;
   /// This participant will publish no more VehicleState of `vehicle` (it left the yard long
-  /// enough ago that nobody can still need its last states): its instance is unregistered
-  /// and its samples leave the writer's history, so that no late joiner is handed them and a
-  /// writer's history spans only the vehicles still in the yard. (Fast DDS computes GAPs
-  /// over every hole in that span at each heartbeat: with exited vehicles kept for good, a
-  /// medium-yard run slowed to seconds a tick; see docs/protocol.md.)
+  /// enough ago that nobody can still need its last states): its samples leave the writer's
+  /// history, so that no late joiner is handed them and a writer's history spans only the
+  /// vehicles still in the yard. Cyclone DDS and inproc drop them at once (the instance is
+  /// unregistered). Fast DDS drops them with the writers that hold them, which it replaces as
+  /// this participant's states move on: within kTicksAfterRetiring ticks of states written
+  /// at least a millisecond apart (unregistering hangs Fast DDS 2.9; docs/protocol.md). Never
+  /// blocks. (Fast DDS computes GAPs over every hole in a writer's history at each
+  /// heartbeat: with exited vehicles kept for good, a medium-yard run slowed to seconds a tick.)
   virtual void retire_vehicle(core::VehicleId vehicle) = 0;
 
   /// Appends every sample of the topic received since the last call, with its sender, in
