@@ -100,9 +100,8 @@ assert not missing, "no rejection counted for " + ", ".join(missing)
 PY
     ;;
   paced-late)
-    # Over Cyclone DDS: with a Fast DDS host a lockstep tick takes 3.4 ms on average on 2 cores
-    # (1.5 ms over Cyclone alone; a Fast DDS retirement waits for acknowledgements), too close
-    # to the 4.5 ms of 500x. A host that falls behind that way stays behind, its vehicles hold
+    # Over Cyclone DDS: with a Fast DDS host a lockstep tick takes 3.4-3.6 ms on average on 2
+    # cores (1.5 ms over Cyclone alone), too close to the 4.5 ms of 500x. A host that falls behind that way stays behind, its vehicles hold
     # for good and the yard gridlocks: CI saw it over mixed vendors (docs/reliability.md).
     start=$(date +%s)
     "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor cyclonedds \
