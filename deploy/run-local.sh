@@ -6,12 +6,13 @@
 #   deploy/run-local.sh [--yard medium] [--demand 160] [--policy orchestrated] [--seed 1]
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
-#                       [--pace F] [--slow "SHARE MS"] [--no-drain]
+#                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --faults passes fault-injection options (yardsim run --help) to every process.
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
 # that share of its ticks (yard-agent --slow-share), so that its vehicles turn stale.
-# --no-drain ends the run with the five-hour window instead of draining the yard.
+# --window MIN makes the arrival window MIN minutes long (default 300, the paper's five hours);
+# --no-drain ends the run with the window instead of draining the yard.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
 # take before yardsim gives up (default 30); YARD_STOP_AFTER the seconds a paced run lets a
 # vehicle's state be late before it is stopped as an obstacle (default 5); YARD_CYCLONEDDS_PROFILE
@@ -21,7 +22,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
 yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
-logs="" trace="" json="" faults=() pace="" slow=() drain=()
+logs="" trace="" json="" faults=() pace="" slow=() drain=() window=()
 while (($#)); do
   case $1 in
     --yard) yard=$2; shift 2 ;;
@@ -38,7 +39,8 @@ while (($#)); do
     --pace) pace=$2; shift 2 ;;
     --slow) read -r share ms <<<"$2"; slow=(--slow-share "$share" --slow-ms "$ms"); shift 2 ;;
     --no-drain) drain=(--no-drain); shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --window) window=(--window "$2"); shift 2 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "run-local: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -84,7 +86,7 @@ done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
       --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
-      --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}")
+      --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}" "${window[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 [ -n "$pace" ] && args+=(--pace "$pace" --stop-after "${YARD_STOP_AFTER:-5}")

@@ -24,9 +24,9 @@ add_executable(yard_tests
 )
 target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
 
-# Fast cases in the default set; the slow scenario matrix carries the label "slow" (CI runs
-# both: ctest -L slow selects it, ctest -LE slow leaves it out).
-catch_discover_tests(yard_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit: ")
+# Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the
+# sanitizer build; "full" cases run only with deploy/test.sh --full.
+catch_discover_tests(yard_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 catch_discover_tests(yard_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow)
 
 if(YARD_BUILD_BENCHMARKS)
@@ -73,6 +73,7 @@ foreach(backend IN LISTS conformance_backends)
     ENVIRONMENT "YARD_TRANSPORT=${backend};YARD_DDS_DOMAIN=${domain};${profiles};${vendor_asan}" TIMEOUT 300 LABELS transport)
   math(EXPR domain "${domain} + 1")
 endforeach()
+set_tests_properties("transport: inproc" PROPERTIES LABELS "transport;quick")
 
 # Malformed bytes from a participant written with Fast DDS's own API, read by each DDS backend.
 if(YARD_WITH_FASTDDS)
@@ -136,6 +137,10 @@ foreach(backend IN ITEMS cyclonedds fastdds)
     endforeach()
   endif()
 endforeach()
+if(YARD_WITH_CYCLONEDDS)
+  set_tests_properties("transport: cyclonedds run equals in-process run, small orchestrated" PROPERTIES
+    LABELS "transport;quick")
+endif()
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   add_test(NAME "transport: mixed cyclonedds and fastdds"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh $<TARGET_FILE:transport_conformance> "[mixed]")
@@ -157,21 +162,28 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   # gridlocked in CI even alone (tests/transport/processes.sh).
   set_tests_properties("processes: paced-late" PROPERTIES RUN_SERIAL TRUE)
   # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
-  # takes seconds (deploy/dds/fastdds-lossy.xml): in the slow set, started early.
+  # takes seconds (deploy/dds/fastdds-lossy.xml): in the full set.
   add_test(NAME "processes: lossy-fastdds"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                    lossy-fastdds ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties("processes: lossy-fastdds" PROPERTIES TIMEOUT 1200 COST 300 LABELS "transport;processes;slow")
+  set_tests_properties("processes: lossy-fastdds" PROPERTIES TIMEOUT 1200 COST 300 LABELS "transport;processes;full")
   # One test per vendor and preset, so that ctest spreads them over its slots, each with one
   # policy (processes.sh picks it so that every vendor and every preset runs both); the cost
-  # makes a fresh build directory (no timings yet) start these long ones first.
+  # makes a fresh build directory (no timings yet) start these long ones first. The CI set
+  # keeps one cell per vendor (the largest yard Cyclone DDS, the smallest the others); the
+  # rest is in the full set.
+  set(matrix_ci_cells "cyclonedds, large" "fastdds, small" "mixed, small")
   foreach(vendor IN ITEMS cyclonedds fastdds mixed)
     foreach(yard IN ITEMS small medium large)
+      set(matrix_set full)
+      if("${vendor}, ${yard}" IN_LIST matrix_ci_cells)
+        set(matrix_set slow)
+      endif()
       add_test(NAME "processes: equivalence matrix over ${vendor}, ${yard}"
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                        matrix-${vendor}-${yard} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
       set_tests_properties("processes: equivalence matrix over ${vendor}, ${yard}" PROPERTIES
-        TIMEOUT 1200 COST 300 LABELS "transport;processes;slow")
+        TIMEOUT 1200 COST 300 LABELS "transport;processes;${matrix_set}")
     endforeach()
   endforeach()
 endif()

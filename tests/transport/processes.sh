@@ -1,7 +1,7 @@
 #!/bin/bash
 # processes.sh CASE BUILD_DIR SOURCE_DIR: multi-process runs through deploy/run-local.sh,
 # inside the caller's network namespace.
-#   equal-<vendor>  the trace of a run in processes equals the in-process trace
+#   equal-<vendor>  the trace of a run in processes equals the in-process trace, both policies
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
@@ -31,10 +31,13 @@ export YARD_BIN=$build
 stalls() { grep -o '"stalled_ticks":[0-9]*' "$dir/summary.json" | cut -d: -f2; }
 case $case_name in
   equal-*)
+    # The arrival rate of the small yard at 60 over a 150-minute window, then the drain: the
+    # same load as the five-hour run in about two thirds of its ticks (7,534 against 11,575).
     vendor=${case_name#equal-}
+    scenario=(--yard small --demand 30 --window 150 --seed 5)
     for policy in isolated orchestrated; do
-      "$build/yardsim/yardsim" run --yard small --demand 60 --policy $policy --seed 5 --trace "$dir/in.jsonl" --json >/dev/null
-      "$src/deploy/run-local.sh" --yard small --demand 60 --policy $policy --seed 5 --hosts 3 --vendor "$vendor" \
+      "$build/yardsim/yardsim" run "${scenario[@]}" --policy $policy --trace "$dir/in.jsonl" --json >/dev/null
+      "$src/deploy/run-local.sh" "${scenario[@]}" --policy $policy --hosts 3 --vendor "$vendor" \
         --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
       cmp "$dir/in.jsonl" "$dir/dds.jsonl"
       echo "$policy over $vendor in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines, $(stalls) stalled ticks)"

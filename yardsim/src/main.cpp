@@ -64,7 +64,12 @@ int main(int argc, char** argv) {
   bool no_drain = false;
   std::string transport = "inproc";
   run->add_option("--yard", yard_arg, "yard file or preset name (small, medium, large)")->required();
-  run->add_option("--demand", demand, "expected arrivals in the 5-hour window")->check(CLI::Range(1U, 100000U));
+  run->add_option("--demand", demand, "expected arrivals in the arrival window")->check(CLI::Range(1U, 100000U));
+  double window_minutes = yard::core::seconds_from_ticks(yard::core::kWindowTicks) / 60.0;
+  run->add_option("--window", window_minutes,
+                  "minutes of the arrival window (the paper's peak period is 300); arrivals come at the rate "
+                  "demand / window")
+      ->check(CLI::Range(1.0, 6000.0));
   run->add_option("--policy", policy_name, "isolated, orchestrated or orchestrated-metered");
   run->add_option("--seed", seed, "seed of every random draw of the run");
   run->add_option("--trace", trace_path, "write the JSON-lines trace to this file");
@@ -140,6 +145,7 @@ int main(int argc, char** argv) {
       options.world.policy = parse_policy(policy_name);
       options.world.seed = seed;
       options.world.drain = !no_drain;
+      if (run->count("--window") > 0) options.world.window_ticks = yard::core::ticks_from_seconds(window_minutes * 60.0);
       options.transport = transport;
       options.bus.domain_id = domain;
       options.bus.profile = profile;
