@@ -11,6 +11,7 @@ target_link_libraries(yard_test_support PUBLIC nlohmann_json::nlohmann_json yard
 add_executable(yard_tests
   main.cpp
   config/test_yard_file.cpp
+  core/test_adaptive.cpp
   core/test_assignment.cpp
   core/test_priority.cpp
   core/test_space_time_astar.cpp
@@ -26,8 +27,9 @@ target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard:
 
 # Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the
 # sanitizer build; "full" cases run only with deploy/test.sh --full.
-catch_discover_tests(yard_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
-catch_discover_tests(yard_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow)
+catch_discover_tests(yard_tests TEST_SPEC "~[slow]~[full]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+catch_discover_tests(yard_tests TEST_SPEC "[slow]~[full]" TEST_PREFIX "slow: " PROPERTIES LABELS slow)
+catch_discover_tests(yard_tests TEST_SPEC "[full]" TEST_PREFIX "full: " PROPERTIES LABELS full)
 
 if(YARD_BUILD_BENCHMARKS)
   add_subdirectory(bench)
@@ -126,7 +128,7 @@ endforeach()
 # A whole run over each DDS backend gives the in-process trace, byte for byte.
 foreach(backend IN ITEMS cyclonedds fastdds)
   if((backend STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (backend STREQUAL "fastdds" AND YARD_WITH_FASTDDS))
-    foreach(policy IN ITEMS isolated orchestrated)
+    foreach(policy IN ITEMS isolated orchestrated adaptive)
       add_test(NAME "transport: ${backend} run equals in-process run, small ${policy}"
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/equivalence.sh
                        $<TARGET_FILE:yardsim> ${backend} ${PROJECT_SOURCE_DIR}/deploy/dds/${backend}-loopback.xml
@@ -170,9 +172,9 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   # One test per vendor and preset, so that ctest spreads them over its slots, each with one
   # policy (processes.sh picks it so that every vendor and every preset runs both); the cost
   # makes a fresh build directory (no timings yet) start these long ones first. The CI set
-  # keeps one cell per vendor (the largest yard Cyclone DDS, the smallest the others); the
-  # rest is in the full set.
-  set(matrix_ci_cells "cyclonedds, large" "fastdds, small" "mixed, small")
+  # keeps the large yard over Cyclone DDS; equal-fastdds and equal-mixed are its cells of the
+  # other vendors (the small yard, both policies); the rest is in the full set.
+  set(matrix_ci_cells "cyclonedds, large")
   foreach(vendor IN ITEMS cyclonedds fastdds mixed)
     foreach(yard IN ITEMS small medium large)
       set(matrix_set full)

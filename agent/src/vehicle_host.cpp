@@ -1,7 +1,9 @@
 #include "yard/agent/vehicle_host.hpp"
 
 #include <algorithm>
+
 #include <stdexcept>
+#include "yard/core/adaptive.hpp"
 
 namespace yard::agent {
 namespace {
@@ -16,6 +18,14 @@ core::OrchestratedConfig planner_config(const PolicyOptions& options) {
   return config;
 }
 
+/// The joint plan of tick snapshot.tick under a policy that plans jointly.
+core::TickPlan joint_plan(const core::Yard& yard, const PolicyOptions& options, const core::Snapshot& snapshot) {
+  if (options.policy == core::PolicyKind::adaptive) {
+    return core::plan_adaptive_tick(yard, planner_config(options), snapshot);
+  }
+  return core::plan_tick(yard, planner_config(options), snapshot);
+}
+
 }  // namespace
 
 core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snapshot& snapshot,
@@ -27,7 +37,7 @@ core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snap
   core::VehicleState next;
   if (plans_jointly(options.policy)) {
     std::optional<core::TickPlan> own;
-    if (shared_plan == nullptr) own = core::plan_tick(yard, planner_config(options), snapshot);
+    if (shared_plan == nullptr) own = joint_plan(yard, options, snapshot);
     const core::TickPlan& plan = shared_plan != nullptr ? *shared_plan : *own;
     auto it = std::lower_bound(plan.next.begin(), plan.next.end(), id_,
                                [](const core::VehicleState& v, core::VehicleId id) { return v.vehicle < id; });
@@ -143,7 +153,7 @@ bool VehicleHost::step(core::Tick k) {
   std::optional<core::IsolatedView> view;
   if (config_.share_plans && !agents_.empty()) {
     if (plans_jointly(config_.policy.policy)) {
-      plan = core::plan_tick(yard_, planner_config(config_.policy), snapshot);
+      plan = joint_plan(yard_, config_.policy, snapshot);
       if (plan->replanned) ++replans_;
     } else {
       view.emplace(yard_, snapshot);

@@ -1,8 +1,10 @@
 # yard::core: the pure model and planning core. Standard library only: no DDS, no logging,
 # no files.
 add_library(yard_core STATIC
+  src/adaptive.cpp
   src/assignment.cpp
   src/isolated.cpp
+  src/motion.cpp
   src/orchestrated.cpp
   src/priority.cpp
   src/snapshot.cpp

@@ -27,8 +27,8 @@ std::string trace_of(const core::Yard& yard, core::PolicyKind policy, std::uint6
 
 TEST_CASE("the same seed gives a byte-identical trace", "[sim][determinism]") {
   const auto yard = test::preset("small");
-  for (auto policy :
-       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
     const auto a = trace_of(yard, policy, 11, 60);
     const auto b = trace_of(yard, policy, 11, 60);
     CHECK(a.size() > 10'000);
@@ -39,8 +39,8 @@ TEST_CASE("the same seed gives a byte-identical trace", "[sim][determinism]") {
 
 TEST_CASE("message arrival order never changes the trace", "[sim][determinism]") {
   const auto yard = test::preset("small");
-  for (auto policy :
-       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
     INFO(core::to_string(policy));
     const auto ordered = trace_of(yard, policy, 5, 80);
     CHECK(ordered == trace_of(yard, policy, 5, 80, 1));
@@ -50,8 +50,8 @@ TEST_CASE("message arrival order never changes the trace", "[sim][determinism]")
 
 TEST_CASE("agents computing the plan each on their own give the shared plan's trace", "[sim][determinism][slow]") {
   const auto yard = test::preset("small");
-  for (auto policy :
-       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
     INFO(core::to_string(policy));
     CHECK(trace_of(yard, policy, 3, 40, std::nullopt, true) == trace_of(yard, policy, 3, 40, std::nullopt, false));
   }

@@ -12,8 +12,8 @@ namespace {
 
 void check_runs(const std::string& yard_name, std::uint32_t demand, std::uint64_t first_seed, std::uint64_t seeds) {
   const auto yard = test::preset(yard_name);
-  for (auto policy :
-       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
+  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
     for (std::uint64_t seed = first_seed; seed < first_seed + seeds; ++seed) {
       sim::RunOptions options;
       options.world.policy = policy;

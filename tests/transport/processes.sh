@@ -1,7 +1,8 @@
 #!/bin/bash
 # processes.sh CASE BUILD_DIR SOURCE_DIR: multi-process runs through deploy/run-local.sh,
 # inside the caller's network namespace.
-#   equal-<vendor>  the trace of a run in processes equals the in-process trace, both policies
+#   equal-<vendor>  the trace of a run in processes equals the in-process trace, both paper
+#                   policies (mixed: and adaptive)
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
@@ -35,7 +36,10 @@ case $case_name in
     # same load as the five-hour run in about two thirds of its ticks (7,534 against 11,575).
     vendor=${case_name#equal-}
     scenario=(--yard small --demand 30 --window 150 --seed 5)
-    for policy in isolated orchestrated; do
+    policies=(isolated orchestrated)
+    # Over both vendors at once, the adaptive policy too.
+    [ "$vendor" = mixed ] && policies+=(adaptive)
+    for policy in "${policies[@]}"; do
       "$build/yardsim/yardsim" run "${scenario[@]}" --policy $policy --trace "$dir/in.jsonl" --json >/dev/null
       "$src/deploy/run-local.sh" "${scenario[@]}" --policy $policy --hosts 3 --vendor "$vendor" \
         --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"

@@ -24,8 +24,8 @@ extern "C" void on_signal(int) {
 
 yard::core::PolicyKind parse_policy(const std::string& name) {
   if (auto policy = yard::core::policy_from_string(name)) return *policy;
-  throw CLI::ValidationError("--policy",
-                             "unknown policy [" + name + "] (known: isolated, orchestrated, orchestrated-metered)");
+  throw CLI::ValidationError(
+      "--policy", "unknown policy [" + name + "] (known: isolated, orchestrated, orchestrated-metered, adaptive)");
 }
 
 void print_yard(const yard::core::Yard& y) {
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
                   "minutes of the arrival window (the paper's peak period is 300); arrivals come at the rate "
                   "demand / window")
       ->check(CLI::Range(1.0, 6000.0));
-  run->add_option("--policy", policy_name, "isolated, orchestrated or orchestrated-metered");
+  run->add_option("--policy", policy_name, "isolated, orchestrated, orchestrated-metered or adaptive");
   run->add_option("--seed", seed, "seed of every random draw of the run");
   run->add_option("--trace", trace_path, "write the JSON-lines trace to this file");
   run->add_flag("--json", json, "print the summary as one JSON object");
@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
   experiment->add_option("--seeds", seeds, "seeds 1..N per configuration")->check(CLI::Range(1U, 100000U));
   experiment->add_option("--jobs", jobs, "worker threads")->check(CLI::Range(1U, 256U));
   experiment->add_option("--yards", yard_names, "presets or yard files (default: small medium large)");
-  experiment->add_option("--policies", policy_names, "policies (default: isolated orchestrated orchestrated-metered)");
+  experiment->add_option("--policies", policy_names,
+                         "policies (default: isolated orchestrated orchestrated-metered adaptive)");
   experiment->add_option("--demands", demands, "demand levels for yards that are not presets, or to override");
   experiment->add_flag("--no-plots", no_plots, "write the CSV files only");
   experiment->add_flag("--quiet", quiet, "no progress on stderr");
@@ -145,7 +146,8 @@ int main(int argc, char** argv) {
       options.world.policy = parse_policy(policy_name);
       options.world.seed = seed;
       options.world.drain = !no_drain;
-      if (run->count("--window") > 0) options.world.window_ticks = yard::core::ticks_from_seconds(window_minutes * 60.0);
+      if (run->count("--window") > 0)
+        options.world.window_ticks = yard::core::ticks_from_seconds(window_minutes * 60.0);
       options.transport = transport;
       options.bus.domain_id = domain;
       options.bus.profile = profile;

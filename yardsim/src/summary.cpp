@@ -40,6 +40,9 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
     u[core::to_string(static_cast<core::StationKind>(k))] = s.utilization[static_cast<std::size_t>(k)];
   }
   j["utilization"] = u;
+  j["bottleneck"] = core::to_string(s.bottleneck);
+  j["bottleneck_utilization"] = s.bottleneck_utilization >= 0.0 ? nlohmann::ordered_json(s.bottleneck_utilization)
+                                                                : nlohmann::ordered_json(nullptr);
   j["collisions"] = s.collisions;
   j["capacity_violations"] = s.capacity_violations;
   j["illegal_moves"] = s.illegal_moves;
@@ -94,6 +97,11 @@ void print_text(std::ostream& out, const RunSummary& s) {
         << 100.0 * s.utilization[static_cast<std::size_t>(k)] << "%";
   }
   out << "\n";
+  out << "  bottleneck          " << core::to_string(s.bottleneck);
+  if (s.bottleneck_utilization >= 0.0)
+    out << ", " << 100.0 * s.bottleneck_utilization << "% of its bay time at work while it was in demand\n";
+  else
+    out << ", never full\n";
   if (s.tick_p50_ms > 0.0) {
     out << "  lockstep tick       p50 " << s.tick_p50_ms << " ms, p99 " << s.tick_p99_ms << " ms; "
         << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks

@@ -1,6 +1,7 @@
 #include "yard/sim/world.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "station_watch.hpp"
@@ -10,19 +11,8 @@
 namespace yard::sim {
 
 ServiceTime service_time(core::StationKind kind) {
-  switch (kind) {
-    case core::StationKind::charging:
-      return {60.0, 30.0};
-    case core::StationKind::cleaning:
-      return {20.0, 2.0};
-    case core::StationKind::inspection:
-      return {10.0, 2.0};
-    case core::StationKind::loading:
-      return {20.0, 2.0};
-    case core::StationKind::parking:
-      return {2.0, 2.0};
-  }
-  return {0.0, 0.0};
+  const double mean = core::mean_service_minutes(kind);
+  return {mean, kind == core::StationKind::charging ? 30.0 : 2.0};
 }
 
 std::vector<core::Arrival> arrival_schedule(const WorldConfig& config) {
@@ -60,6 +50,7 @@ World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, Tr
   summary_.demand = config.demand;
   summary_.policy = config.policy;
   summary_.seed = config.seed;
+  summary_.bottleneck = core::bottleneck_kind(yard);
   run_id_ = run_config().run_id;
   // The world trusts no sender for what it publishes itself; it never reads those topics.
   validator_.join(run_config(), 0);
@@ -407,6 +398,7 @@ bool World::end_one_tick(core::Tick k) {
       road_before[static_cast<std::size_t>(yard_.index(record.last.cell))] = s.vehicle;
     }
   }
+  measure_bottleneck(k, states);
   for (const auto& s : states) {
     check_vehicle(k, s, vehicles_[s.vehicle]);
     if (core::is_on_road(s) && yard_.contains(s.cell)) {
@@ -444,10 +436,34 @@ bool World::end_one_tick(core::Tick k) {
   }
   if (!over_ && all_arrived && !anyone_left) over_ = true;
   if (!over_ && !config_.drain && k >= config_.window_ticks - 1) over_ = true;
-  if (!over_ && k >= config_.window_ticks + config_.drain_limit_ticks) {
-    fail(k, RunResult::gridlock, "vehicles still in the yard after the drain limit");
+  // A drain that still lets vehicles out is slow, not stuck: only one in which nobody has
+  // left for the whole limit is a gridlock (vehicles holding bays, waiting on each other).
+  const core::Tick quiet_since = std::max(config_.window_ticks, last_exit_);
+  if (!over_ && k - quiet_since >= config_.drain_limit_ticks) {
+    fail(k, RunResult::gridlock,
+         "no vehicle left the yard for " +
+             std::to_string(std::lround(core::seconds_from_ticks(config_.drain_limit_ticks) / 60.0)) +
+             " min after the window");
   }
   return over_;
+}
+
+void World::measure_bottleneck(core::Tick k, const std::vector<core::VehicleState>& states) {
+  const core::StationKind kind = summary_.bottleneck;
+  auto in_bottleneck = [&](const core::VehicleState& v) {
+    return core::is_inside(v) && v.station < yard_.stations().size() && yard_.station(v.station).kind == kind;
+  };
+  int taken = 0;
+  int working = 0;
+  for (const auto& s : states) {
+    if (!in_bottleneck(s)) continue;
+    ++taken;
+    if (!s.task_done) ++working;
+    const auto& record = vehicles_[s.vehicle];
+    if (!record.has_last || !in_bottleneck(record.last) || record.last.station != s.station) bottleneck_last_start_ = k;
+  }
+  if (bottleneck_full_since_ < 0 && taken >= yard_.capacity_of(kind)) bottleneck_full_since_ = k;
+  if (bottleneck_full_since_ >= 0) bottleneck_working_.push_back(working);
 }
 
 void World::finish(core::Tick k) {
@@ -470,6 +486,13 @@ void World::finish(core::Tick k) {
       summary_.utilization[static_cast<std::size_t>(kind)] =
           busy_bay_ticks_[static_cast<std::size_t>(kind)] / (static_cast<double>(capacity) * measured_ticks_);
     }
+  }
+  if (bottleneck_full_since_ >= 0 && bottleneck_last_start_ >= bottleneck_full_since_) {
+    const auto ticks = static_cast<std::size_t>(bottleneck_last_start_ - bottleneck_full_since_ + 1);
+    double working = 0.0;
+    for (std::size_t t = 0; t < ticks && t < bottleneck_working_.size(); ++t) working += bottleneck_working_[t];
+    summary_.bottleneck_utilization =
+        working / (static_cast<double>(yard_.capacity_of(summary_.bottleneck)) * static_cast<double>(ticks));
   }
   if (state_samples_ > 0) summary_.state_bytes_per_vehicle_tick = state_bytes_ / state_samples_;
   if (trace_ != nullptr) trace_->end(summary_);

@@ -13,6 +13,23 @@ std::vector<StationKind> eligible_kinds(TaskMask remaining) {
   return kinds;
 }
 
+StationId nearest_station_with_room(const Yard& yard, int from_cell, const std::vector<StationKind>& kinds,
+                                    const std::vector<int>& used) {
+  StationId best = kNoStation;
+  int best_distance = kUnreachable;
+  for (std::size_t i = 0; i < yard.stations().size(); ++i) {
+    const auto id = static_cast<StationId>(i);
+    const auto& s = yard.station(id);
+    if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end() || used[id] >= s.capacity) continue;
+    const int d = yard.distance_to_gate(id, from_cell);
+    if (d < best_distance) {  // ties keep the lower station id
+      best_distance = d;
+      best = id;
+    }
+  }
+  return best;
+}
+
 namespace {
 
 bool has_room(const Yard& yard, const std::vector<int>& used, StationId s) {
@@ -21,20 +38,7 @@ bool has_room(const Yard& yard, const std::vector<int>& used, StationId s) {
 
 StationId nearest_with_room(const Yard& yard, const AssignmentRequest& r, const std::vector<StationKind>& kinds,
                             const std::vector<int>& used) {
-  StationId best = kNoStation;
-  int best_distance = kUnreachable;
-  for (std::size_t i = 0; i < yard.stations().size(); ++i) {
-    const auto id = static_cast<StationId>(i);
-    const auto& s = yard.station(id);
-    if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end() || !has_room(yard, used, id)) continue;
-    const int d = yard.distance_to_gate(id, r.from_cell);
-    if (d >= kUnreachable) continue;
-    if (d + r.extra_ticks < best_distance) {  // ties keep the lower station id
-      best_distance = d + r.extra_ticks;
-      best = id;
-    }
-  }
-  return best;
+  return nearest_station_with_room(yard, r.from_cell, kinds, used);
 }
 
 StationId park(const Yard& yard, const AssignmentRequest& r, std::vector<int>& used) {

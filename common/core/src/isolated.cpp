@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "yard/core/assignment.hpp"
-#include "yard/core/orchestrated.hpp"
+#include "yard/core/motion.hpp"
 #include "yard/core/space_time_astar.hpp"
 #include "yard/core/station_rules.hpp"
 

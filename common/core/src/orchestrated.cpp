@@ -1,30 +1,14 @@
 #include "yard/core/orchestrated.hpp"
 
 #include <algorithm>
-#include <memory>
 
 #include "yard/core/assignment.hpp"
+#include "yard/core/motion.hpp"
 #include "yard/core/space_time_astar.hpp"
 #include "yard/core/station_rules.hpp"
 
 namespace yard::core {
 namespace {
-
-/// Planner memory reused across ticks on one thread; sized for one yard and horizon.
-struct Workspace {
-  std::unique_ptr<ReservationTable> table;
-  std::unique_ptr<SpaceTimeAStar> astar;
-};
-
-Workspace& workspace_for(const Yard& yard, Tick horizon) {
-  thread_local Workspace w;
-  if (!w.astar || w.astar->cell_count() != yard.cell_count() || w.astar->max_horizon() != horizon) {
-    w.table = std::make_unique<ReservationTable>(yard.cell_count());
-    w.astar = std::make_unique<SpaceTimeAStar>(yard.cell_count(), horizon);
-  }
-  w.table->clear();
-  return w;
-}
 
 bool triggers_replan(const Snapshot& s, const std::vector<VehicleState>& vehicles) {
   // A stale vehicle holds still instead of following its path: nobody may count on it.
@@ -39,87 +23,7 @@ bool triggers_replan(const Snapshot& s, const std::vector<VehicleState>& vehicle
   return head != nullptr && head->path.empty() && head->plan_hash == 0;
 }
 
-void update_request(const Yard& yard, VehicleState& v, Tick tick) {
-  StationId want = kNoStation;
-  if (v.assignment < yard.stations().size() && is_on_road(v)) {
-    const Cell gate = yard.station(v.assignment).gate;
-    if (v.cell == gate || (!v.path.empty() && v.path.front() == gate)) want = v.assignment;
-  }
-  if (want != v.entry_request) {
-    v.entry_request = want;
-    v.request_since = tick;
-  }
-}
-
-bool entering_now(const Snapshot& s, const VehicleState& v) {
-  return v.status == VehicleStatus::at_gate && v.station < s.stations.size() &&
-         admits(s.stations[v.station], v.vehicle);
-}
-
-VehicleState follow(const Yard& yard, const Snapshot& s, const VehicleState& v) {
-  VehicleState w = v;
-  Cell next = is_on_road(v) ? v.cell : kOffRoad;
-  if (!w.path.empty()) {
-    next = w.path.front();
-    w.path.erase(w.path.begin());
-  }
-  VehicleState out = advance_vehicle(yard, s, w, next);
-  update_request(yard, out, s.tick);
-  return out;
-}
-
 }  // namespace
-
-VehicleState advance_vehicle(const Yard& yard, const Snapshot& s, const VehicleState& v, Cell next) {
-  const Tick k = s.tick;
-  VehicleState out = v;
-  out.tick = k;
-  auto set_status = [&](VehicleStatus status, StationId station) {
-    if (status != out.status || station != out.station) out.status_since = k;
-    out.status = status;
-    out.station = station;
-  };
-  std::int16_t bay = -1;
-  if (v.status == VehicleStatus::at_gate && v.station < s.stations.size() &&
-      admits(s.stations[v.station], v.vehicle, &bay) && bay >= 0 &&
-      static_cast<std::size_t>(bay) < yard.station(v.station).bays.size()) {
-    const Station& station = yard.station(v.station);
-    out.cell = station.bays[static_cast<std::size_t>(bay)];
-    out.bay = bay;
-    out.task_done = false;
-    out.assignment = kNoStation;
-    out.entry_request = kNoStation;
-    out.path.clear();
-    out.plan_blocked = false;
-    VehicleStatus status = VehicleStatus::in_station;
-    if (station.kind == StationKind::parking) {
-      status = v.failed_inspection ? VehicleStatus::failed_inspection : VehicleStatus::parked;
-    }
-    set_status(status, v.station);
-    return out;
-  }
-  if (!next.on_grid()) {
-    if (is_on_road(v) && v.cell == yard.exit()) {
-      out.cell = kOffRoad;
-      out.path.clear();
-      out.entry_request = kNoStation;
-      out.assignment = kNoStation;
-      set_status(VehicleStatus::exited, kNoStation);
-    } else if (v.status == VehicleStatus::at_gate) {
-      out.plan_blocked = true;  // the station did not admit as planned: stay, re-plan
-    }
-    return out;
-  }
-  if (is_inside(v) || v.status == VehicleStatus::waiting_outside) {
-    out.task_done = false;
-    out.bay = -1;
-  }
-  out.cell = next;
-  StationId at = kNoStation;
-  if (out.assignment < yard.stations().size() && yard.station(out.assignment).gate == next) at = out.assignment;
-  set_status(at != kNoStation ? VehicleStatus::at_gate : VehicleStatus::driving, at);
-  return out;
-}
 
 TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& s) {
   TickPlan result;
@@ -129,7 +33,7 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
   result.next.resize(vehicles.size());
   result.replanned = triggers_replan(s, vehicles);
   if (!result.replanned) {
-    for (std::size_t i = 0; i < vehicles.size(); ++i) result.next[i] = follow(yard, s, vehicles[i]);
+    for (std::size_t i = 0; i < vehicles.size(); ++i) result.next[i] = follow_path(yard, s, vehicles[i]);
     return result;
   }
 
@@ -207,7 +111,7 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     }
   }
 
-  Workspace& work = workspace_for(yard, config.horizon);
+  PlannerScratch& work = thread_scratch(yard, config.horizon);
   ReservationTable& table = *work.table;
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     const auto& v = vehicles[i];
@@ -298,7 +202,7 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     }
     w.plan_blocked = !plan.reached;
     out = advance_vehicle(yard, s, w, next);
-    update_request(yard, out, k);
+    update_entry_request(yard, out, k);
   };
 
   // Priority inheritance: a vehicle not planned yet that stands on the free-road route of

@@ -37,12 +37,14 @@ const char* to_string(PolicyKind policy) {
       return "orchestrated";
     case PolicyKind::orchestrated_metered:
       return "orchestrated-metered";
+    case PolicyKind::adaptive:
+      return "adaptive";
   }
   return "?";
 }
 
 std::optional<PolicyKind> policy_from_string(const std::string& name) {
-  for (auto p : {PolicyKind::isolated, PolicyKind::orchestrated, PolicyKind::orchestrated_metered}) {
+  for (auto p : {PolicyKind::isolated, PolicyKind::orchestrated, PolicyKind::orchestrated_metered, PolicyKind::adaptive}) {
     if (name == to_string(p)) return p;
   }
   return std::nullopt;

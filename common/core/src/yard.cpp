@@ -104,6 +104,18 @@ std::vector<StationId> Yard::stations_of(StationKind kind) const {
   return ids;
 }
 
+double bound_per_hour(const Yard& yard, StationKind kind) {
+  return yard.capacity_of(kind) * 60.0 / mean_service_minutes(kind);
+}
+
+StationKind bottleneck_kind(const Yard& yard) {
+  StationKind best = StationKind::charging;
+  for (StationKind kind : {StationKind::inspection, StationKind::cleaning, StationKind::loading}) {
+    if (bound_per_hour(yard, kind) < bound_per_hour(yard, best)) best = kind;
+  }
+  return best;
+}
+
 int Yard::capacity_of(StationKind kind) const {
   int total = 0;
   for (const auto& s : stations_) {

@@ -22,7 +22,7 @@ struct ExperimentOptions {
   std::string out_dir;
   std::vector<ExperimentCell> yards;  ///< default: the paper's three presets and demands
   std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
-                                         core::PolicyKind::orchestrated_metered};
+                                         core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
   std::uint32_t seeds = 30;  ///< seeds 1..seeds
   unsigned jobs = 2;
   bool plots = true;

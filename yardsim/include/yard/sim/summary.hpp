@@ -36,7 +36,12 @@ struct RunSummary {
   double mean_time_in_yard_s = 0.0;                           ///< over exited vehicles, arrival to exit
   double distance_m = 0.0;                                    ///< driven by all vehicles
   std::array<double, core::kStationKindCount> utilization{};  ///< busy bay share by kind
-  std::uint32_t collisions = 0;                               ///< shared road cells and swaps
+  /// The task kind with the lowest bound (capacity over Table I's mean task time), and the
+  /// share of its bay-ticks spent on a task from the first tick all its bays were taken to
+  /// the last tick a task started there; negative when its bays were never all taken.
+  core::StationKind bottleneck = core::StationKind::charging;
+  double bottleneck_utilization = -1.0;
+  std::uint32_t collisions = 0;  ///< shared road cells and swaps
   std::uint32_t capacity_violations = 0;
   std::uint32_t illegal_moves = 0;
   std::uint64_t replans = 0;  ///< ticks on which the plan was recomputed

@@ -28,7 +28,9 @@ struct WorldConfig {
   bool drain = true;  ///< after the window, run until every vehicle has left
   core::Tick window_ticks = core::kWindowTicks;
   core::Tick gridlock_ticks = core::ticks_from_seconds(30 * 60);  ///< no road vehicle moved this long
-  core::Tick drain_limit_ticks = 4 * core::kWindowTicks;          ///< give up draining after this
+  /// A drain in which no vehicle has left the yard for this long (counted from the end of
+  /// the window or the last exit) ends as a gridlock.
+  core::Tick drain_limit_ticks = 4 * core::kWindowTicks;
   double inspection_failure_rate = 0.005;
   /// Station and vehicle-agent hosts that must acknowledge every tick (ParticipantStatus).
   std::uint32_t participants = 2;
@@ -146,6 +148,12 @@ class World {
   core::Tick last_exit_ = -1;
   double time_in_yard_ticks_ = 0.0;
   std::array<double, core::kStationKindCount> busy_bay_ticks_{};
+  /// The bottleneck's bays at work on each tick from the first tick all were taken, and the
+  /// last tick a task started there (RunSummary::bottleneck_utilization).
+  std::vector<int> bottleneck_working_;
+  core::Tick bottleneck_full_since_ = -1;
+  core::Tick bottleneck_last_start_ = -1;
+  void measure_bottleneck(core::Tick k, const std::vector<core::VehicleState>& states);
   std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> received_;
   double state_bytes_ = 0.0;
   double state_samples_ = 0.0;

@@ -28,6 +28,12 @@ struct Assignment {
 /// still to do; loading only when it is the last task.
 std::vector<StationKind> eligible_kinds(TaskMask remaining);
 
+/// The station of one of `kinds` with room (`used[s]` below its capacity) whose gate is
+/// nearest by road from `from_cell`, ties to the lower id; kNoStation when none has room or
+/// none is reachable.
+StationId nearest_station_with_room(const Yard& yard, int from_cell, const std::vector<StationKind>& kinds,
+                                    const std::vector<int>& used);
+
 /// Assigns every request, highest priority first. `used[s]` counts the vehicles already
 /// holding a place at station s (inside, admitted or committed); it is updated in place.
 std::vector<Assignment> assign_stations(const Yard& yard, const std::vector<AssignmentRequest>& in_priority_order,

@@ -39,6 +39,9 @@ enum class PolicyKind : std::uint8_t {
   /// Beyond the paper: orchestrated, and the head of the queue outside enters only when a
   /// task station has room for it, so that parking stays the buffer of vehicles already in.
   orchestrated_metered = 2,
+  /// Beyond the paper: tasks in a fixed order, a vehicle leaves its place only with the next
+  /// one counted for it and a complete path there (yard/core/adaptive.hpp). Never strands.
+  adaptive = 3,
 };
 const char* to_string(PolicyKind policy);
 std::optional<PolicyKind> policy_from_string(const std::string& name);

@@ -35,9 +35,4 @@ struct TickPlan {
 /// yard, or a plan is blocked; otherwise every vehicle follows the path it broadcast.
 TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot);
 
-/// Moves `vehicle` (a state of tick k with the events applied) to `next` at tick k and
-/// applies what happens there: entering an admitting station, leaving the yard, or staying
-/// at a gate that did not admit (flagged for re-planning). Shared with the isolated policy.
-VehicleState advance_vehicle(const Yard& yard, const Snapshot& snapshot, const VehicleState& vehicle, Cell next);
-
 }  // namespace yard::core

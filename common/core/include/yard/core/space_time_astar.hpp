@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "yard/core/messages.hpp"
@@ -92,5 +93,16 @@ class SpaceTimeAStar {
   std::uint8_t generation_ = 0;
   std::vector<Node> arena_;
 };
+
+/// Planner memory kept between ticks: one reservation table and one search, sized for one
+/// yard and horizon. Owned by the thread that plans (see thread_scratch).
+struct PlannerScratch {
+  std::unique_ptr<ReservationTable> table;
+  std::unique_ptr<SpaceTimeAStar> astar;
+};
+
+/// The calling thread's scratch, made anew when `yard`'s size or `horizon` differ from the
+/// last call's; its table is cleared. Valid until the thread's next call.
+PlannerScratch& thread_scratch(const Yard& yard, Tick horizon);
 
 }  // namespace yard::core

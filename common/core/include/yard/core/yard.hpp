@@ -29,6 +29,29 @@ inline constexpr TaskMask task_bit(StationKind kind) {
 const char* to_string(StationKind kind);
 std::optional<StationKind> station_kind_from_string(const std::string& name);
 
+/// Mean task time of a station kind in minutes, the paper's Table I (parking: the dwell).
+/// The world draws every duration; planners use only these means.
+inline constexpr double mean_service_minutes(StationKind kind) {
+  switch (kind) {
+    case StationKind::charging:
+      return 60.0;
+    case StationKind::inspection:
+      return 10.0;
+    case StationKind::cleaning:
+    case StationKind::loading:
+      return 20.0;
+    case StationKind::parking:
+      return 2.0;
+  }
+  return 0.0;
+}
+
+class Yard;
+/// Vehicles per hour the bays of `kind` can serve at Table I's mean task time.
+double bound_per_hour(const Yard& yard, StationKind kind);
+/// The task kind with the lowest bound (ties to the lower kind): the yard's bottleneck.
+StationKind bottleneck_kind(const Yard& yard);
+
 using StationId = std::uint16_t;
 /// No station: used for "not at/in any station" and "no assignment".
 inline constexpr StationId kNoStation = 0xFFFF;

@@ -1,0 +1,35 @@
+#pragma once
+/// The adaptive policy: the orchestrated framework's shared plan (priorities, Space-Time A*)
+/// with three rules that keep a yard running at any demand (docs/design.md, "The adaptive
+/// policy", gives the argument):
+///  - tasks in one fixed order per yard (charging, inspection and cleaning loosest bound
+///    first, loading last), so that vehicles holding bays can never wait on each other in a
+///    circle;
+///  - a vehicle leaves its place (bay, parking, the queue outside) only with a place of its
+///    next kind counted for it and a complete conflict-free path there, and otherwise stays
+///    where it is, holding its bay; a vehicle on the road therefore always has somewhere to go;
+///  - vehicles on the road keep the paths they committed to, which every later plan avoids,
+///    so that none of them is ever blocked; a done vehicle whose next kind is full moves to
+///    parking when someone waits for its bay.
+/// plan_adaptive_tick is a pure function of its inputs, like plan_tick.
+
+#include <array>
+#include <optional>
+
+#include "yard/core/orchestrated.hpp"
+
+namespace yard::core {
+
+/// The order of an adaptive vehicle's tasks in `yard`: charging, inspection and cleaning by
+/// their bound (capacity over mean task time, Table I), loosest first, ties by kind; then
+/// loading, which the circuit puts last.
+std::array<StationKind, 4> adaptive_task_order(const Yard& yard);
+
+/// The first kind of `order` still in `remaining`; nullopt when no task is left.
+std::optional<StationKind> next_task_kind(const std::array<StationKind, 4>& order, TaskMask remaining);
+
+/// Decides tick snapshot.tick for every vehicle under the adaptive policy. Never strands a
+/// vehicle: one that has nowhere to go stays in its bay, in parking or outside.
+TickPlan plan_adaptive_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot);
+
+}  // namespace yard::core

@@ -1,0 +1,332 @@
+#include "yard/core/adaptive.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "yard/core/assignment.hpp"
+#include "yard/core/motion.hpp"
+#include "yard/core/space_time_astar.hpp"
+#include "yard/core/station_rules.hpp"
+
+namespace yard::core {
+
+std::array<StationKind, 4> adaptive_task_order(const Yard& yard) {
+  std::array<StationKind, 3> first{StationKind::charging, StationKind::inspection, StationKind::cleaning};
+  // The loosest kinds come first: the vehicles waiting for the tightest one then wait in the
+  // bays before it and in parking, close to it, and after it only loading is left, so the
+  // yard empties soon after its last bottleneck task. Rates are compared by cross-multiplied
+  // integers, so that no rounding can order two kinds differently on two machines.
+  auto looser = [&](StationKind a, StationKind b) {
+    const auto minutes = [](StationKind k) { return static_cast<long>(mean_service_minutes(k)); };
+    const long rate_a = yard.capacity_of(a) * minutes(b);
+    const long rate_b = yard.capacity_of(b) * minutes(a);
+    return rate_a > rate_b || (rate_a == rate_b && a < b);
+  };
+  std::sort(first.begin(), first.end(), looser);
+  return {first[0], first[1], first[2], StationKind::loading};
+}
+
+std::optional<StationKind> next_task_kind(const std::array<StationKind, 4>& order, TaskMask remaining) {
+  for (StationKind kind : order) {
+    if ((remaining & task_bit(kind)) != 0) return kind;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+/// What the planner does with a vehicle this tick.
+enum class Role : std::uint8_t {
+  follow,  ///< keeps to its broadcast path (or stays where it is without one)
+  stale,   ///< its own agent holds it still; everyone plans around where it may be
+  road,    ///< on the road and re-planned (blocked, or everyone on the road is)
+  mover,   ///< done where it is, or heading the queue outside: wants its next place
+};
+
+/// One tick of the adaptive plan. Members are the planner's state for that tick only.
+class AdaptivePlanner {
+ public:
+  AdaptivePlanner(const Yard& yard, const OrchestratedConfig& config, const Snapshot& s)
+      : yard_(yard),
+        config_(config),
+        s_(s),
+        k_(s.tick),
+        vehicles_(vehicles_at_tick(yard, s)),
+        order_(adaptive_task_order(yard)),
+        roles_(vehicles_.size(), Role::follow),
+        used_(yard.stations().size(), 0),
+        wanted_(kStationKindCount, 0),
+        priority_(vehicles_.size(), 0),
+        scratch_(thread_scratch(yard, config.horizon)) {
+    result_.snapshot_hash = hash(s);
+    result_.next.resize(vehicles_.size());
+  }
+
+  TickPlan run() {
+    classify();
+    const bool any_to_plan =
+        std::any_of(roles_.begin(), roles_.end(), [](Role r) { return r == Role::road || r == Role::mover; });
+    if (!any_to_plan) {
+      for (std::size_t i = 0; i < vehicles_.size(); ++i) result_.next[i] = decide_unplanned(i);
+      return std::move(result_);
+    }
+    result_.replanned = true;
+    count_places();
+    reserve_the_road();
+    for (std::size_t i : by_priority(Role::road)) plan_on_road(i);
+    for (std::size_t i : by_priority(Role::mover)) plan_move(i);
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      if (roles_[i] == Role::follow || roles_[i] == Role::stale) result_.next[i] = decide_unplanned(i);
+    }
+    return std::move(result_);
+  }
+
+ private:
+  [[nodiscard]] bool wants_next_place(const VehicleState& v, const VehicleState* head) const {
+    if (&v == head) return true;
+    // A vehicle parked for good after a failed inspection never moves again.
+    return is_inside(v) && v.task_done && v.status != VehicleStatus::failed_inspection;
+  }
+
+  void classify() {
+    const VehicleState* head = outside_queue_head(vehicles_);
+    bool replan_road = !s_.stale.empty();
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const auto& v = vehicles_[i];
+      if (is_stale(s_, v.vehicle)) {
+        roles_[i] = Role::stale;
+      } else if (is_on_road(v)) {
+        // A path that stopped short of its goal (a gate that did not admit in time) breaks
+        // the promise every committed path makes to the others: the whole road is planned
+        // anew, the orchestrated way, with vehicles not planned yet as obstacles.
+        if (v.plan_blocked || v.path.empty()) replan_road = true;
+      } else if (wants_next_place(v, head) && v.path.empty()) {
+        roles_[i] = Role::mover;
+        if (auto kind = next_kind(v)) ++wanted_[static_cast<std::size_t>(*kind)];
+      }
+    }
+    if (!replan_road) return;
+    // Departures not yet on the road were planned around the old road paths: they are
+    // called off and tried again after the road.
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      if (roles_[i] != Role::follow) continue;
+      const auto& v = vehicles_[i];
+      if (is_on_road(v)) {
+        roles_[i] = Role::road;
+      } else if (!v.path.empty()) {
+        roles_[i] = Role::mover;
+        if (auto kind = next_kind(v)) ++wanted_[static_cast<std::size_t>(*kind)];
+      }
+    }
+  }
+
+  [[nodiscard]] std::optional<StationKind> next_kind(const VehicleState& v) const {
+    if (v.failed_inspection) return StationKind::parking;
+    return next_task_kind(order_, v.remaining);
+  }
+
+  /// Places taken: bays occupied, and the places that vehicles on the road or leaving with a
+  /// committed path are heading for. Movers choose theirs afterwards.
+  void count_places() {
+    const auto stations = yard_.stations().size();
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const auto& v = vehicles_[i];
+      if (is_inside(v) && v.station < stations) ++used_[v.station];
+      const bool heading = is_on_road(v) || (roles_[i] == Role::follow && !v.path.empty());
+      if (heading && v.assignment < stations) ++used_[v.assignment];
+    }
+  }
+
+  /// Every committed path, stale vehicle and vehicle still to be planned on the road goes
+  /// into the reservation table before anyone is planned.
+  void reserve_the_road() {
+    auto& table = *scratch_.table;
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const auto& v = vehicles_[i];
+      if (roles_[i] == Role::stale) {
+        for (int cell : stale_cells(yard_, v)) table.hold(cell, k_ - 1, v.vehicle);
+      } else if (roles_[i] == Role::road) {
+        table.hold(yard_.index(v.cell), k_ - 1, v.vehicle);
+      } else if (roles_[i] == Role::follow) {
+        reserve_committed(v);
+      }
+    }
+  }
+
+  /// Reserves the rest of a committed path: every road cell at its tick, the last road cell
+  /// one tick more when the path leaves the road there (a gate or the exit), and a hold at the
+  /// end of a path that ends on the road.
+  void reserve_committed(const VehicleState& v) {
+    auto& table = *scratch_.table;
+    int last = is_on_road(v) ? yard_.index(v.cell) : -1;
+    if (last >= 0) table.reserve(last, k_ - 1, v.vehicle);
+    Tick t = k_;
+    for (const Cell& c : v.path) {
+      if (c.on_grid()) {
+        last = yard_.index(c);
+        table.reserve(last, t, v.vehicle);
+      } else if (last >= 0) {
+        table.reserve(last, t, v.vehicle);
+        return;
+      }
+      ++t;
+    }
+    if (last >= 0) table.hold(last, t - 1, v.vehicle);
+  }
+
+  [[nodiscard]] std::vector<std::size_t> by_priority(Role role) {
+    std::vector<std::size_t> ids;
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      if (roles_[i] != role) continue;
+      ids.push_back(i);
+      priority_[i] = priority_micro(vehicles_[i], k_, yard_.expected_circuit_travel_ticks(), config_.weights);
+    }
+    std::sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) {
+      return higher_priority(priority_[a], vehicles_[a].vehicle, priority_[b], vehicles_[b].vehicle);
+    });
+    return ids;
+  }
+
+  [[nodiscard]] int start_cell_of(const VehicleState& v) const {
+    if (is_on_road(v)) return yard_.index(v.cell);
+    return yard_.index(is_inside(v) ? yard_.station(v.station).exit : yard_.entrance());
+  }
+
+  /// The place a mover goes next, counted for it, or kNoStation.
+  StationId choose_place(const VehicleState& v) {
+    const auto kind = next_kind(v);
+    if (!kind) return kToExit;
+    const int from = start_cell_of(v);
+    StationId place = nearest_station_with_room(yard_, from, {*kind}, used_);
+    // A done vehicle whose next kind is full makes way for whoever waits for its bay.
+    const bool in_task_station = is_inside(v) && yard_.station(v.station).kind != StationKind::parking;
+    if (place == kNoStation && in_task_station &&
+        wanted_[static_cast<std::size_t>(yard_.station(v.station).kind)] > 0) {
+      place = nearest_station_with_room(yard_, from, {StationKind::parking}, used_);
+    }
+    if (place < used_.size()) ++used_[place];
+    return place;
+  }
+
+  [[nodiscard]] PathQuery query_for(const VehicleState& v, StationId target) const {
+    PathQuery q;
+    q.vehicle = v.vehicle;
+    q.start_tick = k_ - 1;
+    q.target = target;
+    q.horizon = config_.horizon;
+    q.wait_slack = config_.wait_slack;
+    if (is_on_road(v))
+      q.start_cell = yard_.index(v.cell);
+    else
+      q.entry_cell = start_cell_of(v);
+    if (target != kToExit) {
+      if (admits(s_.stations[target], v.vehicle)) {
+        q.earliest_inside = k_;
+        q.admission_certain = true;
+      } else {
+        q.earliest_inside = v.entry_request == target ? k_ + 1 : k_ + 2;
+      }
+    }
+    return q;
+  }
+
+  /// Sets `w`'s path from `plan` and moves it to its first cell.
+  VehicleState take_plan(std::size_t i, VehicleState w, const PathPlan& plan) {
+    const auto& v = vehicles_[i];
+    w.priority_micro = priority_[i];
+    w.plan_hash = result_.snapshot_hash;
+    w.path.clear();
+    Cell next = is_on_road(v) ? v.cell : kOffRoad;
+    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+      const Cell cell = plan.cells[c] >= 0 ? yard_.cell(plan.cells[c]) : kOffRoad;
+      if (c == 0)
+        next = cell;
+      else
+        w.path.push_back(cell);
+    }
+    w.plan_blocked = !plan.reached;
+    VehicleState out = advance_vehicle(yard_, s_, w, next);
+    update_entry_request(yard_, out, k_);
+    ++result_.planned;
+    return out;
+  }
+
+  /// A vehicle on the road planned anew. Its place stays counted for it; one that has none
+  /// (possible only after a stale peer's silence) waits where it is until one frees up.
+  void plan_on_road(std::size_t i) {
+    const auto& v = vehicles_[i];
+    auto& table = *scratch_.table;
+    const int cell = yard_.index(v.cell);
+    table.release_hold(cell);
+    VehicleState w = v;
+    if (w.assignment == kNoStation) {
+      w.assignment = choose_place(v);
+      if (w.assignment == kNoStation) {
+        table.hold(cell, k_ - 1, v.vehicle);
+        w.path.clear();
+        w.plan_blocked = true;
+        result_.next[i] = advance_vehicle(yard_, s_, w, v.cell);
+        return;
+      }
+    }
+    const PathQuery q = query_for(v, w.assignment);
+    const PathPlan plan = scratch_.astar->plan(yard_, q, table);
+    result_.expansions += plan.expansions;
+    SpaceTimeAStar::reserve(q, plan, table);
+    result_.next[i] = take_plan(i, w, plan);
+  }
+
+  /// A vehicle that wants its next place leaves only with the place counted for it and a
+  /// path that reaches it; otherwise it stays where it is.
+  void plan_move(std::size_t i) {
+    const auto& v = vehicles_[i];
+    VehicleState w = v;
+    w.path.clear();
+    w.plan_blocked = false;
+    w.assignment = choose_place(v);
+    if (w.assignment != kNoStation) {
+      const PathQuery q = query_for(v, w.assignment);
+      const PathPlan plan = scratch_.astar->plan(yard_, q, *scratch_.table);
+      result_.expansions += plan.expansions;
+      if (plan.reached) {
+        SpaceTimeAStar::reserve(q, plan, *scratch_.table);
+        result_.next[i] = take_plan(i, w, plan);
+        return;
+      }
+      if (w.assignment < used_.size()) --used_[w.assignment];
+    }
+    w.assignment = kNoStation;
+    result_.next[i] = advance_vehicle(yard_, s_, w, kOffRoad);
+  }
+
+  VehicleState decide_unplanned(std::size_t i) const {
+    const auto& v = vehicles_[i];
+    if (roles_[i] != Role::stale) return follow_path(yard_, s_, v);
+    VehicleState w = v;  // its own agent decides it (VehicleAgent::decide); a placeholder
+    w.path.clear();
+    w.tick = k_;
+    w.plan_blocked = true;
+    return w;
+  }
+
+  const Yard& yard_;
+  const OrchestratedConfig& config_;
+  const Snapshot& s_;
+  const Tick k_;
+  const std::vector<VehicleState> vehicles_;
+  const std::array<StationKind, 4> order_;
+  std::vector<Role> roles_;
+  std::vector<int> used_;               ///< places taken or counted, by station
+  std::vector<int> wanted_;             ///< movers wanting each kind next, by kind
+  std::vector<std::int64_t> priority_;  ///< equation (1) of the vehicles planned, by index
+  PlannerScratch& scratch_;
+  TickPlan result_;
+};
+
+}  // namespace
+
+TickPlan plan_adaptive_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot) {
+  return AdaptivePlanner(yard, config, snapshot).run();
+}
+
+}  // namespace yard::core

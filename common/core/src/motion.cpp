@@ -1,0 +1,87 @@
+#include "yard/core/motion.hpp"
+
+#include "yard/core/station_rules.hpp"
+
+namespace yard::core {
+
+VehicleState advance_vehicle(const Yard& yard, const Snapshot& s, const VehicleState& v, Cell next) {
+  const Tick k = s.tick;
+  VehicleState out = v;
+  out.tick = k;
+  auto set_status = [&](VehicleStatus status, StationId station) {
+    if (status != out.status || station != out.station) out.status_since = k;
+    out.status = status;
+    out.station = station;
+  };
+  std::int16_t bay = -1;
+  if (v.status == VehicleStatus::at_gate && v.station < s.stations.size() &&
+      admits(s.stations[v.station], v.vehicle, &bay) && bay >= 0 &&
+      static_cast<std::size_t>(bay) < yard.station(v.station).bays.size()) {
+    const Station& station = yard.station(v.station);
+    out.cell = station.bays[static_cast<std::size_t>(bay)];
+    out.bay = bay;
+    out.task_done = false;
+    out.assignment = kNoStation;
+    out.entry_request = kNoStation;
+    out.path.clear();
+    out.plan_blocked = false;
+    VehicleStatus status = VehicleStatus::in_station;
+    if (station.kind == StationKind::parking) {
+      status = v.failed_inspection ? VehicleStatus::failed_inspection : VehicleStatus::parked;
+    }
+    set_status(status, v.station);
+    return out;
+  }
+  if (!next.on_grid()) {
+    if (is_on_road(v) && v.cell == yard.exit()) {
+      out.cell = kOffRoad;
+      out.path.clear();
+      out.entry_request = kNoStation;
+      out.assignment = kNoStation;
+      set_status(VehicleStatus::exited, kNoStation);
+    } else if (v.status == VehicleStatus::at_gate) {
+      out.plan_blocked = true;  // the station did not admit as planned: stay, re-plan
+    }
+    return out;
+  }
+  if (is_inside(v) || v.status == VehicleStatus::waiting_outside) {
+    out.task_done = false;
+    out.bay = -1;
+  }
+  out.cell = next;
+  StationId at = kNoStation;
+  if (out.assignment < yard.stations().size() && yard.station(out.assignment).gate == next) at = out.assignment;
+  set_status(at != kNoStation ? VehicleStatus::at_gate : VehicleStatus::driving, at);
+  return out;
+}
+
+void update_entry_request(const Yard& yard, VehicleState& v, Tick tick) {
+  StationId want = kNoStation;
+  if (v.assignment < yard.stations().size() && is_on_road(v)) {
+    const Cell gate = yard.station(v.assignment).gate;
+    if (v.cell == gate || (!v.path.empty() && v.path.front() == gate)) want = v.assignment;
+  }
+  if (want != v.entry_request) {
+    v.entry_request = want;
+    v.request_since = tick;
+  }
+}
+
+bool entering_now(const Snapshot& s, const VehicleState& v) {
+  return v.status == VehicleStatus::at_gate && v.station < s.stations.size() &&
+         admits(s.stations[v.station], v.vehicle);
+}
+
+VehicleState follow_path(const Yard& yard, const Snapshot& s, const VehicleState& v) {
+  VehicleState w = v;
+  Cell next = is_on_road(v) ? v.cell : kOffRoad;
+  if (!w.path.empty()) {
+    next = w.path.front();
+    w.path.erase(w.path.begin());
+  }
+  VehicleState out = advance_vehicle(yard, s, w, next);
+  update_entry_request(yard, out, s.tick);
+  return out;
+}
+
+}  // namespace yard::core

@@ -1,0 +1,106 @@
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+#include "../support/test_yards.hpp"
+#include "../support/trace_checker.hpp"
+#include "yard/core/adaptive.hpp"
+#include "yard/sim/run.hpp"
+
+using namespace yard;
+
+namespace {
+
+/// The corridor yard with one parking bay instead of two (its exit a dead-end road cell
+/// beside it): roads two-way everywhere and almost nowhere to wait.
+core::Yard corridor_one_parking_bay() {
+  std::string text = test::kCorridorYard;
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("#LL#PP#DD###", "#LL#P.#DD###");
+  replace("kind: parking, symbol: P, capacity: 2, gate: [4, 4], exit: [5, 4]",
+          "kind: parking, symbol: P, capacity: 1, gate: [4, 4], exit: [5, 5]");
+  return config::load_yard_text(text, "corridor-one-parking.yaml");
+}
+
+/// Runs the adaptive policy and checks that it ends with every vehicle served: no failure,
+/// no gridlock, no collision, a valid trace.
+void check_completes(const core::Yard& yard, std::uint32_t demand, std::uint64_t seed) {
+  sim::RunOptions options;
+  options.world.policy = core::PolicyKind::adaptive;
+  options.world.seed = seed;
+  options.world.demand = demand;
+  std::stringstream trace;
+  options.trace = &trace;
+  const auto s = sim::run_in_process(yard, options);
+  const auto report = test::check_trace(trace);
+  INFO(yard.name() << " demand " << demand << " seed " << seed << ": " << sim::to_string(s.result) << " " << s.cause);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v);
+  CHECK(s.result == sim::RunResult::completed);
+  CHECK(report.violation_count == 0);
+  CHECK(s.collisions == 0);
+  CHECK(s.capacity_violations == 0);
+  CHECK(s.illegal_moves == 0);
+  CHECK(s.exited + s.failed_inspections == s.arrivals);
+}
+
+}  // namespace
+
+TEST_CASE("adaptive task order: loosest bound first, loading last", "[core][adaptive]") {
+  // small: inspection 10 bays / 10 min = 60/h, cleaning 10 / 20 min = 30/h, charging 14 / 60 min.
+  const auto order = core::adaptive_task_order(test::preset("small"));
+  CHECK(order == std::array{core::StationKind::inspection, core::StationKind::cleaning, core::StationKind::charging,
+                            core::StationKind::loading});
+  // corridor: 2 bays of each, and a second charging station: cleaning and loading tie at
+  // 6/h, inspection 12/h, charging 4/h.
+  const auto corridor = core::adaptive_task_order(test::corridor_yard());
+  CHECK(corridor == std::array{core::StationKind::inspection, core::StationKind::cleaning, core::StationKind::charging,
+                               core::StationKind::loading});
+  CHECK(core::next_task_kind(order, core::kAllTasks) == core::StationKind::inspection);
+  CHECK(core::next_task_kind(order, core::task_bit(core::StationKind::loading)) == core::StationKind::loading);
+  CHECK_FALSE(core::next_task_kind(order, 0).has_value());
+}
+
+TEST_CASE("adaptive serves every vehicle of an overloaded two-way yard", "[sim][adaptive]") {
+  // Demand 40 is ten times the corridor's charging bound of 4 vehicles/h.
+  const auto corridor = test::corridor_yard();
+  for (std::uint32_t demand : {10U, 40U}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) check_completes(corridor, demand, seed);
+  }
+  check_completes(corridor_one_parking_bay(), 30, 1);
+}
+
+TEST_CASE("adaptive serves every vehicle of the presets above their bound", "[sim][adaptive]") {
+  check_completes(test::preset("small"), 140, 1);  // 28 arrivals/h against a bound of 14
+}
+
+/// Every demand and seed of `yards` at each demand of `demands`.
+template <typename Yards>
+void check_all(const Yards& yards, std::initializer_list<std::uint32_t> demands, std::uint64_t first_seed,
+               std::uint64_t seeds) {
+  for (const core::Yard& yard : yards) {
+    for (std::uint32_t demand : demands) {
+      for (std::uint64_t seed = first_seed; seed < first_seed + seeds; ++seed) check_completes(yard, demand, seed);
+    }
+  }
+}
+
+TEST_CASE("adaptive never fails: two-way yards with little parking, presets far above their bound",
+          "[sim][adaptive][slow]") {
+  check_all(std::array{test::corridor_yard(), corridor_one_parking_bay()}, {20U, 60U}, 10, 4);
+  check_completes(test::preset("small"), 250, 10);
+  check_completes(test::preset("medium"), 225, 10);
+}
+
+TEST_CASE("adaptive never fails, many seeds", "[sim][adaptive][full]") {
+  check_all(std::array{test::corridor_yard(), corridor_one_parking_bay()}, {5U, 20U, 60U}, 100, 20);
+  check_all(std::array{test::preset("small")}, {100U, 250U}, 100, 4);
+  check_all(std::array{test::preset("medium")}, {225U}, 100, 4);
+  check_all(std::array{test::preset("large")}, {340U}, 100, 4);
+}
