@@ -133,8 +133,14 @@ foreach(backend IN ITEMS cyclonedds fastdds)
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/equivalence.sh
                        $<TARGET_FILE:yardsim> ${backend} ${PROJECT_SOURCE_DIR}/deploy/dds/${backend}-loopback.xml
                        small 60 ${policy} 7)
+      # The adaptive run stays out of the sanitizer build ("slow"): the other two already take
+      # every backend call under it, and the policy's own tests run there.
+      set(equivalence_labels transport)
+      if(policy STREQUAL "adaptive")
+        set(equivalence_labels "transport;slow")
+      endif()
       set_tests_properties("transport: ${backend} run equals in-process run, small ${policy}" PROPERTIES
-        ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${vendor_asan}" TIMEOUT 600 LABELS transport)
+        ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${vendor_asan}" TIMEOUT 600 LABELS "${equivalence_labels}")
       math(EXPR domain "${domain} + 1")
     endforeach()
   endif()

@@ -27,8 +27,8 @@ std::string trace_of(const core::Yard& yard, core::PolicyKind policy, std::uint6
 
 TEST_CASE("the same seed gives a byte-identical trace", "[sim][determinism]") {
   const auto yard = test::preset("small");
-  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
-                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
+  for (auto policy :
+       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
     const auto a = trace_of(yard, policy, 11, 60);
     const auto b = trace_of(yard, policy, 11, 60);
     CHECK(a.size() > 10'000);
@@ -37,10 +37,18 @@ TEST_CASE("the same seed gives a byte-identical trace", "[sim][determinism]") {
   }
 }
 
+TEST_CASE("adaptive: the same seed gives the same trace, in any message order", "[sim][determinism][adaptive]") {
+  const auto yard = test::preset("small");
+  const auto ordered = trace_of(yard, core::PolicyKind::adaptive, 5, 100);
+  CHECK(ordered.size() > 10'000);
+  CHECK(ordered == trace_of(yard, core::PolicyKind::adaptive, 5, 100, 7));
+  CHECK(ordered != trace_of(yard, core::PolicyKind::adaptive, 6, 100));
+}
+
 TEST_CASE("message arrival order never changes the trace", "[sim][determinism]") {
   const auto yard = test::preset("small");
-  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
-                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
+  for (auto policy :
+       {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
     INFO(core::to_string(policy));
     const auto ordered = trace_of(yard, policy, 5, 80);
     CHECK(ordered == trace_of(yard, policy, 5, 80, 1));

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <span>
 #include <sstream>
 
 #include "../support/test_yards.hpp"
@@ -10,10 +12,13 @@ using namespace yard;
 
 namespace {
 
-void check_runs(const std::string& yard_name, std::uint32_t demand, std::uint64_t first_seed, std::uint64_t seeds) {
+constexpr std::array kEveryPolicy{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                                  core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
+
+void check_runs(const std::string& yard_name, std::uint32_t demand, std::uint64_t first_seed, std::uint64_t seeds,
+                std::span<const core::PolicyKind> policies = kEveryPolicy) {
   const auto yard = test::preset(yard_name);
-  for (auto policy : {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
-                      core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive}) {
+  for (auto policy : policies) {
     for (std::uint64_t seed = first_seed; seed < first_seed + seeds; ++seed) {
       sim::RunOptions options;
       options.world.policy = policy;
@@ -43,7 +48,8 @@ void check_runs(const std::string& yard_name, std::uint32_t demand, std::uint64_
 }  // namespace
 
 TEST_CASE("invariants hold on the small yard, both policies", "[sim][invariants]") {
-  check_runs("small", 80, 1, 3);
+  // The paper's policies and metering here; adaptive has its own tests (tests/core/test_adaptive.cpp).
+  check_runs("small", 80, 1, 3, std::span(kEveryPolicy).first(3));
 }
 
 TEST_CASE("invariants hold on every preset at every demand, many seeds", "[sim][invariants][slow]") {

@@ -30,6 +30,8 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"; pkill -P $$ 2>/dev/null || true' EXIT
 export YARD_BIN=$build
 stalls() { grep -o '"stalled_ticks":[0-9]*' "$dir/summary.json" | cut -d: -f2; }
+# The paced cases: the small yard at 60 in five hours, 11,754 ticks with the drain (53 s at 500x).
+paced=(--yard small --demand 60 --policy orchestrated --seed 8)
 case $case_name in
   equal-*)
     # The arrival rate of the small yard at 60 over a 150-minute window, then the drain: the
@@ -111,7 +113,7 @@ PY
     # cores (1.5 ms over Cyclone alone), too close to the 4.5 ms of 500x. A host that falls behind that way stays behind, its vehicles hold
     # for good and the yard gridlocks: CI saw it over mixed vendors (docs/reliability.md).
     start=$(date +%s)
-    "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 3 --vendor cyclonedds \
+    "$src/deploy/run-local.sh" "${paced[@]}" --hosts 3 --vendor cyclonedds \
       --pace 500 --slow "0.05 20" --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
     "$build/tests/trace-check" "$dir/paced.jsonl"
     grep -h "stalled .* time(s)" "$dir/logs/agent-0.log"
@@ -134,7 +136,7 @@ PY
     # the other are still stopped.
     if [ "$case_name" = restarted ]; then hosts=3 killed_hosts="1"; else hosts=6 killed_hosts="1 2"; fi
     start=$(date +%s)
-    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts $hosts \
+    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" "${paced[@]}" --hosts $hosts \
       --pace 500 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
     launcher=$!
     sleep 18
@@ -176,7 +178,7 @@ PY
     ;;
   stations-restarted)
     start=$(date +%s)
-    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" --yard small --demand 60 --policy orchestrated --seed 8 --hosts 2 \
+    YARD_STOP_AFTER=1 "$src/deploy/run-local.sh" "${paced[@]}" --hosts 2 \
       --pace 500 --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json" &
     launcher=$!
     sleep 18
