@@ -206,13 +206,15 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
 endif()
 
 # Across machines: four hosts made of network namespaces joined by veth, per vendor and profile.
+# Each test makes namespaces of its own, so they run beside other tests; one at a time among
+# themselves, since each starts five DDS processes.
 foreach(vendor IN ITEMS cyclonedds fastdds)
   if((vendor STREQUAL "cyclonedds" AND YARD_WITH_CYCLONEDDS) OR (vendor STREQUAL "fastdds" AND YARD_WITH_FASTDDS))
     foreach(kind IN ITEMS lan unicast)
       add_test(NAME "hosts: ${vendor} ${kind} profile across namespace hosts"
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/hosts.sh ${vendor} ${kind} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
       set_tests_properties("hosts: ${vendor} ${kind} profile across namespace hosts" PROPERTIES
-        ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;hosts" RUN_SERIAL TRUE)
+        ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;hosts" RESOURCE_LOCK namespace_hosts)
     endforeach()
   endif()
 endforeach()

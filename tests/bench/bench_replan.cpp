@@ -7,6 +7,8 @@
 
 #include "recorded_run.hpp"
 #include "yard/config/yard_file.hpp"
+#include "yard/core/adaptive.hpp"
+#include "yard/core/station_rules.hpp"
 
 namespace {
 
@@ -80,6 +82,68 @@ void BM_FullReplanEveryTick(benchmark::State& state) {
   state.counters["max_us"] = micros.back();
 }
 BENCHMARK(BM_FullReplanEveryTick)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// The adaptive policy on the snapshots of its own run (large yard, 340): every tick as the
+/// run planned it, and the same ticks with one vehicle on the road blocked, which makes it
+/// re-plan every vehicle on the road.
+struct RecordedAdaptive {
+  core::Yard yard = config::load_yard_file(config::resolve_yard_path("large"));
+  std::vector<core::Snapshot> snapshots;
+  RecordedAdaptive() {
+    sim::WorldConfig c;
+    c.demand = 340;
+    c.seed = 1;
+    c.policy = core::PolicyKind::adaptive;
+    snapshots = bench::record_snapshots(yard, c);
+  }
+};
+
+const RecordedAdaptive& recorded_adaptive() {
+  static const RecordedAdaptive r;
+  return r;
+}
+
+core::Snapshot blocking_one_on_the_road(core::Snapshot s) {
+  for (auto& v : s.vehicles) {
+    if (core::is_on_road(v)) {
+      v.plan_blocked = true;
+      break;
+    }
+  }
+  return s;
+}
+
+void adaptive_every_tick(benchmark::State& state, bool blocked) {
+  const auto& r = recorded_adaptive();
+  const core::OrchestratedConfig config;
+  std::vector<double> micros;
+  for (auto _ : state) {
+    micros.clear();
+    for (const auto& recorded : r.snapshots) {
+      const core::Snapshot s = blocked ? blocking_one_on_the_road(recorded) : recorded;
+      const auto start = std::chrono::steady_clock::now();
+      auto plan = core::plan_adaptive_tick(r.yard, config, s);
+      benchmark::DoNotOptimize(plan);
+      micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  std::sort(micros.begin(), micros.end());
+  auto at = [&](double q) { return micros[static_cast<std::size_t>(q * static_cast<double>(micros.size() - 1))]; };
+  state.counters["ticks"] = static_cast<double>(micros.size());
+  state.counters["p50_us"] = at(0.50);
+  state.counters["p99_us"] = at(0.99);
+  state.counters["max_us"] = micros.back();
+}
+
+void BM_AdaptiveEveryTick(benchmark::State& state) {
+  adaptive_every_tick(state, false);
+}
+BENCHMARK(BM_AdaptiveEveryTick)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_AdaptiveEveryTickRoadReplanned(benchmark::State& state) {
+  adaptive_every_tick(state, true);
+}
+BENCHMARK(BM_AdaptiveEveryTickRoadReplanned)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -68,7 +68,7 @@ TEST_CASE("adaptive task order: loosest bound first, loading last", "[core][adap
 }
 
 TEST_CASE("adaptive serves every vehicle of an overloaded two-way yard", "[sim][adaptive]") {
-  // Demand 40 is ten times the corridor's charging bound of 4 vehicles/h.
+  // The corridor's bound is charging's 4 vehicles/h: demand 40 in five hours is twice that.
   const auto corridor = test::corridor_yard();
   for (std::uint32_t demand : {10U, 40U}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) check_completes(corridor, demand, seed);

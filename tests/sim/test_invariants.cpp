@@ -53,10 +53,16 @@ TEST_CASE("invariants hold on the small yard, both policies", "[sim][invariants]
 }
 
 TEST_CASE("invariants hold on every preset at every demand, many seeds", "[sim][invariants][slow]") {
-  check_runs("small", 60, 100, 4);
-  check_runs("small", 100, 100, 4);
-  check_runs("medium", 160, 100, 3);
-  check_runs("medium", 225, 100, 3);
-  check_runs("large", 225, 100, 2);
-  check_runs("large", 340, 100, 2);
+  const auto paper = std::span(kEveryPolicy).first(3);
+  check_runs("small", 60, 100, 4, paper);
+  check_runs("small", 100, 100, 4, paper);
+  check_runs("medium", 160, 100, 3, paper);
+  check_runs("medium", 225, 100, 3, paper);
+  check_runs("large", 225, 100, 2, paper);
+  check_runs("large", 340, 100, 2, paper);
+  // Adaptive at the light and middle demands; tests/core/test_adaptive.cpp takes it above the bound.
+  const auto adaptive = std::span(kEveryPolicy).last(1);
+  check_runs("small", 60, 100, 2, adaptive);
+  check_runs("medium", 160, 100, 1, adaptive);
+  check_runs("large", 225, 100, 1, adaptive);
 }
