@@ -18,5 +18,7 @@ if ((${#missing[@]})); then
   apt-get update -q >/dev/null
   apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
 fi
+# ccache keys on paths relative to the checkout, so that a clone elsewhere reuses the objects.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DYARD_WARNINGS_AS_ERRORS=ON "$@" >/dev/null
 cmake --build build -j2
