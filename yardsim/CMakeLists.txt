@@ -8,6 +8,7 @@ add_library(yard_sim STATIC
   src/summary.cpp
   src/trace.cpp
   src/world.cpp
+  src/world_metrics.cpp
   src/world_peers.cpp
 )
 add_library(yard::sim ALIAS yard_sim)

@@ -32,7 +32,7 @@ core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snap
                                         const PolicyOptions& options, const core::TickPlan* shared_plan,
                                         const core::IsolatedView* shared_view) {
   // Nobody heard this vehicle's last state in time, so everyone plans around where it may
-  // be; it keeps to that by holding still (the stale-peer rule, docs/design.md §5).
+  // be; it keeps to that by holding still (the stale-peer rule, docs/design.md, section 5).
   if (state_ && core::is_stale(snapshot, id_)) return hold(yard, snapshot);
   core::VehicleState next;
   if (plans_jointly(options.policy)) {

@@ -44,6 +44,16 @@ const Recorded& recorded() {
   return r;
 }
 
+/// Counters of the per-tick plan times in `micros`: how many, p50, p99 and the longest.
+void report_percentiles(benchmark::State& state, std::vector<double> micros) {
+  std::sort(micros.begin(), micros.end());
+  auto at = [&](double q) { return micros[static_cast<std::size_t>(q * static_cast<double>(micros.size() - 1))]; };
+  state.counters["ticks"] = static_cast<double>(micros.size());
+  state.counters["p50_us"] = at(0.50);
+  state.counters["p99_us"] = at(0.99);
+  state.counters["max_us"] = micros.back();
+}
+
 void BM_FullReplanBusiestTick(benchmark::State& state) {
   const auto& r = recorded();
   const core::OrchestratedConfig config;
@@ -74,12 +84,7 @@ void BM_FullReplanEveryTick(benchmark::State& state) {
       micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     }
   }
-  std::sort(micros.begin(), micros.end());
-  auto at = [&](double q) { return micros[static_cast<std::size_t>(q * static_cast<double>(micros.size() - 1))]; };
-  state.counters["ticks"] = static_cast<double>(micros.size());
-  state.counters["p50_us"] = at(0.50);
-  state.counters["p99_us"] = at(0.99);
-  state.counters["max_us"] = micros.back();
+  report_percentiles(state, micros);
 }
 BENCHMARK(BM_FullReplanEveryTick)->Unit(benchmark::kMillisecond)->Iterations(1);
 
@@ -127,12 +132,7 @@ void adaptive_every_tick(benchmark::State& state, bool blocked) {
       micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     }
   }
-  std::sort(micros.begin(), micros.end());
-  auto at = [&](double q) { return micros[static_cast<std::size_t>(q * static_cast<double>(micros.size() - 1))]; };
-  state.counters["ticks"] = static_cast<double>(micros.size());
-  state.counters["p50_us"] = at(0.50);
-  state.counters["p99_us"] = at(0.99);
-  state.counters["max_us"] = micros.back();
+  report_percentiles(state, micros);
 }
 
 void BM_AdaptiveEveryTick(benchmark::State& state) {

@@ -1,4 +1,4 @@
-// The stale-peer rule of paced runs (docs/design.md §5): a vehicle whose state of tick k-1 has not
+// The stale-peer rule of paced runs (docs/design.md, section 5): a vehicle whose state of tick k-1 has not
 // reached the world when tick k opens is listed as stale; everyone plans around every cell
 // it could be in and it holds still. Throughput may fall; safety may not.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Validation of received samples (docs/design.md §5 "Faults"): every bad sample is dropped and
+// Validation of received samples (docs/design.md, section 5 "Faults"): every bad sample is dropped and
 // counted by reason, and a hostile participant in a live run changes nothing.
 #include <catch2/catch.hpp>
 

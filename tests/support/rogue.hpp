@@ -1,6 +1,6 @@
 #pragma once
 /// A hostile participant for tests: publishes, over its own Bus, what a buggy or malicious
-/// participant could put on the wire during a live run (docs/design.md §5 "Faults"): teleports,
+/// participant could put on the wire during a live run (docs/design.md, section 5 "Faults"): teleports,
 /// another vehicle's id, garbage paths, wrong-run and future samples, unknown ids, and
 /// claims on vehicles and names that others hold. Every kind targets one validation reason.
 /// Not thread-safe.

@@ -1,4 +1,4 @@
-// trace-check FILE...: checks yardsim traces against the rules of docs/design.md §6; exit 1 on any
+// trace-check FILE...: checks yardsim traces against the rules of docs/design.md, section 6; exit 1 on any
 // violation. A test aid and an example of reading the trace from outside.
 #include <fstream>
 #include <iostream>

@@ -1,5 +1,5 @@
 #pragma once
-// Reads a JSON-lines trace and checks it against the rules of docs/design.md §6, using only what
+// Reads a JSON-lines trace and checks it against the rules of docs/design.md, section 6, using only what
 // the trace itself says (its header carries the map and stations), as an outside tool would.
 
 #include <istream>

@@ -112,7 +112,7 @@ RunSummary run_world(const core::Yard& yard, const RunOptions& options) {
     while (!(over = world.try_end_tick(k))) {
       report_incidents();
       // Paced, the clock opens the next tick whether or not this one is complete; whoever is
-      // late is stale in it (the stale-peer rule, docs/design.md §5).
+      // late is stale in it (the stale-peer rule, docs/design.md, section 5).
       if (config.paced && Clock::now() >= due(options.pace, started, k + 1)) break;
       opened.erase(opened.begin(), opened.lower_bound(world.oldest_open_tick()));
       const core::Tick open_tick = opened.empty() ? k : opened.begin()->first;

@@ -448,24 +448,6 @@ bool World::end_one_tick(core::Tick k) {
   return over_;
 }
 
-void World::measure_bottleneck(core::Tick k, const std::vector<core::VehicleState>& states) {
-  const core::StationKind kind = summary_.bottleneck;
-  auto in_bottleneck = [&](const core::VehicleState& v) {
-    return core::is_inside(v) && v.station < yard_.stations().size() && yard_.station(v.station).kind == kind;
-  };
-  int taken = 0;
-  int working = 0;
-  for (const auto& s : states) {
-    if (!in_bottleneck(s)) continue;
-    ++taken;
-    if (!s.task_done) ++working;
-    const auto& record = vehicles_[s.vehicle];
-    if (!record.has_last || !in_bottleneck(record.last) || record.last.station != s.station) bottleneck_last_start_ = k;
-  }
-  if (bottleneck_full_since_ < 0 && taken >= yard_.capacity_of(kind)) bottleneck_full_since_ = k;
-  if (bottleneck_full_since_ >= 0) bottleneck_working_.push_back(working);
-}
-
 void World::finish(core::Tick k) {
   sent_ = SentEvents{};
   sent_.tick.tick = k + 1;

@@ -1,6 +1,6 @@
 // World's view of the other participants: which hosts joined and how far each has got,
 // whose states are missing, and the vehicles it stops and holds for a host gone silent
-// (paced runs, docs/design.md §5 stale-peer rule). The rest of World is in world.cpp.
+// (paced runs, docs/design.md, section 5 stale-peer rule). The rest of World is in world.cpp.
 #include <algorithm>
 #include <stdexcept>
 

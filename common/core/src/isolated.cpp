@@ -41,7 +41,7 @@ IsolatedView::IsolatedView(const Yard& yard, const Snapshot& snapshot)
     if (is_stale(snapshot, v.vehicle)) continue;
     if (is_on_road(v) && yard.contains(v.cell)) occupied_[static_cast<std::size_t>(yard.index(v.cell))] = v.vehicle;
   }
-  // The stale-peer rule (docs/design.md §5): a stale vehicle may be on any cell it could have reached.
+  // The stale-peer rule (docs/design.md, section 5): a stale vehicle may be on any cell it could have reached.
   for (const auto& v : snapshot.vehicles) {
     if (!is_stale(snapshot, v.vehicle)) continue;
     for (int cell : stale_cells(yard, v)) occupied_[static_cast<std::size_t>(cell)] = v.vehicle;

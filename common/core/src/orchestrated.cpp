@@ -124,7 +124,7 @@ TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Sna
     else
       table.reserve(yard.index(v.cell), k - 1, v.vehicle);
   }
-  // The stale-peer rule (docs/design.md §5): every cell a stale vehicle may be in is taken for good.
+  // The stale-peer rule (docs/design.md, section 5): every cell a stale vehicle may be in is taken for good.
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     if (!stale[i]) continue;
     for (int cell : stale_cells(yard, vehicles[i])) table.hold(cell, k - 1, vehicles[i].vehicle);

@@ -49,7 +49,7 @@ struct RunSummary {
   /// Bus; see transport::DriveOptions::resend). Runs in processes only.
   std::uint64_t stalled_ticks = 0;
   /// Paced runs: vehicle-ticks listed as stale (a vehicle whose state of k-1 had not reached
-  /// the world when tick k opened, planned around by everyone; docs/design.md §5). 0 in lockstep.
+  /// the world when tick k opened, planned around by everyone; docs/design.md, section 5). 0 in lockstep.
   std::uint64_t stale_vehicle_ticks = 0;
   /// Paced runs: vehicles declared stopped because their agent fell silent, and how many of
   /// those were heard from again (a restarted host recovered them). See World::stop_silent.

@@ -1,5 +1,5 @@
 #pragma once
-/// The trace (docs/design.md §6, docs/trace-format.md): JSON lines that outside tools check.
+/// The trace (docs/design.md, section 6, docs/trace-format.md): JSON lines that outside tools check.
 /// Writes to a stream the caller owns; not thread-safe.
 
 #include <ostream>

@@ -36,7 +36,7 @@ struct WorldConfig {
   std::uint32_t participants = 2;
   /// Ticks open on the clock (yardsim run --pace), not when everyone has decided: a tick may
   /// begin before the one before it is complete, and the vehicles whose states are missing
-  /// then are listed as stale in the Tick (the stale-peer rule, docs/design.md §5). Ground truth is
+  /// then are listed as stale in the Tick (the stale-peer rule, docs/design.md, section 5). Ground truth is
   /// still checked tick by tick, in order, once every state of a tick is in; hosts need not
   /// acknowledge ticks.
   bool paced = false;

@@ -1,6 +1,6 @@
 #pragma once
 /// Domain messages: the only things agents, stations and the world exchange. Each mirrors
-/// one topic of idl/yard.idl (docs/design.md §5); transport backends convert them to and from their
+/// one topic of idl/yard.idl (docs/design.md, section 5); transport backends convert them to and from their
 /// vendor's generated types. Plain values: copy freely, no thread-safety concerns.
 
 #include <cstdint>
@@ -88,7 +88,7 @@ struct TickMessage {
   /// Paced runs only (empty in lockstep): vehicles whose state of tick-1 had not reached the
   /// world when it opened this tick, ascending. Their states of tick-1 are not used by
   /// anyone; every participant plans around where they could be instead (the stale-peer
-  /// rule, docs/design.md §5), and each of them holds still for this tick.
+  /// rule, docs/design.md, section 5), and each of them holds still for this tick.
   std::vector<VehicleId> stale;
   /// Paced runs only: stations whose status of tick-1 had not reached the world when it
   /// opened this tick, ascending. Everyone deciding this tick uses the station's last agreed
@@ -147,7 +147,7 @@ enum class ParticipantRole : std::uint8_t { world = 0, stations = 1, vehicles = 
 /// Published by every station and vehicle-agent host (key: name) when it joins (tick -1) and
 /// after it has decided each tick, so that the world paces the lockstep by every host - also
 /// one whose vehicles have not arrived yet - and can name a host that is missing.
-/// (An addition to docs/design.md §5; see docs/protocol.md.)
+/// (An addition to docs/design.md, section 5; see docs/protocol.md.)
 struct ParticipantStatus {
   std::string name;  ///< unique per host, e.g. "vehicles 0-31", "stations"
   ParticipantRole role = ParticipantRole::vehicles;

@@ -1,5 +1,5 @@
 #pragma once
-/// Receive side of the lockstep tick protocol (docs/design.md §5): buffers what a Bus delivers by
+/// Receive side of the lockstep tick protocol (docs/design.md, section 5): buffers what a Bus delivers by
 /// tick, so that a participant deciding tick k reads exactly the states of k-1 and the
 /// events of k, whatever order they arrived in. Not thread-safe; one per participant.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Checks every received sample before it may reach planning (docs/design.md §5 "Faults"): it must
+/// Checks every received sample before it may reach planning (docs/design.md, section 5 "Faults"): it must
 /// belong to this run, come from the participant that serves its key, name a vehicle and a
 /// station that exist, keep its cells on the grid and on the road, move no farther than one
 /// step from the vehicle's accepted state of the tick before, carry a contiguous path, keep
