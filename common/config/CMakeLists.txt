@@ -7,4 +7,4 @@ target_include_directories(yard_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_link_libraries(yard_config PUBLIC yard::core PRIVATE yaml-cpp yard_warnings)
 target_compile_definitions(yard_config PRIVATE
   YARD_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/deploy/yards"
-  YARD_INSTALL_PRESET_DIR="${CMAKE_INSTALL_PREFIX}/share/yardmesh/yards")
+  YARD_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/yardmesh/yards")

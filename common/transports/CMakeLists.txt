@@ -10,7 +10,8 @@ target_link_libraries(yard_transports PUBLIC yard::transport PRIVATE ${CMAKE_DL_
 target_compile_definitions(yard_transports PRIVATE
   YARD_PLUGIN_BUILD_ID="${YARD_PLUGIN_BUILD_ID}"
   YARD_PLUGIN_BUILD_DIR="${YARD_PLUGIN_BUILD_DIR}"
-  YARD_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${YARD_PLUGIN_INSTALL_DIR}")
+  YARD_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${YARD_PLUGIN_INSTALL_DIR}"
+  YARD_PLUGIN_RELATIVE_DIR="${YARD_PLUGIN_INSTALL_DIR}")
 foreach(vendor IN ITEMS cyclonedds fastdds)
   string(TOUPPER ${vendor} upper)
   if(YARD_WITH_${upper})

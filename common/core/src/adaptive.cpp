@@ -46,7 +46,7 @@ enum class Role : std::uint8_t {
 /// One tick of the adaptive plan. Members are the planner's state for that tick only.
 class AdaptivePlanner {
  public:
-  AdaptivePlanner(const Yard& yard, const OrchestratedConfig& config, const Snapshot& s)
+  AdaptivePlanner(const Yard& yard, const OrchestratedConfig& config, const Snapshot& s, PlannerScratch& scratch)
       : yard_(yard),
         config_(config),
         s_(s),
@@ -57,7 +57,7 @@ class AdaptivePlanner {
         used_(yard.stations().size(), 0),
         wanted_(kStationKindCount, 0),
         priority_(vehicles_.size(), 0),
-        scratch_(thread_scratch(yard, config.horizon)) {
+        scratch_(scratch) {
     result_.snapshot_hash = hash(s);
     result_.next.resize(vehicles_.size());
   }
@@ -71,6 +71,7 @@ class AdaptivePlanner {
       return std::move(result_);
     }
     result_.replanned = true;
+    scratch_.prepare(yard_, config_.horizon);
     count_places();
     reserve_the_road();
     for (std::size_t i : by_priority(Role::road)) plan_on_road(i);
@@ -232,23 +233,10 @@ class AdaptivePlanner {
 
   /// Sets `w`'s path from `plan` and moves it to its first cell.
   VehicleState take_plan(std::size_t i, VehicleState w, const PathPlan& plan) {
-    const auto& v = vehicles_[i];
     w.priority_micro = priority_[i];
     w.plan_hash = result_.snapshot_hash;
-    w.path.clear();
-    Cell next = is_on_road(v) ? v.cell : kOffRoad;
-    for (std::size_t c = 0; c < plan.cells.size(); ++c) {
-      const Cell cell = plan.cells[c] >= 0 ? yard_.cell(plan.cells[c]) : kOffRoad;
-      if (c == 0)
-        next = cell;
-      else
-        w.path.push_back(cell);
-    }
-    w.plan_blocked = !plan.reached;
-    VehicleState out = advance_vehicle(yard_, s_, w, next);
-    update_entry_request(yard_, out, k_);
     ++result_.planned;
-    return out;
+    return take_planned_path(yard_, s_, vehicles_[i], std::move(w), plan);
   }
 
   /// A vehicle on the road planned anew. Its place stays counted for it; one that has none
@@ -325,8 +313,13 @@ class AdaptivePlanner {
 
 }  // namespace
 
+TickPlan plan_adaptive_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot,
+                            PlannerScratch& scratch) {
+  return AdaptivePlanner(yard, config, snapshot, scratch).run();
+}
+
 TickPlan plan_adaptive_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot) {
-  return AdaptivePlanner(yard, config, snapshot).run();
+  return plan_adaptive_tick(yard, config, snapshot, thread_scratch());
 }
 
 }  // namespace yard::core

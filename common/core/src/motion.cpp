@@ -84,4 +84,21 @@ VehicleState follow_path(const Yard& yard, const Snapshot& s, const VehicleState
   return out;
 }
 
+VehicleState take_planned_path(const Yard& yard, const Snapshot& s, const VehicleState& current, VehicleState planned,
+                               const PathPlan& plan) {
+  planned.path.clear();
+  Cell next = is_on_road(current) ? current.cell : kOffRoad;
+  for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+    const Cell cell = plan.cells[c] >= 0 ? yard.cell(plan.cells[c]) : kOffRoad;
+    if (c == 0)
+      next = cell;
+    else
+      planned.path.push_back(cell);
+  }
+  planned.plan_blocked = !plan.reached;
+  VehicleState out = advance_vehicle(yard, s, planned, next);
+  update_entry_request(yard, out, s.tick);
+  return out;
+}
+
 }  // namespace yard::core

@@ -200,13 +200,16 @@ void SpaceTimeAStar::reserve(const PathQuery& q, const PathPlan& plan, Reservati
   if (ends_on_road && last_cell >= 0) table.hold(last_cell, last_tick, q.vehicle);
 }
 
-PlannerScratch& thread_scratch(const Yard& yard, Tick horizon) {
-  thread_local PlannerScratch scratch;
-  if (!scratch.astar || scratch.astar->cell_count() != yard.cell_count() || scratch.astar->max_horizon() != horizon) {
-    scratch.table = std::make_unique<ReservationTable>(yard.cell_count());
-    scratch.astar = std::make_unique<SpaceTimeAStar>(yard.cell_count(), horizon);
+void PlannerScratch::prepare(const Yard& yard, Tick horizon) {
+  if (!astar || astar->cell_count() != yard.cell_count() || astar->max_horizon() != horizon) {
+    table = std::make_unique<ReservationTable>(yard.cell_count());
+    astar = std::make_unique<SpaceTimeAStar>(yard.cell_count(), horizon);
   }
-  scratch.table->clear();
+  table->clear();
+}
+
+PlannerScratch& thread_scratch() {
+  thread_local PlannerScratch scratch;
   return scratch;
 }
 

@@ -17,9 +17,10 @@ add_custom_command(
   COMMENT "fastddsgen idl/yard.idl"
   VERBATIM)
 
-# The generated code is compiled without the project's warning flags.
+# The generated code is vendor code: compiled without the project's warning flags, and its
+# headers are system headers to whoever includes them.
 add_library(yard_idl_fastdds OBJECT ${generated}/yard.cxx ${generated}/yardPubSubTypes.cxx)
-target_include_directories(yard_idl_fastdds PUBLIC ${generated})
+target_include_directories(yard_idl_fastdds SYSTEM PUBLIC ${generated})
 target_link_libraries(yard_idl_fastdds PUBLIC fastrtps fastcdr)
 set_target_properties(yard_idl_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -30,6 +31,4 @@ add_library(yard_transport_fastdds STATIC
 add_library(yard::transport_fastdds ALIAS yard_transport_fastdds)
 target_include_directories(yard_transport_fastdds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(yard_transport_fastdds PUBLIC yard::transport PRIVATE yard_idl_fastdds fastrtps fastcdr yard_warnings)
-# Vendor headers use implicit conversions throughout; check only our own code for them.
-target_compile_options(yard_transport_fastdds PRIVATE -Wno-conversion -Wno-shadow)
 add_subdirectory(plugin)

@@ -10,37 +10,11 @@
 #include <type_traits>
 #include <vector>
 
+#include "yard/core/hash.hpp"
+#include "yard/transport/topics.hpp"
+
 namespace yard::transport {
 namespace {
-
-constexpr const char* kTopics[] = {"RunConfig",         "Tick",         "Arrival",       "TaskCompletion",
-                                   "InspectionFailure", "VehicleState", "StationStatus", "ParticipantStatus"};
-
-// The wire name of each sample type, for per-topic drop rates.
-constexpr const char* topic_name(const core::RunConfig*) {
-  return "RunConfig";
-}
-constexpr const char* topic_name(const core::TickMessage*) {
-  return "Tick";
-}
-constexpr const char* topic_name(const core::Arrival*) {
-  return "Arrival";
-}
-constexpr const char* topic_name(const core::TaskCompletion*) {
-  return "TaskCompletion";
-}
-constexpr const char* topic_name(const core::InspectionFailure*) {
-  return "InspectionFailure";
-}
-constexpr const char* topic_name(const core::VehicleState*) {
-  return "VehicleState";
-}
-constexpr const char* topic_name(const core::StationStatus*) {
-  return "StationStatus";
-}
-constexpr const char* topic_name(const core::ParticipantStatus*) {
-  return "ParticipantStatus";
-}
 
 std::string percent(double share) {
   std::ostringstream out;
@@ -48,14 +22,11 @@ std::string percent(double share) {
   return out.str();
 }
 
-/// FNV-1a: a stable hash of the label, the same on every machine and compiler.
+/// A stable hash of the label's bytes, the same on every machine and compiler.
 std::uint64_t stable_hash(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
+  core::Fnv1a h;
+  h.bytes(text.data(), text.size());
+  return h.digest();
 }
 
 /// A sample held back: released on the next take (reorder) or once `release_tick` was seen.
@@ -129,7 +100,7 @@ class FaultBus final : public Bus {
       due.push_back(std::move(h.sample));
       return true;
     });
-    const double drop_share = drop_of(topic_name(static_cast<const T*>(nullptr)));
+    const double drop_share = drop_of(kTopic<T>.name);
     for (auto& sample : fresh) {
       ++counts.received;
       if (draw() < drop_share) {
@@ -219,9 +190,9 @@ void validate(const FaultPlan& plan) {
   };
   rate("drop", plan.drop, false);
   for (const auto& [topic, share] : plan.drop_by_topic) {
-    if (std::find(std::begin(kTopics), std::end(kTopics), topic) == std::end(kTopics)) {
+    if (std::find(kTopicNames.begin(), kTopicNames.end(), topic) == kTopicNames.end()) {
       std::string known;
-      for (const char* t : kTopics) known += (known.empty() ? "" : ", ") + std::string(t);
+      for (std::string_view t : kTopicNames) known += (known.empty() ? "" : ", ") + std::string(t);
       throw std::invalid_argument("drop: unknown topic [" + topic + "]; topics: " + known);
     }
     rate("drop " + topic, share, false);

@@ -2,7 +2,7 @@
 
 #include "yard/core/hash.hpp"
 #include "yard/transport/bounds.hpp"
-#include "yard/transport/qos.hpp"
+#include "yard/transport/topics.hpp"
 
 #include <algorithm>
 #include <condition_variable>
@@ -142,13 +142,19 @@ class InprocBus final : public Bus {
     queue.clear();
   }
 
-  void remember(const Received<core::RunConfig>& r) { state_.run_configs.keep(r.sample.run_id, r, kConfigQos.depth); }
-  void remember(const Received<core::VehicleState>& r) { state_.vehicles.keep(r.sample.vehicle, r, kStateQos.depth); }
-  void remember(const Received<core::StationStatus>& r) { state_.stations.keep(r.sample.station, r, kStateQos.depth); }
+  void remember(const Received<core::RunConfig>& r) {
+    state_.run_configs.keep(r.sample.run_id, r, kTopic<core::RunConfig>.qos.depth);
+  }
+  void remember(const Received<core::VehicleState>& r) {
+    state_.vehicles.keep(r.sample.vehicle, r, kTopic<core::VehicleState>.qos.depth);
+  }
+  void remember(const Received<core::StationStatus>& r) {
+    state_.stations.keep(r.sample.station, r, kTopic<core::StationStatus>.qos.depth);
+  }
   void remember(const Received<core::ParticipantStatus>& r) {
     core::Fnv1a key;
     key.text(r.sample.name);
-    state_.participants.keep(key.digest(), r, kStateQos.depth);
+    state_.participants.keep(key.digest(), r, kTopic<core::ParticipantStatus>.qos.depth);
   }
   template <typename T>
   void remember(const Received<T>&) {}  // events are volatile

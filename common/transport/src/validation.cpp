@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "yard/core/station_rules.hpp"
+#include "yard/transport/topics.hpp"
 
 namespace yard::transport {
 namespace {
@@ -65,7 +66,7 @@ Verdict MessageValidator::check(const Received<core::RunConfig>& r) {
 
 Verdict MessageValidator::check(const Received<core::TickMessage>& r) {
   const auto& t = r.sample;
-  const std::string what = "Tick " + std::to_string(t.tick);
+  const std::string what = std::string(kTopic<core::TickMessage>.name) + " " + std::to_string(t.tick);
   if (!joined_) return Verdict::hold;
   if (t.run_id != run_.run_id) return reject(Rejection::wrong_run, what);
   if (t.tick < 0 || t.arrivals > run_.vehicle_capacity || t.completions > run_.vehicle_capacity ||
@@ -89,7 +90,7 @@ Verdict MessageValidator::check(const Received<core::TickMessage>& r) {
 
 Verdict MessageValidator::check(const Received<core::Arrival>& r) {
   const auto& a = r.sample;
-  const std::string what = vehicle_sample("Arrival", a.vehicle, a.tick);
+  const std::string what = vehicle_sample(kTopic<core::Arrival>.name, a.vehicle, a.tick);
   if (!joined_) return Verdict::hold;
   if (a.run_id != run_.run_id) return reject(Rejection::wrong_run, what);
   if (a.vehicle >= run_.vehicle_capacity) return reject(Rejection::unknown_vehicle, what);
@@ -115,7 +116,7 @@ static std::optional<Rejection> event_content(const Event& e, const core::RunCon
 
 Verdict MessageValidator::check(const Received<core::TaskCompletion>& r) {
   if (!joined_) return Verdict::hold;
-  const std::string what = vehicle_sample("TaskCompletion", r.sample.vehicle, r.sample.tick);
+  const std::string what = vehicle_sample(kTopic<core::TaskCompletion>.name, r.sample.vehicle, r.sample.tick);
   if (auto why = event_content(
           r.sample, run_, yard_.stations().size(),
           newest_tick_ >= 0 ? newest_tick_ + future_lead() : core::Tick{std::numeric_limits<core::Tick>::max()}))
@@ -126,7 +127,7 @@ Verdict MessageValidator::check(const Received<core::TaskCompletion>& r) {
 
 Verdict MessageValidator::check(const Received<core::InspectionFailure>& r) {
   if (!joined_) return Verdict::hold;
-  const std::string what = vehicle_sample("InspectionFailure", r.sample.vehicle, r.sample.tick);
+  const std::string what = vehicle_sample(kTopic<core::InspectionFailure>.name, r.sample.vehicle, r.sample.tick);
   if (auto why = event_content(
           r.sample, run_, yard_.stations().size(),
           newest_tick_ >= 0 ? newest_tick_ + future_lead() : core::Tick{std::numeric_limits<core::Tick>::max()}))
@@ -174,7 +175,7 @@ std::optional<Rejection> MessageValidator::content(const core::VehicleState& s, 
 Verdict MessageValidator::check(const Received<core::VehicleState>& r, const core::VehicleState* previous, bool first) {
   const auto& s = r.sample;
   if (!joined_) return Verdict::hold;
-  const std::string what = vehicle_sample("VehicleState", s.vehicle, s.tick);
+  const std::string what = vehicle_sample(kTopic<core::VehicleState>.name, s.vehicle, s.tick);
   if (auto why = content(s, previous, first)) return reject(*why, what);
   if (r.sender == world_) return Verdict::accept;  // a stopped vehicle (see check of ParticipantStatus)
   auto claim = vehicle_claims_.upper_bound(s.vehicle);
@@ -208,8 +209,8 @@ std::optional<Rejection> MessageValidator::content(const core::StationStatus& s)
 
 Verdict MessageValidator::check(const Received<core::StationStatus>& r) {
   if (!joined_) return Verdict::hold;
-  const std::string what =
-      "StationStatus of station " + std::to_string(r.sample.station) + " at tick " + std::to_string(r.sample.tick);
+  const std::string what = std::string(kTopic<core::StationStatus>.name) + " of station " +
+                           std::to_string(r.sample.station) + " at tick " + std::to_string(r.sample.tick);
   if (auto why = content(r.sample)) return reject(*why, what);
   if (r.sender == world_) return Verdict::accept;  // a stopped station (World::stop_silent)
   if (station_hosts_.count(r.sender) == 0U) return Verdict::hold;

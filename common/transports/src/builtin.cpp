@@ -20,8 +20,9 @@ namespace {
 /// Where yardmesh-transport-NAME.so may be, in this order: each folder of
 /// $YARD_TRANSPORT_PLUGIN_DIR (colon separated); yardmesh/ beside the shared library this
 /// code is linked into, when that is not the executable (a vehicle's libyardmesh-agent.so in
-/// PREFIX/lib); ../lib/yardmesh from the running executable (the installed layout, and the
-/// build tree's for executables one folder deep); this build tree; the configured prefix.
+/// PREFIX/LIBDIR); ../LIBDIR/yardmesh from the running executable (the installed layout)
+/// and ../lib/yardmesh (the build tree's, for executables one folder deep); this build
+/// tree; the configured prefix.
 std::vector<std::filesystem::path> plugin_folders() {
   std::vector<std::filesystem::path> folders;
   if (const char* list = std::getenv("YARD_TRANSPORT_PLUGIN_DIR"); list != nullptr) {
@@ -40,7 +41,11 @@ std::vector<std::filesystem::path> plugin_folders() {
     const auto object = std::filesystem::canonical(self.dli_fname, unresolved);
     if (!unresolved && (no_executable || object != executable)) folders.push_back(object.parent_path() / "yardmesh");
   }
-  if (!no_executable) folders.push_back(executable.parent_path().parent_path() / "lib" / "yardmesh");
+  if (!no_executable) {
+    const auto above = executable.parent_path().parent_path();
+    folders.push_back(above / YARD_PLUGIN_RELATIVE_DIR);
+    if (std::filesystem::path(YARD_PLUGIN_RELATIVE_DIR) != "lib/yardmesh") folders.push_back(above / "lib" / "yardmesh");
+  }
   folders.emplace_back(YARD_PLUGIN_BUILD_DIR);
   folders.emplace_back(YARD_PLUGIN_INSTALL_DIR);
   return folders;

@@ -12,6 +12,7 @@
 #include "convert.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
+#include "yard/transport/topics.hpp"
 
 namespace yard::transport {
 namespace {
@@ -74,6 +75,7 @@ dds_qos_t* make_qos(const TopicQos& q) {
 
 /// One topic with its writer and reader.
 struct Endpoint {
+  const char* name = "";  ///< the topic name, for errors
   dds_entity_t topic = 0;
   dds_entity_t writer = 0;
   dds_entity_t reader = 0;
@@ -98,14 +100,14 @@ class CycloneBus final : public Bus {
       participant_ = check(dds_create_participant(static_cast<dds_domainid_t>(domain_), nullptr, nullptr),
                            "cannot create a participant on domain " + std::to_string(domain_));
       waitset_ = check(dds_create_waitset(participant_), "cannot create a waitset");
-      open(run_config_, &yard_RunConfig_desc, "RunConfig", kConfigQos);
-      open(tick_, &yard_Tick_desc, "Tick", kEventQos);
-      open(arrival_, &yard_Arrival_desc, "Arrival", kEventQos);
-      open(completion_, &yard_TaskCompletion_desc, "TaskCompletion", kEventQos);
-      open(failure_, &yard_InspectionFailure_desc, "InspectionFailure", kEventQos);
-      open(vehicle_, &yard_VehicleState_desc, "VehicleState", kStateQos);
-      open(station_, &yard_StationStatus_desc, "StationStatus", kStateQos);
-      open(participant_status_, &yard_ParticipantStatus_desc, "ParticipantStatus", kStateQos);
+      open(run_config_, &yard_RunConfig_desc, kTopic<core::RunConfig>);
+      open(tick_, &yard_Tick_desc, kTopic<core::TickMessage>);
+      open(arrival_, &yard_Arrival_desc, kTopic<core::Arrival>);
+      open(completion_, &yard_TaskCompletion_desc, kTopic<core::TaskCompletion>);
+      open(failure_, &yard_InspectionFailure_desc, kTopic<core::InspectionFailure>);
+      open(vehicle_, &yard_VehicleState_desc, kTopic<core::VehicleState>);
+      open(station_, &yard_StationStatus_desc, kTopic<core::StationStatus>);
+      open(participant_status_, &yard_ParticipantStatus_desc, kTopic<core::ParticipantStatus>);
     } catch (...) {
       if (participant_ > 0) dds_delete(participant_);
       Domains::instance().release(domain_);
@@ -121,34 +123,34 @@ class CycloneBus final : public Bus {
   void publish(const core::RunConfig& s) override {
     check_bounds(s);
     const auto c = cyclonedds::to_c(s);
-    write(run_config_, &c, "RunConfig");
+    write(run_config_, &c);
   }
   void publish(const core::TickMessage& s) override {
     check_bounds(s);
     const auto c = cyclonedds::to_c(s, stale_, stale_stations_);
-    write(tick_, &c, "Tick");
+    write(tick_, &c);
   }
   void publish(const core::Arrival& s) override {
     const auto c = cyclonedds::to_c(s);
-    write(arrival_, &c, "Arrival");
+    write(arrival_, &c);
   }
   void publish(const core::TaskCompletion& s) override {
     const auto c = cyclonedds::to_c(s);
-    write(completion_, &c, "TaskCompletion");
+    write(completion_, &c);
   }
   void publish(const core::InspectionFailure& s) override {
     const auto c = cyclonedds::to_c(s);
-    write(failure_, &c, "InspectionFailure");
+    write(failure_, &c);
   }
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
     const auto c = cyclonedds::to_c(s, cells_);
-    write(vehicle_, &c, "VehicleState");
+    write(vehicle_, &c);
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
     const auto c = cyclonedds::to_c(s, occupants_, admitted_);
-    write(station_, &c, "StationStatus");
+    write(station_, &c);
   }
 
   void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<yard_RunConfig>(run_config_, out); }
@@ -170,7 +172,7 @@ class CycloneBus final : public Bus {
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
     const auto c = cyclonedds::to_c(s);
-    write(participant_status_, &c, "ParticipantStatus");
+    write(participant_status_, &c);
   }
   void retire_vehicle(core::VehicleId vehicle) override {
     core::VehicleState key;
@@ -220,7 +222,10 @@ class CycloneBus final : public Bus {
     return least;
   }
 
-  void open(Endpoint& e, const dds_topic_descriptor_t* descriptor, const char* name, const TopicQos& q) {
+  void open(Endpoint& e, const dds_topic_descriptor_t* descriptor, const TopicSpec& spec) {
+    const char* name = spec.name;
+    const TopicQos& q = spec.qos;
+    e.name = name;
     dds_qos_t* qos = make_qos(q);
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
     if (e.topic >= 0) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
@@ -236,9 +241,9 @@ class CycloneBus final : public Bus {
     if (rc < 0) fail("cannot attach a read condition", rc);
   }
 
-  void write(const Endpoint& e, const void* sample, const char* name) {
+  void write(const Endpoint& e, const void* sample) {
     const dds_return_t rc = dds_write(e.writer, sample);
-    if (rc < 0) fail(std::string("cannot write ") + name, rc);
+    if (rc < 0) fail(std::string("cannot write ") + e.name, rc);
   }
 
   // The participant GUID of a matched writer; 0 if Cyclone no longer knows it.

@@ -22,6 +22,7 @@
 #include "drops_malformed.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
+#include "yard/transport/topics.hpp"
 #include "yardPubSubTypes.h"
 
 namespace yard::transport {
@@ -68,6 +69,7 @@ static_assert(2 * kWriterTicks < kTicksAfterRetiring);
 /// (kept until the next rotation, for its history) and the one about to replace it.
 template <typename PubSubType>
 struct Endpoint {
+  const char* name = "";  ///< the topic name, for errors
   dds::Topic* topic = nullptr;
   dds::DataWriter* writer = nullptr;
   dds::DataReader* reader = nullptr;
@@ -96,14 +98,14 @@ class FastBus final : public Bus {
       publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
       subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
       if (publisher_ == nullptr || subscriber_ == nullptr) throw TransportError("[fastdds] cannot create publisher");
-      open(run_config_, "RunConfig", kConfigQos);
-      open(tick_, "Tick", kEventQos);
-      open(arrival_, "Arrival", kEventQos);
-      open(completion_, "TaskCompletion", kEventQos);
-      open(failure_, "InspectionFailure", kEventQos);
-      open(vehicle_, "VehicleState", kStateQos);
-      open(station_, "StationStatus", kStateQos);
-      open(participant_status_, "ParticipantStatus", kStateQos);
+      open(run_config_, kTopic<core::RunConfig>);
+      open(tick_, kTopic<core::TickMessage>);
+      open(arrival_, kTopic<core::Arrival>);
+      open(completion_, kTopic<core::TaskCompletion>);
+      open(failure_, kTopic<core::InspectionFailure>);
+      open(vehicle_, kTopic<core::VehicleState>);
+      open(station_, kTopic<core::StationStatus>);
+      open(participant_status_, kTopic<core::ParticipantStatus>);
     } catch (...) {
       close();
       throw;
@@ -114,24 +116,24 @@ class FastBus final : public Bus {
 
   void publish(const core::RunConfig& s) override {
     check_bounds(s);
-    write(run_config_, fastdds::to_dds(s), "RunConfig");
+    write(run_config_, fastdds::to_dds(s));
   }
   void publish(const core::TickMessage& s) override {
     check_bounds(s);
-    write(tick_, fastdds::to_dds(s), "Tick");
+    write(tick_, fastdds::to_dds(s));
   }
-  void publish(const core::Arrival& s) override { write(arrival_, fastdds::to_dds(s), "Arrival"); }
-  void publish(const core::TaskCompletion& s) override { write(completion_, fastdds::to_dds(s), "TaskCompletion"); }
-  void publish(const core::InspectionFailure& s) override { write(failure_, fastdds::to_dds(s), "InspectionFailure"); }
+  void publish(const core::Arrival& s) override { write(arrival_, fastdds::to_dds(s)); }
+  void publish(const core::TaskCompletion& s) override { write(completion_, fastdds::to_dds(s)); }
+  void publish(const core::InspectionFailure& s) override { write(failure_, fastdds::to_dds(s)); }
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
     rotate(vehicle_, s.tick);
-    write(vehicle_, fastdds::to_dds(s), "VehicleState");
+    write(vehicle_, fastdds::to_dds(s));
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
     rotate(station_, s.tick);
-    write(station_, fastdds::to_dds(s), "StationStatus");
+    write(station_, fastdds::to_dds(s));
   }
 
   void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
@@ -155,7 +157,7 @@ class FastBus final : public Bus {
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
     rotate(participant_status_, s.tick);
-    write(participant_status_, fastdds::to_dds(s), "ParticipantStatus");
+    write(participant_status_, fastdds::to_dds(s));
   }
   void retire_vehicle(core::VehicleId /*vehicle*/) override {
     // Nothing to do: the vehicle's states leave with the writers that hold them, within two
@@ -247,7 +249,10 @@ class FastBus final : public Bus {
   }
 
   template <typename PubSubType>
-  void open(Endpoint<PubSubType>& e, const char* name, const TopicQos& q) {
+  void open(Endpoint<PubSubType>& e, const TopicSpec& spec) {
+    const char* name = spec.name;
+    const TopicQos& q = spec.qos;
+    e.name = name;
     dds::TypeSupport type(new fastdds::DropsMalformed<PubSubType>(&undecodable_));
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw TransportError(std::string("[fastdds] cannot register the type of ") + name);
@@ -282,8 +287,8 @@ class FastBus final : public Bus {
   }
 
   template <typename Sample, typename PubSubType>
-  void write(Endpoint<PubSubType>& e, Sample sample, const char* name) {
-    if (!e.writer->write(&sample)) throw TransportError(std::string("[fastdds] cannot write ") + name);
+  void write(Endpoint<PubSubType>& e, Sample sample) {
+    if (!e.writer->write(&sample)) throw TransportError(std::string("[fastdds] cannot write ") + e.name);
   }
 
   template <typename Sample, typename PubSubType, typename Domain>

@@ -30,6 +30,10 @@ std::optional<StationKind> next_task_kind(const std::array<StationKind, 4>& orde
 
 /// Decides tick snapshot.tick for every vehicle under the adaptive policy. Never strands a
 /// vehicle: one that has nowhere to go stays in its bay, in parking or outside.
+/// `scratch` is the planner's memory, prepared here for this yard; the overload without it
+/// uses the calling thread's (thread_scratch).
+TickPlan plan_adaptive_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot,
+                            PlannerScratch& scratch);
 TickPlan plan_adaptive_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot);
 
 }  // namespace yard::core

@@ -6,6 +6,7 @@
 
 #include "yard/core/messages.hpp"
 #include "yard/core/snapshot.hpp"
+#include "yard/core/space_time_astar.hpp"
 
 namespace yard::core {
 
@@ -18,6 +19,13 @@ VehicleState advance_vehicle(const Yard& yard, const Snapshot& snapshot, const V
 /// Takes the next step of the vehicle's broadcast path (or stays where it is when the path
 /// is empty) and updates its entry request.
 VehicleState follow_path(const Yard& yard, const Snapshot& snapshot, const VehicleState& vehicle);
+
+/// Puts a planned vehicle on its new path: `planned` (assignment, priority and plan hash
+/// already set) takes the first position of `plan` at tick k, keeps the rest as its
+/// broadcast path, is flagged blocked when the plan falls short of its target, and updates
+/// its entry request. `current` is its state before planning.
+VehicleState take_planned_path(const Yard& yard, const Snapshot& snapshot, const VehicleState& current,
+                               VehicleState planned, const PathPlan& plan);
 
 /// Asks the assigned station for admission from the tick before the vehicle reaches its
 /// gate, and withdraws the request otherwise; `request_since` records when it was first made.

@@ -11,6 +11,8 @@
 
 namespace yard::core {
 
+struct PlannerScratch;
+
 struct OrchestratedConfig {
   PriorityWeights weights;
   Tick horizon = 250;    ///< ticks a path may look ahead; below kMaxPathLength
@@ -33,6 +35,10 @@ struct TickPlan {
 /// Decides tick snapshot.tick for every vehicle. Re-plans (assignment of steps 1-4 and
 /// prioritized Space-Time A*) when an event happened, a vehicle left a station or entered the
 /// yard, or a plan is blocked; otherwise every vehicle follows the path it broadcast.
+/// `scratch` is the planner's memory, prepared here for this yard; the overload without it
+/// uses the calling thread's (thread_scratch).
+TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot,
+                   PlannerScratch& scratch);
 TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot);
 
 }  // namespace yard::core

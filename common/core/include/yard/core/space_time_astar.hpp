@@ -95,14 +95,18 @@ class SpaceTimeAStar {
 };
 
 /// Planner memory kept between ticks: one reservation table and one search, sized for one
-/// yard and horizon. Owned by the thread that plans (see thread_scratch).
+/// yard and horizon. Not thread-safe: one planning thread owns it.
 struct PlannerScratch {
   std::unique_ptr<ReservationTable> table;
   std::unique_ptr<SpaceTimeAStar> astar;
+
+  /// Makes the table and search anew when `yard`'s size or `horizon` differ from the last
+  /// call's, and clears the table. Call once before each tick's planning.
+  void prepare(const Yard& yard, Tick horizon);
 };
 
-/// The calling thread's scratch, made anew when `yard`'s size or `horizon` differ from the
-/// last call's; its table is cleared. Valid until the thread's next call.
-PlannerScratch& thread_scratch(const Yard& yard, Tick horizon);
+/// The calling thread's own scratch, for callers that keep none of their own. Lives as long
+/// as the thread.
+PlannerScratch& thread_scratch();
 
 }  // namespace yard::core

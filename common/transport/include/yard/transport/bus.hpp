@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "yard/core/hash.hpp"
 #include "yard/core/messages.hpp"
 
 namespace yard::transport {
@@ -27,12 +28,9 @@ using SenderId = std::uint64_t;
 
 /// The SenderId of a DDS participant from its 12-byte RTPS GUID prefix (FNV-1a; never 0).
 inline SenderId sender_from_guid_prefix(const unsigned char* prefix) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (int i = 0; i < 12; ++i) {
-    h ^= prefix[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h == 0 ? 1 : h;
+  core::Fnv1a h;
+  h.bytes(prefix, 12);
+  return h.digest() == 0 ? 1 : h.digest();
 }
 
 template <typename T>
