@@ -1,6 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(yardmesh VERSION 0.1.0 LANGUAGES C CXX)
 
+include(GNUInstallDirs)
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -64,10 +66,10 @@ add_subdirectory(common/core)
 add_subdirectory(common/config)
 add_subdirectory(common/transport)
 # DDS backends are plugin modules (yard/transport/plugin.hpp): in the build tree and installed
-# at lib/yardmesh. The build id, kept for the life of the build tree, lets a loader refuse a
+# at LIBDIR/yardmesh. The build id, kept for the life of the build tree, lets a loader refuse a
 # module of another build.
 set(YARD_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/lib/yardmesh)
-set(YARD_PLUGIN_INSTALL_DIR lib/yardmesh)
+set(YARD_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/yardmesh)
 if(NOT YARD_PLUGIN_BUILD_ID)
   string(RANDOM LENGTH 16 ALPHABET 0123456789abcdef random_id)
   set(YARD_PLUGIN_BUILD_ID "yardmesh-${PROJECT_VERSION}-${random_id}" CACHE INTERNAL "identity of this build tree's plugins")
@@ -85,12 +87,14 @@ add_subdirectory(agent)
 add_subdirectory(yardsim)
 
 # find_package(yardmesh) for software that embeds the vehicle agent (deploy/examples/embed).
-install(EXPORT yardmesh-targets NAMESPACE yardmesh:: FILE yardmesh-targets.cmake DESTINATION lib/cmake/yardmesh)
-file(WRITE ${PROJECT_BINARY_DIR}/yardmesh-config.cmake "include(\"\${CMAKE_CURRENT_LIST_DIR}/yardmesh-targets.cmake\")\n")
+set(YARD_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/yardmesh)
+install(EXPORT yardmesh-targets NAMESPACE yardmesh:: FILE yardmesh-targets.cmake DESTINATION ${YARD_PACKAGE_DIR})
 include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/yardmesh-config.cmake.in ${PROJECT_BINARY_DIR}/yardmesh-config.cmake
+                              INSTALL_DESTINATION ${YARD_PACKAGE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/yardmesh-config-version.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/yardmesh-config.cmake ${PROJECT_BINARY_DIR}/yardmesh-config-version.cmake
-        DESTINATION lib/cmake/yardmesh)
+        DESTINATION ${YARD_PACKAGE_DIR})
 add_subdirectory(deploy/examples/embed)
 
 if(YARD_BUILD_TESTS)

@@ -8,7 +8,7 @@ target_link_libraries(yard_agent PUBLIC yard::core yard::transport PRIVATE yard_
 
 add_executable(yard-agent src/main.cpp)
 target_link_libraries(yard-agent PRIVATE yard::agent yard::config yard::process yard_warnings)
-install(TARGETS yard-agent RUNTIME DESTINATION bin)
+install(TARGETS yard-agent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # yardmesh::agent: what a vehicle's own software links to embed its agent. One shared library
 # with the planner and the DDS backends inside; only the public headers show.
@@ -18,10 +18,10 @@ target_link_libraries(yardmesh_agent PRIVATE yard::agent yard::config yard::proc
 target_include_directories(yardmesh_agent PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common/core/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(yardmesh_agent PUBLIC cxx_std_20)
 set_target_properties(yardmesh_agent PROPERTIES OUTPUT_NAME yardmesh-agent EXPORT_NAME agent
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-install(TARGETS yardmesh_agent EXPORT yardmesh-targets LIBRARY DESTINATION lib)
-install(FILES include/yard/agent/embedded_vehicle.hpp DESTINATION include/yard/agent)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/core/include/yard/core DESTINATION include/yard)
+install(TARGETS yardmesh_agent EXPORT yardmesh-targets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/yard/agent/embedded_vehicle.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/yard/agent)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/core/include/yard/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/yard)

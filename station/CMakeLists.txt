@@ -8,4 +8,4 @@ target_link_libraries(yard_station PUBLIC yard::core yard::transport PRIVATE yar
 
 add_executable(yard-station src/main.cpp)
 target_link_libraries(yard-station PRIVATE yard::station yard::config yard::process yard_warnings)
-install(TARGETS yard-station RUNTIME DESTINATION bin)
+install(TARGETS yard-station RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

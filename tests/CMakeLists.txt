@@ -13,8 +13,12 @@ add_executable(yard_tests
   config/test_yard_file.cpp
   core/test_adaptive.cpp
   core/test_assignment.cpp
+  core/test_isolated.cpp
+  core/test_orchestrated.cpp
   core/test_priority.cpp
+  core/test_snapshot.cpp
   core/test_space_time_astar.cpp
+  core/test_station_rules.cpp
   sim/test_determinism.cpp
   sim/test_faults.cpp
   sim/test_invariants.cpp
@@ -22,6 +26,7 @@ add_executable(yard_tests
   sim/test_stale_peers.cpp
   sim/test_stale_stations.cpp
   sim/test_validation.cpp
+  transport/test_lockstep.cpp
 )
 target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
 
@@ -81,11 +86,10 @@ set_tests_properties("transport: inproc" PROPERTIES LABELS "transport;quick")
 if(YARD_WITH_FASTDDS)
   add_executable(transport_malformed transport/test_malformed.cpp transport/conformance.cpp)
   # The generated Fast DDS types and the backend's conversions, to make well-formed bytes.
-  target_include_directories(transport_malformed PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/fastdds/src
-                                                         ${PROJECT_BINARY_DIR}/common/transport/fastdds/generated)
+  target_include_directories(transport_malformed PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/fastdds/src)
+  target_include_directories(transport_malformed SYSTEM PRIVATE ${PROJECT_BINARY_DIR}/common/transport/fastdds/generated)
   target_link_libraries(transport_malformed PRIVATE yard::transports yard_transport_fastdds fastrtps fastcdr
                                                     Catch2::Catch2 yard_warnings)
-  target_compile_options(transport_malformed PRIVATE -Wno-conversion -Wno-shadow)
   foreach(backend IN LISTS conformance_backends)
     if(NOT backend STREQUAL "inproc")
       add_test(NAME "transport: ${backend} drops malformed samples"

@@ -4,6 +4,7 @@ add_library(yard_sim STATIC
   src/experiment.cpp
   src/random.cpp
   src/run.cpp
+  src/run_peers.cpp
   src/station_watch.cpp
   src/summary.cpp
   src/trace.cpp
@@ -19,6 +20,6 @@ target_link_libraries(yard_sim
 
 add_executable(yardsim src/main.cpp)
 target_link_libraries(yardsim PRIVATE yard::sim yard::config yard::process yard::transport yard::transports CLI11::CLI11 yard_warnings)
-install(TARGETS yardsim RUNTIME DESTINATION bin)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/yards/ DESTINATION share/yardmesh/yards FILES_MATCHING PATTERN "*.yaml")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/dds/ DESTINATION share/yardmesh/dds FILES_MATCHING PATTERN "*.xml")
+install(TARGETS yardsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/yards/ DESTINATION ${CMAKE_INSTALL_DATADIR}/yardmesh/yards FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/dds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/yardmesh/dds FILES_MATCHING PATTERN "*.xml")

@@ -1,11 +1,9 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- For bench_transport only (YARD_FASTDDS_PROFILE): deploy/dds/fastdds-loopback.xml with 4 MiB
      socket buffers. Without them the lockstep tick from 4 host processes over Fast DDS never
-     completes (datagrams overflow the 212 KiB default receive buffer). Not shipped as a
-     deploy profile yet: the Fast DDS equivalence matrix stalled in CI runs with and without
-     these buffers, for another cause found in session 10 (docs/protocol.md, Known defects,
-     item 3), and the buffers have not been tried since (docs/performance.md, "Fast DDS and
-     socket buffers"). -->
+     completes (datagrams overflow the 212 KiB default receive buffer; docs/vendor-issues.md,
+     "One datagram per sample and reader"). Not a deploy profile: whole runs pass with the
+     system's buffers, and Linux caps larger requests at net.core.rmem_max silently. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>

@@ -13,13 +13,14 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   find_package(fastcdr REQUIRED)
   find_package(fastrtps REQUIRED)
   add_executable(fuzz-wire fuzz_wire.cpp wire_cyclonedds.cpp wire_fastdds.cpp)
-  # Both vendors generate a yard.h: each translation unit sees only its own.
-  set_source_files_properties(wire_cyclonedds.cpp PROPERTIES INCLUDE_DIRECTORIES
-    "${PROJECT_SOURCE_DIR}/common/transport/cyclonedds/src;${PROJECT_BINARY_DIR}/common/transport/cyclonedds")
-  # Vendor headers use implicit conversions throughout.
-  set_source_files_properties(wire_fastdds.cpp PROPERTIES INCLUDE_DIRECTORIES
-    "${PROJECT_SOURCE_DIR}/common/transport/fastdds/src;${PROJECT_BINARY_DIR}/common/transport/fastdds/generated"
-    COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow")
+  # Both vendors generate a yard.h: each translation unit sees only its own, as a system
+  # header (vendor code).
+  set_source_files_properties(wire_cyclonedds.cpp PROPERTIES
+    INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/common/transport/cyclonedds/src"
+    COMPILE_OPTIONS "-isystem;${PROJECT_BINARY_DIR}/common/transport/cyclonedds")
+  set_source_files_properties(wire_fastdds.cpp PROPERTIES
+    INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/common/transport/fastdds/src"
+    COMPILE_OPTIONS "-isystem;${PROJECT_BINARY_DIR}/common/transport/fastdds/generated")
   target_link_libraries(fuzz-wire PRIVATE yard_transport_cyclonedds yard_transport_fastdds CycloneDDS::ddsc fastrtps
                                           fastcdr yard::core yard_warnings)
   list(APPEND fuzz_targets fuzz-wire)

@@ -1,4 +1,4 @@
-// A stations host killed in a paced run (issue 5): its stations are listed in
+// A stations host killed in a paced run: its stations are listed in
 // Tick.stale_stations and admit nobody new; restarted, it carries on from the agreed status.
 #include <catch2/catch.hpp>
 #include <map>

@@ -111,7 +111,7 @@ PY
   paced-late)
     # Over Cyclone DDS: with a Fast DDS host a lockstep tick takes 3.4-3.6 ms on average on 2
     # cores (1.5 ms over Cyclone alone), too close to the 4.5 ms of 500x. A host that falls behind that way stays behind, its vehicles hold
-    # for good and the yard gridlocks: CI saw it over mixed vendors (docs/reliability.md).
+    # for good and the yard gridlocks (docs/reliability.md, "A host that falls behind").
     start=$(date +%s)
     "$src/deploy/run-local.sh" "${paced[@]}" --hosts 3 --vendor cyclonedds \
       --pace 500 --slow "0.05 20" --trace "$dir/paced.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"

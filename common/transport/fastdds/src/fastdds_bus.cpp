@@ -166,9 +166,8 @@ class FastBus final : public Bus {
     // samples (StatefulWriter::check_acked_status), the walk over the history can skip
     // samples, spin for good holding the writer's mutex, or, on the thread that sends
     // (asynchronous writers, and synchronous ones whose sample could not go out at once),
-    // wait for a mutex that very thread holds. gdb caught the last one in a synchronous run;
-    // the waits that kept the first two away stood a whole host still for up to a heartbeat
-    // per retired vehicle (docs/protocol.md, Known defects, item 2).
+    // wait for a mutex that very thread holds (docs/vendor-issues.md, "Acknowledged
+    // unregistrations corrupt a writer's history").
   }
 
   bool wait(std::chrono::milliseconds timeout) override {
@@ -220,7 +219,7 @@ class FastBus final : public Bus {
   /// it. Every heartbeat then announces each sequence number written since as a GAP, and every
   /// reader handles those one by one with a system call each: the cost grows with the run
   /// until the readers' receive threads fall behind, their socket buffers overflow and ticks
-  /// stall (docs/protocol.md, Known defects, item 3). A fresh writer has a fresh history, so a
+  /// stall (docs/vendor-issues.md, "GAPs handled one sequence number at a time"). A fresh writer has a fresh history, so a
   /// state topic's writer is replaced every kWriterTicks ticks: the next one is created ahead
   /// and takes over once it has matched as many readers as the current one (its first samples
   /// must not wait for discovery); the one it replaces stays for kWriterTicks more, so that
@@ -269,8 +268,8 @@ class FastBus final : public Bus {
     }
     heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
     // Synchronous writers (Fast DDS's default): each sample goes out from the writing thread.
-    // Once writers were replaced (rotate), they were faster than asynchronous ones, in whole
-    // runs and in the process benchmark (docs/protocol.md, Known defects, item 4).
+    // Fast DDS 2.9's asynchronous writers send more datagrams, not fewer, and their sending
+    // thread can deadlock on an acknowledged unregistration (docs/vendor-issues.md).
     writer_qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
     e.writer_qos = writer_qos;
     e.writer = publisher_->create_datawriter(e.topic, writer_qos);

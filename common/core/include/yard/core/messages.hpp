@@ -147,7 +147,7 @@ enum class ParticipantRole : std::uint8_t { world = 0, stations = 1, vehicles = 
 /// Published by every station and vehicle-agent host (key: name) when it joins (tick -1) and
 /// after it has decided each tick, so that the world paces the lockstep by every host - also
 /// one whose vehicles have not arrived yet - and can name a host that is missing.
-/// (An addition to docs/design.md, section 5; see docs/protocol.md.)
+/// (docs/protocol.md, "ParticipantStatus".)
 struct ParticipantStatus {
   std::string name;  ///< unique per host, e.g. "vehicles 0-31", "stations"
   ParticipantRole role = ParticipantRole::vehicles;

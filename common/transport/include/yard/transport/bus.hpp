@@ -1,7 +1,7 @@
 #pragma once
 /// The Bus: the only way participants talk. One Bus is one participant (one DDS
 /// participant per process for the DDS backends). Implementations: inproc (this folder),
-/// cyclonedds and fastdds (their own folders, issue 3). Vendor types never appear here.
+/// cyclonedds and fastdds (their own folders). Vendor types never appear here.
 /// A Bus may be used from one thread at a time; different Bus objects are independent.
 
 #include <chrono>
@@ -60,7 +60,7 @@ class Bus {
   /// vehicles still in the yard. Cyclone DDS and inproc drop them at once (the instance is
   /// unregistered). Fast DDS drops them with the writers that hold them, which it replaces as
   /// this participant's states move on: within kTicksAfterRetiring ticks of states written
-  /// at least a millisecond apart (unregistering hangs Fast DDS 2.9; docs/protocol.md). Never
+  /// at least a millisecond apart (unregistering hangs Fast DDS 2.9; docs/vendor-issues.md). Never
   /// blocks. (Fast DDS computes GAPs over every hole in a writer's history at each
   /// heartbeat: with exited vehicles kept for good, a medium-yard run slowed to seconds a tick.)
   virtual void retire_vehicle(core::VehicleId vehicle) = 0;

@@ -1,6 +1,6 @@
 #pragma once
 /// QoS of every topic, vendor-neutral; each DDS backend maps it to its own QoS objects and
-/// docs/protocol.md explains the choice.
+/// the topic table (topics.hpp) gives each topic its QoS and docs/protocol.md explains the choice.
 
 #include <string>
 
@@ -48,7 +48,7 @@ namespace yard::transport {
 inline constexpr int kMaxInstances = 4096;
 /// Fast DDS reliable writers announce their history this often (its default, 3 s, is far
 /// too slow to repair a lost sample). Not shorter: Fast DDS 2.9 readers handle the GAPs of
-/// each announcement one sequence number at a time, and at 50 ms that handling took most of
-/// a medium-yard run's time (4-9 min against 74 s at 250 ms; docs/protocol.md).
+/// each announcement one sequence number at a time (docs/vendor-issues.md), so every
+/// announcement costs every reader.
 inline constexpr int kHeartbeatMilliseconds = 250;
 }  // namespace yard::transport
