@@ -6,6 +6,7 @@ add_library(yard_transport STATIC
   src/lockstep.cpp
   src/registry.cpp
   src/validation.cpp
+  src/world_inbox.cpp
 )
 add_library(yard::transport ALIAS yard_transport)
 target_include_directories(yard_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

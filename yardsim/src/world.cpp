@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "station_watch.hpp"
+#include "world_metrics.hpp"
 #include "yard/core/station_rules.hpp"
 #include "yard/sim/random.hpp"
 
@@ -45,15 +46,14 @@ World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, Tr
       trace_(trace),
       schedule_(arrival_schedule(config)),
       vehicles_(schedule_.size()),
-      validator_(yard) {
+      inbox_(bus, yard, run_config(), config.participants) {
   summary_.yard = yard.name();
   summary_.demand = config.demand;
   summary_.policy = config.policy;
   summary_.seed = config.seed;
   summary_.bottleneck = core::bottleneck_kind(yard);
+  metrics_ = std::make_unique<WorldMetrics>(yard, summary_.bottleneck);
   run_id_ = run_config().run_id;
-  // The world trusts no sender for what it publishes itself; it never reads those topics.
-  validator_.join(run_config(), 0);
   if (config_.paced) stations_ = std::make_unique<StationWatch>(yard, config_.station_stop_ticks);
 }
 
@@ -84,7 +84,7 @@ void World::begin_tick(core::Tick k) {
   core::TickMessage& tick = sent_.tick;
   tick.tick = k;
   tick.run_id = run_id_;
-  validator_.saw_tick(k);
+  inbox_.saw_tick(k);
   // Paced, whatever came in since the last look decides who is stale: a state or status that
   // arrived while the world waited for the clock is in time.
   if (config_.paced) take_samples();
@@ -98,7 +98,7 @@ void World::begin_tick(core::Tick k) {
     v.active = true;
     ++summary_.arrivals;
     ++tick.arrivals;
-    if (first_arrival_ < 0) first_arrival_ = k;
+    metrics_->arrived(k);
   }
   for (std::size_t id = 0; id < vehicles_.size(); ++id) {
     auto& v = vehicles_[id];
@@ -165,8 +165,10 @@ void World::resend() {
 }
 
 bool World::all_finished() {
-  take_participants();
-  return std::all_of(hosts_.begin(), hosts_.end(),
+  inbox_.poll_hosts();
+  summary_.rejected = inbox_.rejections();
+  const auto& hosts = inbox_.hosts();
+  return std::all_of(hosts.begin(), hosts.end(),
                      [this](const auto& entry) { return entry.second.tick >= sent_.tick.tick; });
 }
 
@@ -228,8 +230,7 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
     record.exit_tick = k;
     ++summary_.exited;
     if (k < config_.window_ticks) ++summary_.exited_in_window;
-    time_in_yard_ticks_ += static_cast<double>(k - schedule_[s.vehicle].tick);
-    last_exit_ = k;
+    metrics_->exited(k, schedule_[s.vehicle].tick);
   }
   if (s.status == core::VehicleStatus::stranded) {
     std::string where = "at the entrance";
@@ -258,33 +259,14 @@ bool World::end_tick(core::Tick k) {
 }
 
 void World::take_samples() {
-  std::vector<transport::Received<core::VehicleState>> arrived;
-  bus_.receive(arrived);
-  {  // the world reads vehicle states and station statuses; drop the rest of what it received
-    std::vector<core::RunConfig> a;
-    std::vector<core::TickMessage> b;
-    std::vector<core::Arrival> c;
-    std::vector<core::TaskCompletion> d;
-    std::vector<core::InspectionFailure> e;
-    bus_.take(a);
-    bus_.take(b);
-    bus_.take(c);
-    bus_.take(d);
-    bus_.take(e);
-  }
-  for (auto& r : arrived) {
-    auto& s = r.sample;
-    // The world checks content and sender, not the step: an impossible step of a host's own
-    // vehicle is ground truth, counted as an illegal move.
-    const auto verdict = validator_.check(r, nullptr, false);
-    if (verdict == transport::Verdict::hold) {
-      validator_.count(transport::Rejection::wrong_sender, "VehicleState of vehicle " + std::to_string(s.vehicle) +
-                                                               " from a participant that claimed no vehicles");
-    }
-    if (verdict != transport::Verdict::accept) continue;
+  std::vector<core::VehicleState> arrived;
+  std::vector<core::StationStatus> statuses;
+  // Only paced runs list late stations; in lockstep every host waits for every status.
+  inbox_.poll(arrived, stations_ ? &statuses : nullptr);
+  for (auto& s : arrived) {
     if (!vehicles_[s.vehicle].arrived) {
-      validator_.count(transport::Rejection::unknown_vehicle,
-                       "VehicleState of vehicle " + std::to_string(s.vehicle) + ", which has not arrived");
+      inbox_.reject(transport::Rejection::unknown_vehicle,
+                    "VehicleState of vehicle " + std::to_string(s.vehicle) + ", which has not arrived");
       continue;
     }
     if (s.tick <= processed_) {  // a copy sent again after a stall, or a late one
@@ -301,9 +283,8 @@ void World::take_samples() {
     }
     received_[s.tick][s.vehicle] = std::move(s);
   }
-  take_participants();
-  take_station_statuses();
-  summary_.rejected = validator_.counts();
+  for (const auto& status : statuses) stations_->take(status);
+  summary_.rejected = inbox_.rejections();
 }
 
 std::optional<bool> World::try_end_tick(core::Tick k) {
@@ -317,24 +298,11 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
   return false;
 }
 
-void World::take_station_statuses() {
-  std::vector<transport::Received<core::StationStatus>> statuses;
-  bus_.receive(statuses);
-  // Only paced runs list late stations; in lockstep every host waits for every status.
-  if (!stations_) return;
-  for (const auto& r : statuses) {
-    // Held: a host whose claim has not reached the world yet; its next status comes in time.
-    if (validator_.check(r) == transport::Verdict::accept) stations_->take(r.sample);
-  }
-}
-
 bool World::complete(core::Tick t) const {
   if (!config_.paced) {
     // Every host must have decided tick t, those without vehicles yet included, or a host
     // that falls behind would miss samples that history no longer holds.
-    std::size_t done = 0;
-    for (const auto& [name, p] : hosts_) done += p.tick >= t ? 1U : 0U;
-    if (done < config_.participants) return false;
+    if (inbox_.hosts_done(t) < config_.participants) return false;
   }
   const auto it = received_.find(t);
   for (std::size_t id = 0; id < vehicles_.size(); ++id) {
@@ -374,16 +342,12 @@ bool World::end_one_tick(core::Tick k) {
   states.reserve(at_k.size());
   for (auto& [id, s] : at_k) states.push_back(std::move(s));
   received_.erase(received_.begin(), received_.upper_bound(k));
-  // Estimated XCDR1 payload of yard::VehicleState from its field layout: about 80 bytes of
-  // fixed fields with alignment (56 before the path, 24 after), 4 bytes a path cell; RTPS
-  // headers come on top. An estimate for sizing, not a measurement of the wire.
-  for (const auto& s : states) state_bytes_ += 80.0 + 4.0 * static_cast<double>(s.path.size());
-  state_samples_ += static_cast<double>(states.size());
   const auto nobody = static_cast<core::VehicleId>(-1);
   const auto cells = static_cast<std::size_t>(yard_.cell_count());
   std::vector<core::VehicleId> road_before(cells, nobody);
   std::vector<core::VehicleId> road_now(cells, nobody);
   std::vector<core::Cell> cell_before(states.size(), core::kOffRoad);
+  std::vector<const core::VehicleState*> previous(states.size(), nullptr);
   std::vector<int> inside(yard_.stations().size(), 0);
   bool any_on_road = false;
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -393,12 +357,14 @@ bool World::end_one_tick(core::Tick k) {
                                " that never arrived");
     }
     const auto& record = vehicles_[s.vehicle];
+    if (record.has_last) previous[i] = &record.last;
     if (record.has_last && core::is_on_road(record.last) && yard_.contains(record.last.cell)) {
       cell_before[i] = record.last.cell;
       road_before[static_cast<std::size_t>(yard_.index(record.last.cell))] = s.vehicle;
     }
+    if (core::is_inside(s) && s.station < inside.size()) ++inside[s.station];
   }
-  measure_bottleneck(k, states);
+  metrics_->tick(k, states, previous, inside);  // before check_vehicle moves `previous` on
   for (const auto& s : states) {
     check_vehicle(k, s, vehicles_[s.vehicle]);
     if (core::is_on_road(s) && yard_.contains(s.cell)) {
@@ -407,7 +373,6 @@ bool World::end_one_tick(core::Tick k) {
       if (slot != nobody) ++summary_.collisions;
       slot = s.vehicle;
     }
-    if (core::is_inside(s) && s.station < inside.size()) ++inside[s.station];
   }
   // A swap: vehicle a drove p -> q while b drove q -> p. Counted once, from the lower id.
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -420,9 +385,7 @@ bool World::end_one_tick(core::Tick k) {
   for (std::size_t i = 0; i < inside.size(); ++i) {
     const auto& station = yard_.station(static_cast<core::StationId>(i));
     if (inside[i] > station.capacity) ++summary_.capacity_violations;
-    busy_bay_ticks_[static_cast<std::size_t>(station.kind)] += inside[i];
   }
-  ++measured_ticks_;
   if (!any_on_road) last_road_move_ = k;
   if (any_on_road && k - last_road_move_ >= config_.gridlock_ticks) {
     fail(k, RunResult::gridlock,
@@ -438,7 +401,7 @@ bool World::end_one_tick(core::Tick k) {
   if (!over_ && !config_.drain && k >= config_.window_ticks - 1) over_ = true;
   // A drain that still lets vehicles out is slow, not stuck: only one in which nobody has
   // left for the whole limit is a gridlock (vehicles holding bays, waiting on each other).
-  const core::Tick quiet_since = std::max(config_.window_ticks, last_exit_);
+  const core::Tick quiet_since = std::max(config_.window_ticks, metrics_->last_exit());
   if (!over_ && k - quiet_since >= config_.drain_limit_ticks) {
     fail(k, RunResult::gridlock,
          "no vehicle left the yard for " +
@@ -455,28 +418,7 @@ void World::finish(core::Tick k) {
   sent_.tick.run_id = run_id_;
   bus_.publish(sent_.tick);
   summary_.end_tick = over_tick_ >= 0 ? over_tick_ : k;
-  const double window_hours = core::seconds_from_ticks(config_.window_ticks) / 3600.0;
-  summary_.throughput_window = static_cast<double>(summary_.exited_in_window) / window_hours;
-  if (summary_.exited > 0 && last_exit_ > first_arrival_) {
-    summary_.throughput_drain =
-        static_cast<double>(summary_.exited) / (core::seconds_from_ticks(last_exit_ - first_arrival_) / 3600.0);
-    summary_.mean_time_in_yard_s = core::seconds_from_ticks(1) * time_in_yard_ticks_ / summary_.exited;
-  }
-  for (int kind = 0; kind < core::kStationKindCount; ++kind) {
-    const int capacity = yard_.capacity_of(static_cast<core::StationKind>(kind));
-    if (capacity > 0 && measured_ticks_ > 0) {
-      summary_.utilization[static_cast<std::size_t>(kind)] =
-          busy_bay_ticks_[static_cast<std::size_t>(kind)] / (static_cast<double>(capacity) * measured_ticks_);
-    }
-  }
-  if (bottleneck_full_since_ >= 0 && bottleneck_last_start_ >= bottleneck_full_since_) {
-    const auto ticks = static_cast<std::size_t>(bottleneck_last_start_ - bottleneck_full_since_ + 1);
-    double working = 0.0;
-    for (std::size_t t = 0; t < ticks && t < bottleneck_working_.size(); ++t) working += bottleneck_working_[t];
-    summary_.bottleneck_utilization =
-        working / (static_cast<double>(yard_.capacity_of(summary_.bottleneck)) * static_cast<double>(ticks));
-  }
-  if (state_samples_ > 0) summary_.state_bytes_per_vehicle_tick = state_bytes_ / state_samples_;
+  metrics_->finish(summary_, config_.window_ticks);
   if (trace_ != nullptr) trace_->end(summary_);
 }
 

@@ -1,6 +1,7 @@
-// World's view of the other participants: which hosts joined and how far each has got,
-// whose states are missing, and the vehicles it stops and holds for a host gone silent
-// (paced runs, docs/design.md, section 5 stale-peer rule). The rest of World is in world.cpp.
+// World's view of the other participants: which hosts joined and how far each has got (the
+// roster itself is its WorldInbox's), whose states are missing, and the vehicles it stops
+// and holds for a host gone silent (paced runs, docs/design.md, section 5 stale-peer rule).
+// The rest of World is in world.cpp.
 #include <algorithm>
 #include <stdexcept>
 
@@ -9,25 +10,14 @@
 
 namespace yard::sim {
 
-void World::take_participants() {
-  std::vector<transport::Received<core::ParticipantStatus>> statuses;
-  bus_.receive(statuses);
-  for (auto& r : statuses) {
-    if (validator_.check(r) != transport::Verdict::accept) continue;
-    auto& known = hosts_[r.sample.name];
-    if (r.sample.tick >= known.tick || known.name.empty()) known = r.sample;
-  }
-  // Every host the run expects is known: a participant with a new name is an impostor.
-  if (hosts_.size() >= config_.participants) validator_.close_roster();
-  summary_.rejected = validator_.counts();
-}
-
 bool World::all_joined() {
-  take_participants();
-  if (hosts_.size() < config_.participants) return false;
+  inbox_.poll_hosts();
+  summary_.rejected = inbox_.rejections();
+  const auto& hosts = inbox_.hosts();
+  if (hosts.size() < config_.participants) return false;
   const std::size_t everyone = std::size_t{config_.participants} + 1;
   if (bus_.matched_readers() < everyone || bus_.matched_writers() < everyone) return false;
-  return std::all_of(hosts_.begin(), hosts_.end(), [everyone](const auto& entry) {
+  return std::all_of(hosts.begin(), hosts.end(), [everyone](const auto& entry) {
     return entry.second.matched_readers >= everyone && entry.second.matched_writers >= everyone;
   });
 }
@@ -40,7 +30,7 @@ std::string World::participants() const {
            std::to_string(everyone) + ")";
   };
   std::string text = "yardsim" + matches(bus_.matched_readers(), bus_.matched_writers());
-  for (const auto& [name, p] : hosts_) {
+  for (const auto& [name, p] : inbox_.hosts()) {
     text += ", " + name + " at tick " + std::to_string(p.tick) + matches(p.matched_readers, p.matched_writers);
   }
   return text;
@@ -48,7 +38,7 @@ std::string World::participants() const {
 
 std::string World::hosts_behind(core::Tick k) const {
   std::string text;
-  for (const auto& [name, p] : hosts_) {
+  for (const auto& [name, p] : inbox_.hosts()) {
     if (p.tick < k) text += (text.empty() ? "" : ", ") + name + " (last decided tick " + std::to_string(p.tick) + ")";
   }
   return text;

@@ -15,11 +15,12 @@
 #include "yard/sim/summary.hpp"
 #include "yard/sim/trace.hpp"
 #include "yard/transport/bus.hpp"
-#include "yard/transport/validation.hpp"
+#include "yard/transport/world_inbox.hpp"
 
 namespace yard::sim {
 
 class StationWatch;
+class WorldMetrics;
 
 struct WorldConfig {
   std::uint32_t demand = 60;  ///< expected arrivals in the window (rate demand / 5 h)
@@ -144,21 +145,8 @@ class World {
   RunSummary summary_;
   bool over_ = false;
   core::Tick last_road_move_ = 0;
-  core::Tick first_arrival_ = -1;
-  core::Tick last_exit_ = -1;
-  double time_in_yard_ticks_ = 0.0;
-  std::array<double, core::kStationKindCount> busy_bay_ticks_{};
-  /// The bottleneck's bays at work on each tick from the first tick all were taken, and the
-  /// last tick a task started there (RunSummary::bottleneck_utilization).
-  std::vector<int> bottleneck_working_;
-  core::Tick bottleneck_full_since_ = -1;
-  core::Tick bottleneck_last_start_ = -1;
-  void measure_bottleneck(core::Tick k, const std::vector<core::VehicleState>& states);
+  std::unique_ptr<WorldMetrics> metrics_;
   std::map<core::Tick, std::map<core::VehicleId, core::VehicleState>> received_;
-  double state_bytes_ = 0.0;
-  double state_samples_ = 0.0;
-  std::map<std::string, core::ParticipantStatus> hosts_;
-  void take_participants();
   struct SentEvents {
     core::TickMessage tick;
     std::vector<core::Arrival> arrivals;
@@ -166,7 +154,6 @@ class World {
     std::vector<core::InspectionFailure> failures;
   };
   SentEvents sent_;
-  core::Tick measured_ticks_ = 0;
   std::uint64_t run_id_ = 0;
   core::Tick processed_ = -1;  // ground truth is done up to here
   struct TaskEnd {
@@ -176,9 +163,8 @@ class World {
   };
   std::deque<TaskEnd> task_ends_;  // announced, not traced yet
   core::Tick over_tick_ = -1;
-  transport::MessageValidator validator_;
+  transport::WorldInbox inbox_;
   std::unique_ptr<StationWatch> stations_;  // paced runs only
-  void take_station_statuses();
   // Reads the vehicle states, host statuses and station statuses that have arrived.
   void take_samples();
 };
