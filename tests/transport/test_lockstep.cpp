@@ -29,6 +29,16 @@ core::TickMessage tick_with(core::Tick k, std::uint32_t arrivals, std::uint64_t 
   return t;
 }
 
+core::ParticipantStatus claim(const std::string& name, core::VehicleId first, core::VehicleId last) {
+  core::ParticipantStatus p;
+  p.name = name;
+  p.role = core::ParticipantRole::vehicles;
+  p.first_vehicle = first;
+  p.last_vehicle = last;
+  p.tick = -1;
+  return p;
+}
+
 struct Participants {
   core::Yard yard = test::corridor_yard();
   std::shared_ptr<transport::InprocNetwork> network = transport::InprocNetwork::create();
@@ -47,6 +57,7 @@ TEST_CASE("a tick is ready only once its Tick and every event it announces are i
   REQUIRE(p.inbox.joined());
   CHECK(p.inbox.run().run_id == 5);
 
+  p.host->publish(claim("vehicles 0-9", 0, 9));
   p.world->publish(tick_with(0, 2, 5));  // the Tick before its events
   p.world->publish(arrival(3, 0, 5));
   p.inbox.poll();
@@ -71,6 +82,7 @@ TEST_CASE("samples of another run, and events from anyone but the world, never r
   Participants p;
   auto stranger = p.network->join();
   p.world->publish(run_of(p.yard, 5));
+  p.host->publish(claim("vehicles 0-9", 0, 9));
   p.inbox.poll();
   p.world->publish(tick_with(0, 1, 5));
   p.world->publish(arrival(2, 0, 6));    // another run
@@ -97,4 +109,25 @@ TEST_CASE("forgetting a decided tick keeps only what the next one needs", "[tran
   p.inbox.forget_before(2);
   CHECK_FALSE(p.inbox.tick(0).has_value());
   CHECK(p.inbox.tick(2).has_value());
+}
+
+TEST_CASE("the run starts only once every vehicle id is claimed, and a later claim finds it taken",
+          "[transport][lockstep]") {
+  Participants p;
+  auto other_host = p.network->join();
+  auto intruder = p.network->join();
+  p.world->publish(run_of(p.yard, 5));
+  p.world->publish(tick_with(0, 0, 5));
+  p.host->publish(claim("vehicles 0-4", 0, 4));
+  p.inbox.poll();
+  CHECK_FALSE(p.inbox.ready_for(0, 0));
+  CHECK_THAT(p.inbox.missing_for(0, 0), Catch::Contains("a claim on vehicles 5-9"));
+  CHECK_THAT(p.inbox.missing_for(0, 3), Catch::Contains("a stations host"));
+  other_host->publish(claim("vehicles 5-9", 5, 9));
+  p.inbox.poll();
+  CHECK(p.inbox.ready_for(0, 0));
+  CHECK(p.inbox.unclaimed(false).empty());
+  intruder->publish(claim("vehicles 0-9", 0, 9));  // joins the live run: every id is taken
+  p.inbox.poll();
+  CHECK(p.inbox.rejections()[transport::Rejection::conflicting_claim] == 1);
 }

@@ -219,7 +219,10 @@ std::size_t LockstepInbox::fresh_state_count(core::Tick k) const {
 bool LockstepInbox::ready_for(core::Tick k, std::size_t stations) const {
   if (!has_events_of(k)) return false;
   const auto t = tick(k);
-  if (t->final_tick || k == 0) return true;
+  if (t->final_tick) return true;
+  // Claims go to whoever makes them first: the run starts only once every real host has
+  // been heard, so that one joining later finds every claim taken (MessageValidator::unclaimed).
+  if (k == 0) return validator_.unclaimed(stations > 0).empty();
   // A stale vehicle counts only with a state to stand for it: a host that joined under way
   // waits for yardsim's word on one it never saw, or it would plan as if the vehicle were
   // not there.
@@ -314,6 +317,11 @@ std::string LockstepInbox::missing_for(core::Tick k, std::size_t stations) const
     add("yardsim's word on stale vehicles never seen by this host", t->stale.size() - unknown_stale, t->stale.size());
     add("station statuses of tick " + std::to_string(k - 1) + " (or an agreed one for each stale station)",
         station_count_for(k), stations);
+  }
+  if (k == 0) {
+    if (const auto unclaimed = validator_.unclaimed(stations > 0); !unclaimed.empty()) {
+      missing += (missing.empty() ? "" : "; ") + std::string("a claim on ") + unclaimed;
+    }
   }
   return missing;
 }

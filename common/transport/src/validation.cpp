@@ -256,6 +256,25 @@ Verdict MessageValidator::check(const Received<core::ParticipantStatus>& r) {
   return Verdict::accept;
 }
 
+std::string MessageValidator::unclaimed(bool stations) const {
+  std::string missing;
+  auto add = [&](const std::string& what) { missing += (missing.empty() ? "" : ", ") + what; };
+  core::VehicleId next = 0;  // the lowest id not covered yet
+  for (const auto& [first, claim] : vehicle_claims_) {
+    if (next >= run_.vehicle_capacity) break;
+    if (first > next) {
+      const core::VehicleId last = std::min<core::VehicleId>(first, run_.vehicle_capacity) - 1;
+      add("vehicles " + std::to_string(next) + "-" + std::to_string(last));
+    }
+    next = std::max(next, claim.last + 1);
+  }
+  if (next < run_.vehicle_capacity) {
+    add("vehicles " + std::to_string(next) + "-" + std::to_string(run_.vehicle_capacity - 1));
+  }
+  if (stations && station_hosts_.empty()) add("a stations host");
+  return missing;
+}
+
 bool MessageValidator::gone(SenderId sender) const {
   if (!run_.paced) return false;  // in lockstep a silent host stops the run instead
   const auto it = last_heard_.find(sender);

@@ -42,6 +42,9 @@ class LockstepInbox {
   /// runs: its host went silent): the one everyone last agreed on, for a restarted station
   /// host to carry on from.
   [[nodiscard]] std::optional<core::StationStatus> stopped_status(core::StationId station) const;
+  /// What of the roster no claim covers yet (MessageValidator::unclaimed); empty once every
+  /// vehicle id, and if `stations` a stations host, is claimed.
+  [[nodiscard]] std::string unclaimed(bool stations) const { return validator_.unclaimed(stations); }
   /// The first Tick received, for a host joining a run that is already under way.
   [[nodiscard]] std::optional<core::Tick> first_tick() const { return first_tick_; }
 
@@ -64,7 +67,8 @@ class LockstepInbox {
   /// except that a station Tick k lists as stale appears with its last agreed status (or, for
   /// a host that joined under way, yardsim's word on it), so that it admits nobody new.
   [[nodiscard]] std::vector<core::StationStatus> stations_for(core::Tick k) const;
-  /// True when everything deciding tick k needs is here: Tick k with all its events, the
+  /// True when everything deciding tick k needs is here: Tick k with all its events, for
+  /// tick 0 a claim on every vehicle id (and a stations host if `stations` > 0), the
   /// `vehicles_expected` vehicle states of k-1 (but those of the vehicles it lists as
   /// stale) and, if `stations` > 0, that many statuses (an agreed one for each stale station).
   [[nodiscard]] bool ready_for(core::Tick k, std::size_t stations) const;

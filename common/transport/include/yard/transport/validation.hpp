@@ -98,6 +98,13 @@ class MessageValidator {
   [[nodiscard]] std::uint64_t handovers() const { return handovers_; }
   [[nodiscard]] const std::string& last_handover() const { return last_handover_; }
 
+  /// What of the run's roster no accepted claim covers yet: vehicle ids of [0,
+  /// run().vehicle_capacity) that no host claimed, and, if `stations`, a stations host, in
+  /// words ("vehicles 10-18, a stations host"); empty once every id and role is claimed.
+  /// Claims go to whoever makes them first, so a host decides nothing before it has heard
+  /// every real host: a participant that joins a live run then finds every claim taken.
+  [[nodiscard]] std::string unclaimed(bool stations) const;
+
   /// From now on a participant with a name not seen before is refused (conflicting_claim):
   /// yardsim knows every host once it starts tick 0, so a newcomer is an impostor.
   void close_roster() { roster_closed_ = true; }
