@@ -7,12 +7,14 @@
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
 #                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
+#                       [--policy-file FILE]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --faults passes fault-injection options (yardsim run --help) to every process.
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
 # that share of its ticks (yard-agent --slow-share), so that its vehicles turn stale.
 # --window MIN makes the arrival window MIN minutes long (default 300, the paper's five hours);
 # --no-drain ends the run with the window instead of draining the yard.
+# --policy-file FILE gives every process the policy parameters of FILE (docs/policy-file.md).
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
 # take before yardsim gives up (default 30); YARD_STOP_AFTER the seconds a paced run lets a
 # vehicle's state be late before it is stopped as an obstacle (default 5); YARD_CYCLONEDDS_PROFILE
@@ -40,6 +42,8 @@ while (($#)); do
     --slow) read -r share ms <<<"$2"; slow=(--slow-share "$share" --slow-ms "$ms"); shift 2 ;;
     --no-drain) drain=(--no-drain); shift ;;
     --window) window=(--window "$2"); shift 2 ;;
+    --policy-file) [ -r "$2" ] || { echo "run-local: cannot read policy file $2" >&2; exit 2; }
+      export YARD_POLICY_FILE; YARD_POLICY_FILE=$(realpath "$2"); shift 2 ;;
     -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "run-local: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac

@@ -10,6 +10,7 @@ target_link_libraries(yard_test_support PUBLIC nlohmann_json::nlohmann_json yard
 
 add_executable(yard_tests
   main.cpp
+  config/test_policy_file.cpp
   config/test_yard_file.cpp
   core/test_adaptive.cpp
   core/test_assignment.cpp

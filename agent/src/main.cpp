@@ -115,6 +115,7 @@ int serve(AgentArgs& a, spdlog::logger& log) {
   const auto& run = joined.sample;
   yard::agent::VehicleHostConfig config;
   config.policy.policy = run.policy;
+  config.policy.orchestrated = yard::process::policy_parameters(participant);
   std::tie(config.first, config.last) = served_ids(a, run);
   log.info("run {} on yard {}, policy {}: serving vehicles {}-{}", run.run_id, run.yard_name,
            yard::core::to_string(run.policy), config.first, config.last);

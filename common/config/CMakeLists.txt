@@ -1,5 +1,6 @@
 # yard::config: YAML configuration files, validated with errors naming file, key and line.
 add_library(yard_config STATIC
+  src/policy_file.cpp
   src/yard_file.cpp
 )
 add_library(yard::config ALIAS yard_config)

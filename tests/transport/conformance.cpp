@@ -37,6 +37,7 @@ core::RunConfig sample_run_config() {
   c.window_ticks = 8050;
   c.vehicle_capacity = 260;
   c.paced = true;
+  c.policy_hash = 0x5a5a0f0f3c3cc3c3ULL;
   return c;
 }
 

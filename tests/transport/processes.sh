@@ -265,6 +265,17 @@ PY
     kill $world 2>/dev/null || true
     cat "$dir/err"
     [ $status -eq 2 ] && grep -q "seed: the run uses 1, this process 2" "$dir/err"
+    # Other policy parameters: the station host refuses too, and says what it runs with.
+    printf 'priority:\n  trust: 3\n' >"$dir/policy.yaml"
+    "$build/yardsim/yardsim" run --yard small --demand 60 --seed 1 --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" --external 2 --start-timeout 20 >/dev/null 2>&1 &
+    world=$!
+    status=0
+    "$build/station/yard-station" --yard small --all --policy-file "$dir/policy.yaml" --transport cyclonedds \
+      --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/err" || status=$?
+    kill $world 2>/dev/null || true
+    cat "$dir/err"
+    [ $status -eq 2 ] && grep -q "policy parameters: the run's digest .*priority 60/20/5/3" "$dir/err"
     ;;
   *) echo "unknown case $case_name" >&2; exit 2 ;;
 esac

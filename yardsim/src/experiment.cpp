@@ -250,6 +250,7 @@ bool run_experiment(const ExperimentOptions& options) {
       run.world.demand = job.demand;
       run.world.policy = job.policy;
       run.world.seed = job.seed;
+      run.orchestrated = options.parameters;
       try {
         results[i] = run_in_process(*yards[job.yard], run);
       } catch (...) {

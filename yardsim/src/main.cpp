@@ -8,6 +8,7 @@
 #include <iostream>
 #include <thread>
 
+#include "yard/config/policy_file.hpp"
 #include "yard/config/yard_file.hpp"
 #include "yard/process/participant.hpp"
 #include "yard/sim/experiment.hpp"
@@ -56,6 +57,7 @@ struct RunArgs {
   std::string policy = "orchestrated";
   std::uint64_t seed = 1;
   std::string trace_path;
+  std::string policy_file;
   bool json = false;
   bool no_drain = false;
   std::string transport = "inproc";
@@ -82,6 +84,8 @@ void add_run_command(CLI::App& app, RunArgs& a) {
   run->add_option("--policy", a.policy, "isolated, orchestrated, orchestrated-metered or adaptive");
   run->add_option("--seed", a.seed, "seed of every random draw of the run");
   run->add_option("--trace", a.trace_path, "write the JSON-lines trace to this file");
+  run->add_option("--policy-file", a.policy_file, "policy parameters (YAML, docs/policy-file.md)")
+      ->envname("YARD_POLICY_FILE");
   run->add_flag("--json", a.json, "print the summary as one JSON object");
   run->add_flag("--no-drain", a.no_drain, "stop at the end of the window instead of draining the yard");
   run->add_option("--transport", a.transport,
@@ -119,6 +123,7 @@ yard::sim::RunOptions run_options(RunArgs& a) {
   options.world.policy = parse_policy(a.policy);
   options.world.seed = a.seed;
   options.world.drain = !a.no_drain;
+  if (!a.policy_file.empty()) options.orchestrated = yard::config::load_policy_file(a.policy_file);
   if (a.command->count("--window") > 0) {
     options.world.window_ticks = yard::core::ticks_from_seconds(a.window_minutes * 60.0);
   }
@@ -176,6 +181,7 @@ struct ExperimentArgs {
   std::vector<std::string> yards;
   std::vector<std::string> policies;
   std::vector<std::uint32_t> demands;
+  std::string policy_file;
   bool no_plots = false;
   bool quiet = false;
 };
@@ -189,6 +195,8 @@ void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   experiment->add_option("--policies", a.policies,
                          "policies (default: isolated orchestrated orchestrated-metered adaptive)");
   experiment->add_option("--demands", a.demands, "demand levels for yards that are not presets, or to override");
+  experiment->add_option("--policy-file", a.policy_file, "policy parameters of every run (YAML, docs/policy-file.md)")
+      ->envname("YARD_POLICY_FILE");
   experiment->add_flag("--no-plots", a.no_plots, "write the CSV files only");
   experiment->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
@@ -226,6 +234,7 @@ int experiment_command(const ExperimentArgs& a) {
   options.plots = !a.no_plots;
   options.quiet = a.quiet;
   options.interrupted = &g_interrupted;
+  if (!a.policy_file.empty()) options.parameters = yard::config::load_policy_file(a.policy_file);
   if (!a.policies.empty()) {
     options.policies.clear();
     for (const auto& p : a.policies) options.policies.push_back(parse_policy(p));

@@ -40,6 +40,7 @@ void pace_tick(double pace, Clock::time_point start, core::Tick k) {
 /// cannot measure it as it does for vehicles.
 WorldConfig world_config(const RunOptions& options) {
   WorldConfig config = options.world;
+  config.policy_hash = core::parameters_hash(options.orchestrated);
   if (options.external_participants == 0) return config;
   config.participants = static_cast<std::uint32_t>(options.external_participants);
   config.paced = options.pace > 0.0;

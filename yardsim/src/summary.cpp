@@ -22,6 +22,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["demand"] = s.demand;
   j["policy"] = core::to_string(s.policy);
   j["seed"] = s.seed;
+  j["policy_hash"] = s.policy_hash;
   j["result"] = to_string(s.result);
   j["end_tick"] = s.end_tick;
   j["failure_tick"] = s.failure_tick >= 0 ? nlohmann::ordered_json(s.failure_tick) : nlohmann::ordered_json(nullptr);

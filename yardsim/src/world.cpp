@@ -51,6 +51,7 @@ World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, Tr
   summary_.demand = config.demand;
   summary_.policy = config.policy;
   summary_.seed = config.seed;
+  summary_.policy_hash = config.policy_hash;
   summary_.bottleneck = core::bottleneck_kind(yard);
   metrics_ = std::make_unique<WorldMetrics>(yard, summary_.bottleneck);
   run_id_ = run_config().run_id;
@@ -71,6 +72,7 @@ core::RunConfig World::run_config() const {
   c.window_ticks = config_.window_ticks;
   c.vehicle_capacity = vehicle_capacity();
   c.paced = config_.paced;
+  c.policy_hash = config_.policy_hash;
   return c;
 }
 

@@ -4,10 +4,11 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "yaml_reader.hpp"
 
 #ifndef YARD_SOURCE_PRESET_DIR
 #define YARD_SOURCE_PRESET_DIR ""
@@ -19,43 +20,9 @@
 namespace yard::config {
 namespace {
 
-class Loader {
+class Loader : public YamlReader {
  public:
-  explicit Loader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
-    throw ConfigError(source_ + ":" + std::to_string(line) + ": " + key + ": " + message);
-  }
-
-  static int line_of(const YAML::Node& node) { return node.Mark().line + 1; }
-
-  void check_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& prefix) const {
-    for (const auto& entry : map) {
-      if (!entry.first.IsScalar()) fail(line_of(entry.first), prefix + "(key)", "a key must be a plain name");
-      const auto key = entry.first.Scalar();
-      if (known.count(key) == 0U) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(line_of(entry.first), prefix + key, "unknown key (known: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& prefix, int line) const {
-    const YAML::Node node = map[key];
-    if (!node) fail(line, prefix + key, "missing");
-    return node;
-  }
-
-  template <typename T>
-  T scalar(const YAML::Node& node, const std::string& key, const char* what) const {
-    if (!node.IsScalar()) fail(line_of(node), key, std::string("expected ") + what);
-    try {
-      return node.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(line_of(node), key, std::string("expected ") + what + ", got [" + node.Scalar() + "]");
-    }
-  }
+  explicit Loader(std::string source) : YamlReader(std::move(source)) {}
 
   core::Cell cell(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || node.size() != 2) fail(line_of(node), key, "expected a cell [x, y]");
@@ -140,28 +107,17 @@ class Loader {
     return 1;
   }
 
-  std::string source_;
   std::map<std::string, int> lines_;
 };
 
 }  // namespace
 
 core::Yard load_yard_text(const std::string& text, const std::string& source_name) {
-  try {
-    return Loader(source_name).load(text);
-  } catch (const YAML::Exception& e) {
-    // Whatever yaml-cpp refuses that the loader did not foresee (found by tests/fuzz) still
-    // names the file and the line.
-    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg);
-  }
+  return parse_yaml(source_name, [&] { return Loader(source_name).load(text); });
 }
 
 core::Yard load_yard_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ":0: (file): cannot open the yard file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_yard_text(text.str(), path);
+  return load_yard_text(read_config_text(path, "yard file"), path);
 }
 
 std::string resolve_yard_path(const std::string& name_or_path) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "yard/core/assignment.hpp"
+#include "yard/core/hash.hpp"
 #include "yard/core/motion.hpp"
 #include "yard/core/space_time_astar.hpp"
 #include "yard/core/station_rules.hpp"
@@ -318,6 +319,17 @@ class OrchestratedPlanner {
 };
 
 }  // namespace
+
+std::uint64_t parameters_hash(const OrchestratedConfig& config) {
+  Fnv1a h;
+  h.value(config.weights.battery);
+  h.value(config.weights.completed);
+  h.value(config.weights.overtime);
+  h.value(config.weights.trust);
+  h.value(config.horizon);
+  h.value(config.wait_slack);
+  return h.digest();
+}
 
 TickPlan plan_tick(const Yard& yard, const OrchestratedConfig& config, const Snapshot& snapshot,
                    PlannerScratch& scratch) {

@@ -1,5 +1,7 @@
 #include "yard/process/participant.hpp"
 
+#include "yard/config/policy_file.hpp"
+
 #include "yard/transport/builtin.hpp"
 #include "yard/transport/registry.hpp"
 
@@ -11,6 +13,9 @@ void add_participant_options(CLI::App& app, ParticipantOptions& options) {
       ->capture_default_str();
   app.add_option("--domain", options.domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
   app.add_option("--profile", options.profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
+  app.add_option("--policy-file", options.policy_file,
+                 "policy parameters (YAML, docs/policy-file.md); must be the run's")
+      ->envname("YARD_POLICY_FILE");
   auto seconds_of = [](std::chrono::milliseconds& into) {
     return [&into](int seconds) { into = std::chrono::seconds(seconds); };
   };
@@ -61,6 +66,11 @@ void finish_fault_options(transport::FaultPlan& faults) {
   }
 }
 
+core::OrchestratedConfig policy_parameters(const ParticipantOptions& options) {
+  if (options.policy_file.empty()) return {};
+  return config::load_policy_file(options.policy_file);
+}
+
 std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& options) {
   transport::register_builtin_transports();
   if (!transport::transport_features(options.transport).crosses_processes) {
@@ -77,10 +87,16 @@ std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& optio
 transport::Received<core::RunConfig> join_run(transport::Bus& bus, const ParticipantOptions& options,
                                               const core::Yard& yard, std::optional<core::PolicyKind> policy,
                                               std::optional<std::uint64_t> seed) {
+  const auto parameters = policy_parameters(options);
   auto run = transport::await_run_config(bus, options.join_timeout);
-  if (const auto diff = transport::run_mismatch(run.sample, yard, policy, seed); !diff.empty()) {
-    throw RunMismatch("refusing to run: " + diff);
+  auto diff = transport::run_mismatch(run.sample, yard, policy, seed);
+  if (const auto hash = core::parameters_hash(parameters); run.sample.policy_hash != hash) {
+    diff += (diff.empty() ? "" : "; ") + std::string("policy parameters: the run's digest ") +
+            std::to_string(run.sample.policy_hash) + ", this process's " + std::to_string(hash) + " (" +
+            config::describe(parameters) + ", from " +
+            (options.policy_file.empty() ? std::string("no --policy-file") : options.policy_file) + ")";
   }
+  if (!diff.empty()) throw RunMismatch("refusing to run: " + diff);
   return run;
 }
 

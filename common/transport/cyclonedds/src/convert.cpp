@@ -42,6 +42,7 @@ yard_RunConfig to_c(const core::RunConfig& in) {
   out.window_ticks = in.window_ticks;
   out.vehicle_capacity = in.vehicle_capacity;
   out.paced = in.paced;
+  out.policy_hash = in.policy_hash;
   return out;
 }
 
@@ -56,6 +57,7 @@ core::RunConfig from_c(const yard_RunConfig& in) {
   out.window_ticks = in.window_ticks;
   out.vehicle_capacity = in.vehicle_capacity;
   out.paced = in.paced;
+  out.policy_hash = in.policy_hash;
   return out;
 }
 

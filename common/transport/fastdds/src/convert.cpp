@@ -45,6 +45,7 @@ std::vector<core::Occupant> occupants(const std::vector<::yard::Occupant>& in) {
   out.window_ticks(in.window_ticks);
   out.vehicle_capacity(in.vehicle_capacity);
   out.paced(in.paced);
+  out.policy_hash(in.policy_hash);
   return out;
 }
 
@@ -59,6 +60,7 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.window_ticks = in.window_ticks();
   out.vehicle_capacity = in.vehicle_capacity();
   out.paced = in.paced();
+  out.policy_hash = in.policy_hash();
   return out;
 }
 

@@ -24,6 +24,7 @@ struct ExperimentOptions {
   std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
                                          core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
   std::uint32_t seeds = 30;  ///< seeds 1..seeds
+  core::OrchestratedConfig parameters;  ///< policy parameters of every run (--policy-file)
   unsigned jobs = 2;
   bool plots = true;
   bool quiet = false;

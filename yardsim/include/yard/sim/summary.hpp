@@ -22,6 +22,7 @@ struct RunSummary {
   std::uint32_t demand = 0;
   core::PolicyKind policy = core::PolicyKind::orchestrated;
   std::uint64_t seed = 0;
+  std::uint64_t policy_hash = 0;  ///< digest of the policy parameters (RunConfig::policy_hash)
   RunResult result = RunResult::completed;
   core::Tick end_tick = 0;
   core::Tick failure_tick = -1;  ///< -1 unless the run failed

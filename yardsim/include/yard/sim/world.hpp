@@ -44,6 +44,9 @@ struct WorldConfig {
   /// Paced runs: a station whose status has missed this many ticks in a row is declared
   /// stopped (its host is gone; see StationWatch). 0: never.
   core::Tick station_stop_ticks = 0;
+  /// core::parameters_hash of the policy parameters every planner of the run uses, stated in
+  /// RunConfig so that a process with other parameters refuses to join.
+  std::uint64_t policy_hash = 0;
 };
 
 /// Table I service times, minutes (mean, standard deviation), by station kind.

@@ -177,6 +177,9 @@ struct RunConfig {
   /// Ticks open on the clock (yardsim run --pace), so a participant that falls behind may
   /// receive its peers' samples of ticks it has not seen opened yet (MessageValidator).
   bool paced = false;
+  /// Digest of the policy parameters every planner of the run uses (core::parameters_hash):
+  /// a process started with other parameters refuses to join.
+  std::uint64_t policy_hash = 0;
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 

@@ -24,6 +24,10 @@ struct OrchestratedConfig {
   bool meter_entrance = false;
 };
 
+/// Digest of the parameters a policy file sets (weights, horizon, wait slack; not
+/// meter_entrance, which the policy decides): every planner of a run must use the same.
+std::uint64_t parameters_hash(const OrchestratedConfig& config);
+
 struct TickPlan {
   std::uint64_t snapshot_hash = 0;
   bool replanned = false;

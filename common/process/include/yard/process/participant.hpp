@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "yard/core/orchestrated.hpp"
 #include "yard/core/yard.hpp"
 #include "yard/transport/fault_bus.hpp"
 #include "yard/transport/lockstep.hpp"
@@ -26,7 +27,12 @@ struct ParticipantOptions {
   std::chrono::milliseconds idle_timeout{std::chrono::seconds(60)};  ///< one tick may take this long
   transport::FaultPlan faults;        ///< injected into what this participant receives (chaos tests)
   std::string label = "participant";  ///< names the participant for its fault draws
+  std::string policy_file;            ///< policy parameters (docs/policy-file.md); empty: the paper's
 };
+
+/// The policy parameters `options` names: its policy file, or the paper's without one.
+/// Throws config::ConfigError for a bad file.
+core::OrchestratedConfig policy_parameters(const ParticipantOptions& options);
 
 /// Adds the fault-injection options (--drop, --drop-topic, --duplicate, --reorder, --delay,
 /// --delay-share, --fault-seed) to `app`; call finish_fault_options after parsing.
@@ -36,7 +42,8 @@ void add_fault_options(CLI::App& app, transport::FaultPlan& faults);
 void finish_fault_options(transport::FaultPlan& faults);
 
 /// Adds --transport, --domain, --profile (with YARD_TRANSPORT, YARD_DDS_DOMAIN and
-/// YARD_DDS_PROFILE), --join-timeout, --idle-timeout and the fault options to `app`. `options` must outlive
+/// YARD_DDS_PROFILE), --policy-file (YARD_POLICY_FILE), --join-timeout, --idle-timeout and
+/// the fault options to `app`. `options` must outlive
 /// parsing.
 void add_participant_options(CLI::App& app, ParticipantOptions& options);
 

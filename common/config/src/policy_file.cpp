@@ -1,0 +1,86 @@
+#include "yard/config/policy_file.hpp"
+
+#include "yaml_reader.hpp"
+#include "yard/core/messages.hpp"
+
+namespace yard::config {
+namespace {
+
+/// Weights of equation (1) are integers of one point each; a million keeps every product
+/// of the fixed-point score far inside 64 bits.
+constexpr std::int64_t kMaxWeight = 1'000'000;
+
+class PolicyReader : public YamlReader {
+ public:
+  explicit PolicyReader(std::string source) : YamlReader(std::move(source)) {}
+
+  core::OrchestratedConfig load(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      fail(e.mark.line + 1, "(syntax)", e.msg);
+    }
+    core::OrchestratedConfig config;
+    if (root.IsNull()) return config;  // an empty file: the paper's parameters
+    if (!root.IsMap()) fail(1, "(document)", "a policy file is a mapping with keys priority and planning");
+    check_keys(root, {"priority", "planning"}, "");
+    if (const auto priority = root["priority"]) read_priority(priority, config.weights);
+    if (const auto planning = root["planning"]) read_planning(planning, config);
+    return config;
+  }
+
+ private:
+  void read_priority(const YAML::Node& node, core::PriorityWeights& weights) const {
+    if (!node.IsMap()) fail(line_of(node), "priority", "expected a mapping of weights");
+    check_keys(node, {"battery", "completed", "overtime", "trust"}, "priority.");
+    weight(node, "battery", weights.battery);
+    weight(node, "completed", weights.completed);
+    weight(node, "overtime", weights.overtime);
+    weight(node, "trust", weights.trust);
+  }
+
+  void weight(const YAML::Node& map, const char* key, std::int64_t& out) const {
+    const YAML::Node node = map[key];
+    if (!node) return;
+    const std::string name = std::string("priority.") + key;
+    out = scalar<std::int64_t>(node, name, "an integer weight");
+    if (out < 0 || out > kMaxWeight) fail(line_of(node), name, "must be in [0, " + std::to_string(kMaxWeight) + "]");
+  }
+
+  void read_planning(const YAML::Node& node, core::OrchestratedConfig& config) const {
+    if (!node.IsMap()) fail(line_of(node), "planning", "expected a mapping with horizon and wait_slack");
+    check_keys(node, {"horizon", "wait_slack"}, "planning.");
+    const auto longest = static_cast<core::Tick>(core::kMaxPathLength) - 1;
+    if (const auto h = node["horizon"]) {
+      config.horizon = scalar<core::Tick>(h, "planning.horizon", "a number of ticks");
+      if (config.horizon < 1 || config.horizon > longest) {
+        fail(line_of(h), "planning.horizon", "must be in [1, " + std::to_string(longest) + "] ticks");
+      }
+    }
+    if (const auto w = node["wait_slack"]) {
+      config.wait_slack = scalar<core::Tick>(w, "planning.wait_slack", "a number of ticks");
+      if (config.wait_slack < 0 || config.wait_slack > config.horizon) {
+        fail(line_of(w), "planning.wait_slack", "must be in [0, horizon] (" + std::to_string(config.horizon) + ")");
+      }
+    }
+  }
+};
+
+}  // namespace
+
+core::OrchestratedConfig load_policy_text(const std::string& text, const std::string& source_name) {
+  return parse_yaml(source_name, [&] { return PolicyReader(source_name).load(text); });
+}
+
+core::OrchestratedConfig load_policy_file(const std::string& path) {
+  return load_policy_text(read_config_text(path, "policy file"), path);
+}
+
+std::string describe(const core::OrchestratedConfig& p) {
+  return "priority " + std::to_string(p.weights.battery) + "/" + std::to_string(p.weights.completed) + "/" +
+         std::to_string(p.weights.overtime) + "/" + std::to_string(p.weights.trust) + ", horizon " +
+         std::to_string(p.horizon) + ", wait slack " + std::to_string(p.wait_slack);
+}
+
+}  // namespace yard::config

@@ -1,0 +1,83 @@
+#include <catch2/catch.hpp>
+
+#include "../support/test_yards.hpp"
+#include "yard/config/policy_file.hpp"
+#include "yard/sim/run.hpp"
+
+using namespace yard;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    (void)config::load_policy_text(text, "policy.yaml");
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a policy file sets the weights of equation (1) and the planning bounds", "[config][policy]") {
+  const auto p = config::load_policy_text(R"(# tuned for a yard with slow chargers
+priority:
+  battery: 90
+  trust: 0
+planning:
+  horizon: 200
+  wait_slack: 32
+)",
+                                          "policy.yaml");
+  CHECK(p.weights.battery == 90);
+  CHECK(p.weights.completed == 20);  // left out: the paper's
+  CHECK(p.weights.overtime == 5);
+  CHECK(p.weights.trust == 0);
+  CHECK(p.horizon == 200);
+  CHECK(p.wait_slack == 32);
+  CHECK(config::describe(p) == "priority 90/20/5/0, horizon 200, wait slack 32");
+
+  SECTION("an empty file is the paper's parameters, with their digest") {
+    const auto paper = config::load_policy_text("", "empty.yaml");
+    CHECK(core::parameters_hash(paper) == core::parameters_hash(core::OrchestratedConfig{}));
+    CHECK(core::parameters_hash(p) != core::parameters_hash(paper));
+  }
+}
+
+TEST_CASE("a bad policy file is refused with file, line and key", "[config][policy]") {
+  CHECK_THAT(error_of("priority:\n  battery: 60\n  speed: 3\n"),
+             Contains("policy.yaml:3: priority.speed: unknown key (known: battery, completed, overtime, trust)"));
+  CHECK_THAT(error_of("planning:\n  horizon: soon\n"), Contains("policy.yaml:2: planning.horizon: expected"));
+  CHECK_THAT(error_of("priority:\n  trust: -1\n"), Contains("policy.yaml:2: priority.trust: must be in [0, 1000000]"));
+  CHECK_THAT(error_of("planning:\n  horizon: 300\n"), Contains("planning.horizon: must be in [1, 255] ticks"));
+  CHECK_THAT(error_of("planning:\n  horizon: 100\n  wait_slack: 101\n"),
+             Contains("policy.yaml:3: planning.wait_slack: must be in [0, horizon] (100)"));
+  CHECK_THAT(error_of("weights: {}\n"), Contains("policy.yaml:1: weights: unknown key (known: planning, priority)"));
+  CHECK_THAT(error_of("- 1\n- 2\n"), Contains("policy.yaml:1: (document)"));
+  CHECK_THAT(error_of("priority: [1, 2\n"), Contains("policy.yaml:"));
+  try {
+    (void)config::load_policy_file("/nonexistent/policy.yaml");
+    FAIL("no error");
+  } catch (const config::ConfigError& e) {
+    CHECK_THAT(e.what(), Contains("/nonexistent/policy.yaml:0: (file): cannot open the policy file"));
+  }
+}
+
+TEST_CASE("the policy parameters change the plan and are stated in the run's summary", "[config][policy]") {
+  const auto yard = test::preset("small");
+  sim::RunOptions paper;
+  paper.world.demand = 80;
+  paper.world.seed = 3;
+  sim::RunOptions tuned = paper;
+  tuned.orchestrated = config::load_policy_text("priority:\n  battery: 0\n  completed: 0\n  trust: 10\n", "p.yaml");
+  std::ostringstream a;
+  std::ostringstream b;
+  paper.trace = &a;
+  tuned.trace = &b;
+  const auto with_paper = sim::run_in_process(yard, paper);
+  const auto with_tuned = sim::run_in_process(yard, tuned);
+  CHECK(with_paper.policy_hash == core::parameters_hash(core::OrchestratedConfig{}));
+  CHECK(with_tuned.policy_hash == core::parameters_hash(tuned.orchestrated));
+  CHECK(a.str() != b.str());
+}
