@@ -12,6 +12,7 @@ add_executable(yard_tests
   main.cpp
   config/test_policy_file.cpp
   config/test_yard_file.cpp
+  config/test_yard_generator.cpp
   core/test_adaptive.cpp
   core/test_assignment.cpp
   core/test_isolated.cpp

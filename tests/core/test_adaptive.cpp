@@ -7,6 +7,7 @@
 
 #include "../support/test_yards.hpp"
 #include "../support/trace_checker.hpp"
+#include "yard/config/yard_generator.hpp"
 #include "yard/core/adaptive.hpp"
 #include "yard/sim/run.hpp"
 
@@ -103,4 +104,36 @@ TEST_CASE("adaptive never fails, many seeds", "[sim][adaptive][full]") {
   check_all(std::array{test::preset("small")}, {100U, 250U}, 100, 4);
   check_all(std::array{test::preset("medium")}, {225U}, 100, 4);
   check_all(std::array{test::preset("large")}, {340U}, 100, 4);
+}
+
+namespace {
+
+/// Generated yards of seeds 1..count, one-way and two-way alike, each at 1.5 times what its
+/// bottleneck serves in the window (overloaded) and at its bound, over `seeds` seeds.
+void check_generated(std::uint64_t count, std::uint64_t seeds) {
+  for (std::uint64_t g = 1; g <= count; ++g) {
+    for (bool one_way : {true, false}) {
+      config::GeneratorOptions generator;
+      generator.seed = g;
+      generator.one_way = one_way;
+      const auto yard = config::generate_yard(generator, "generated-" + std::to_string(g));
+      const double window_hours = core::seconds_from_ticks(core::kWindowTicks) / 3600.0;
+      const double bound = core::bound_per_hour(yard, core::bottleneck_kind(yard)) * window_hours;
+      for (double share : {1.0, 1.5}) {
+        const auto demand = static_cast<std::uint32_t>(std::max(1.0, share * bound));
+        for (std::uint64_t seed = 1; seed <= seeds; ++seed) check_completes(yard, demand, seed);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("adaptive never fails on generated yards, one-way and two-way, at and above their bound",
+          "[sim][adaptive][slow]") {
+  check_generated(4, 2);
+}
+
+TEST_CASE("adaptive never fails on many generated yards", "[sim][adaptive][full]") {
+  check_generated(50, 4);
 }

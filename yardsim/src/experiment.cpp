@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "yard/config/yard_file.hpp"
+#include "yard/config/yard_generator.hpp"
 
 namespace yard::sim {
 namespace fs = std::filesystem;
@@ -174,7 +175,9 @@ void draw_plots(const fs::path& dir, const std::vector<ConfigurationSummary>& ro
 }  // namespace
 
 std::vector<ExperimentCell> paper_grid() {
-  return {{"small", "small", {60, 80, 100}}, {"medium", "medium", {80, 160, 225}}, {"large", "large", {160, 225, 340}}};
+  return {{"small", "small", {60, 80, 100}, ""},
+          {"medium", "medium", {80, 160, 225}, ""},
+          {"large", "large", {160, 225, 340}, ""}};
 }
 
 std::vector<ConfigurationSummary> summarize(const std::vector<RunSummary>& runs) {
@@ -213,6 +216,25 @@ std::vector<ConfigurationSummary> summarize(const std::vector<RunSummary>& runs)
   return rows;
 }
 
+std::vector<ExperimentCell> generated_cells(std::uint32_t count) {
+  std::vector<ExperimentCell> cells;
+  for (std::uint32_t seed = 1; seed <= count; ++seed) {
+    config::GeneratorOptions options;
+    options.seed = seed;
+    ExperimentCell cell;
+    cell.yard_name = "generated-" + std::to_string(seed);
+    cell.yard_text = config::generate_yard_text(options, cell.yard_name);
+    const auto yard = config::load_yard_text(cell.yard_text, cell.yard_name);
+    const double window_hours = core::seconds_from_ticks(core::kWindowTicks) / 3600.0;
+    const double bound = core::bound_per_hour(yard, core::bottleneck_kind(yard)) * window_hours;
+    for (double share : {0.5, 0.9, 1.5}) {
+      cell.demands.push_back(std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(share * bound))));
+    }
+    cells.push_back(std::move(cell));
+  }
+  return cells;
+}
+
 bool run_experiment(const ExperimentOptions& options) {
   const fs::path dir(options.out_dir);
   fs::create_directories(dir);
@@ -225,7 +247,9 @@ bool run_experiment(const ExperimentOptions& options) {
   const auto cells = options.yards.empty() ? paper_grid() : options.yards;
   std::vector<std::unique_ptr<core::Yard>> yards;
   for (const auto& cell : cells) {
-    yards.push_back(std::make_unique<core::Yard>(config::load_yard_file(config::resolve_yard_path(cell.yard_path))));
+    yards.push_back(std::make_unique<core::Yard>(cell.yard_text.empty()
+                                                     ? config::load_yard_file(config::resolve_yard_path(cell.yard_path))
+                                                     : config::load_yard_text(cell.yard_text, cell.yard_name)));
   }
   std::vector<Job> jobs;
   for (std::size_t y = 0; y < cells.size(); ++y) {

@@ -10,6 +10,7 @@
 
 #include "yard/config/policy_file.hpp"
 #include "yard/config/yard_file.hpp"
+#include "yard/config/yard_generator.hpp"
 #include "yard/process/participant.hpp"
 #include "yard/sim/experiment.hpp"
 #include "yard/sim/run.hpp"
@@ -191,7 +192,8 @@ void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   experiment->add_option("--out", a.out_dir, "output directory")->required();
   experiment->add_option("--seeds", a.seeds, "seeds 1..N per configuration")->check(CLI::Range(1U, 100000U));
   experiment->add_option("--jobs", a.jobs, "worker threads")->check(CLI::Range(1U, 256U));
-  experiment->add_option("--yards", a.yards, "presets or yard files (default: small medium large)");
+  experiment->add_option("--yards", a.yards,
+                         "presets, yard files or generated:N (N generated yards; default: small medium large)");
   experiment->add_option("--policies", a.policies,
                          "policies (default: isolated orchestrated orchestrated-metered adaptive)");
   experiment->add_option("--demands", a.demands, "demand levels for yards that are not presets, or to override");
@@ -201,12 +203,26 @@ void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   experiment->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
 
-/// The grid's cells: the presets' own demands unless --demands overrides them.
+/// The grid's cells: the presets' own demands unless --demands overrides them; generated:N
+/// is N generated yards, each at demands from its own bound.
 std::vector<yard::sim::ExperimentCell> experiment_cells(const ExperimentArgs& a) {
   std::vector<yard::sim::ExperimentCell> cells;
   const auto grid = yard::sim::paper_grid();
   for (const auto& name : a.yards) {
-    yard::sim::ExperimentCell cell{name, name, a.demands};
+    if (name.rfind("generated:", 0) == 0) {
+      std::uint32_t count = 0;
+      try {
+        count = static_cast<std::uint32_t>(std::stoul(name.substr(10)));
+      } catch (const std::exception&) {
+      }
+      if (count < 1 || count > 10000) throw CLI::ValidationError("--yards", "generated:N needs N in [1, 10000]");
+      for (auto& cell : yard::sim::generated_cells(count)) {
+        if (!a.demands.empty()) cell.demands = a.demands;
+        cells.push_back(std::move(cell));
+      }
+      continue;
+    }
+    yard::sim::ExperimentCell cell{name, name, a.demands, ""};
     for (const auto& preset : grid) {
       if (preset.yard_name == name && a.demands.empty()) cell = preset;
     }
@@ -248,6 +264,59 @@ int experiment_command(const ExperimentArgs& a) {
   return 0;
 }
 
+/// `yardsim yard generate`: a generated yard file on stdout (or --out).
+struct GenerateArgs {
+  yard::config::GeneratorOptions options;
+  bool two_way = false;
+  std::vector<std::string> stations;
+  std::vector<std::string> capacity;
+  std::string name;
+  std::string out;
+};
+
+void add_generate_command(CLI::App& yard_cmd, GenerateArgs& a) {
+  auto* generate = yard_cmd.add_subcommand("generate", "write a generated yard file (a valid yard for every seed)");
+  generate->add_option("--seed", a.options.seed, "seed of every choice left open")->capture_default_str();
+  generate->add_flag("--two-way", a.two_way, "two-way roads everywhere (default: a one-way clockwise ring)");
+  generate->add_option("--lanes", a.options.lanes, "cross lanes between the ring's long sides, 0-4 (default: drawn)");
+  generate->add_option("--depth", a.options.depth, "rows of bays per station block, 1-4")->capture_default_str();
+  generate->add_option("--stations", a.stations, "KIND=N stations of a kind (charging=2), repeatable");
+  generate->add_option("--capacity", a.capacity, "KIND=N bays per station of a kind (parking=12), repeatable");
+  generate->add_option("--name", a.name, "the yard's name (default: generated-SEED)");
+  generate->add_option("--out", a.out, "write the file here instead of stdout");
+}
+
+/// Reads KIND=N options into per-kind numbers.
+void per_kind(const std::vector<std::string>& items, const char* option,
+              std::array<int, yard::core::kStationKindCount>& into) {
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    std::optional<yard::core::StationKind> kind;
+    if (eq != std::string::npos) kind = yard::core::station_kind_from_string(item.substr(0, eq));
+    if (!kind) throw CLI::ValidationError(option, "expected KIND=N with a station kind, got [" + item + "]");
+    try {
+      into[static_cast<std::size_t>(*kind)] = std::stoi(item.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw CLI::ValidationError(option, "expected KIND=N with a number, got [" + item + "]");
+    }
+  }
+}
+
+int generate_command(GenerateArgs& a) {
+  a.options.one_way = !a.two_way;
+  per_kind(a.stations, "--stations", a.options.stations);
+  per_kind(a.capacity, "--capacity", a.options.capacity);
+  const std::string name = a.name.empty() ? "generated-" + std::to_string(a.options.seed) : a.name;
+  const std::string text = yard::config::generate_yard_text(a.options, name);
+  if (a.out.empty()) {
+    std::cout << text;
+    return 0;
+  }
+  std::ofstream out(a.out, std::ios::binary | std::ios::trunc);
+  if (!out || !(out << text)) throw std::runtime_error("cannot write " + a.out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -262,6 +331,8 @@ int main(int argc, char** argv) {
   auto* show = yard_cmd->add_subcommand("show", "print the map and the capacities of a yard");
   std::string show_path;
   show->add_option("FILE", show_path, "yard file or preset name")->required();
+  GenerateArgs generate;
+  add_generate_command(*yard_cmd, generate);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -269,6 +340,7 @@ int main(int argc, char** argv) {
       print_yard(yard::config::load_yard_file(yard::config::resolve_yard_path(show_path)));
       return 0;
     }
+    if (yard_cmd->got_subcommand("generate")) return generate_command(generate);
     if (*run.command) return run_command(run);
     if (app.got_subcommand("experiment")) return experiment_command(experiment);
   } catch (const CLI::Error& e) {

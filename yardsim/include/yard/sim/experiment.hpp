@@ -16,14 +16,20 @@ struct ExperimentCell {
   std::string yard_path;
   std::string yard_name;
   std::vector<std::uint32_t> demands;
+  std::string yard_text;  ///< the yard file's text itself (a generated yard); then no path
 };
+
+/// Cells of `count` generated yards (config::generate_yard, seeds 1..count, named
+/// generated-SEED), each at a light, a medium and an overloaded demand: 0.5, 0.9 and 1.5
+/// times what its bottleneck serves in the window.
+std::vector<ExperimentCell> generated_cells(std::uint32_t count);
 
 struct ExperimentOptions {
   std::string out_dir;
   std::vector<ExperimentCell> yards;  ///< default: the paper's three presets and demands
   std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
                                          core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
-  std::uint32_t seeds = 30;  ///< seeds 1..seeds
+  std::uint32_t seeds = 30;             ///< seeds 1..seeds
   core::OrchestratedConfig parameters;  ///< policy parameters of every run (--policy-file)
   unsigned jobs = 2;
   bool plots = true;
