@@ -22,7 +22,7 @@ const VehicleState& state_of(const TickPlan& plan, VehicleId id) {
 
 }  // namespace
 
-TEST_CASE("an arrival makes everyone re-plan; the head of the queue enters on a path to its station",
+TEST_CASE("an arrival makes everyone re-plan, and the head of the queue enters on a path to its station",
           "[core][orchestrated]") {
   const Yard yard = yard::test::corridor_yard();
   const Snapshot s = snapshot_at(yard, 5, {}, {arrival(1, 5)});
@@ -99,10 +99,12 @@ TEST_CASE("gate metering keeps the head outside while parking could not take eve
                   {arrival(4, 10)});
   OrchestratedConfig metered;
   metered.meter_entrance = true;
-  const VehicleState& held = state_of(plan_tick(yard, metered, s), 4);
+  const TickPlan metered_plan = plan_tick(yard, metered, s);
+  const VehicleState& held = state_of(metered_plan, 4);
   CHECK(held.status == VehicleStatus::waiting_outside);
   CHECK(held.assignment == kNoStation);
-  const VehicleState& free = state_of(plan_tick(yard, OrchestratedConfig{}, s), 4);
+  const TickPlan free_plan = plan_tick(yard, OrchestratedConfig{}, s);
+  const VehicleState& free = state_of(free_plan, 4);
   CHECK(free.cell == yard.entrance());
 }
 
