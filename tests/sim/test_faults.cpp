@@ -172,3 +172,19 @@ TEST_CASE("one topic can be made lossy on its own", "[sim][faults]") {
   CHECK(faulty.summary.faults.dropped > 1000);
   CHECK(faulty.trace == clean.trace);
 }
+
+TEST_CASE("a host that lost RunConfig or a claim still joins: loss at the start never stops a run", "[sim][faults]") {
+  const auto yard = test::preset("small");
+  const auto clean = run_with(yard, core::PolicyKind::orchestrated, 7, 30, {});
+  for (const char* topic : {"RunConfig", "ParticipantStatus"}) {
+    for (std::uint64_t fault_seed = 1; fault_seed <= 4; ++fault_seed) {
+      INFO(topic << " dropped at 90 %, fault seed " << fault_seed);
+      transport::FaultPlan plan;
+      plan.drop_by_topic[topic] = 0.9;
+      plan.seed = fault_seed;
+      const auto faulty = run_with(yard, core::PolicyKind::orchestrated, 7, 30, plan);
+      CHECK(faulty.summary.faults.dropped > 0);
+      CHECK(faulty.trace == clean.trace);
+    }
+  }
+}

@@ -160,6 +160,9 @@ void World::begin_tick(core::Tick k) {
 }
 
 void World::resend() {
+  // A host that lost RunConfig (transient-local only helps one that joins later) has joined
+  // nothing and holds every sample of the run: without this it would wait for good.
+  bus_.publish(run_config());
   for (const auto& a : sent_.arrivals) bus_.publish(a);
   for (const auto& c : sent_.completions) bus_.publish(c);
   for (const auto& f : sent_.failures) bus_.publish(f);

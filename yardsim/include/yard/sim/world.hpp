@@ -104,8 +104,8 @@ class World {
   bool all_joined();
   /// Publishes the final Tick k+1 and writes the end of the trace.
   void finish(core::Tick k);
-  /// Publishes the events and the Tick last sent (by begin_tick or finish) again, for a
-  /// participant that lost one; copies are idempotent.
+  /// Publishes RunConfig, the events and the Tick last sent (by begin_tick or finish) again,
+  /// for a participant that lost one; copies are idempotent.
   void resend();
   /// True once every host has acknowledged the last Tick sent (after finish: the end).
   bool all_finished();
