@@ -45,6 +45,27 @@ planning:
   }
 }
 
+TEST_CASE("a policy file sets the adaptive gate's admission limits", "[config][policy]") {
+  const auto p = config::load_policy_text("admission:\n  max_in_yard: 30\n  parking_reserve: 2\n", "gate.yaml");
+  CHECK(p.admission.max_in_yard == 30);
+  CHECK(p.admission.parking_reserve == 2);
+  CHECK(config::describe(p) ==
+        "priority 60/20/5/1, horizon 250, wait slack 64, at most 30 in the yard, 2 parking bays kept free");
+  CHECK(core::parameters_hash(p) != core::parameters_hash(core::OrchestratedConfig{}));
+  // Limits at 0 are the gate without limits: the digest of the file without the key.
+  const auto off = config::load_policy_text("admission:\n  max_in_yard: 0\n", "off.yaml");
+  CHECK(core::parameters_hash(off) == core::parameters_hash(core::OrchestratedConfig{}));
+  CHECK_NOTHROW(config::check_parameters_apply(core::PolicyKind::adaptive, p, "gate.yaml"));
+  CHECK_NOTHROW(config::check_parameters_apply(core::PolicyKind::orchestrated, off, "off.yaml"));
+  try {
+    config::check_parameters_apply(core::PolicyKind::orchestrated, p, "gate.yaml");
+    FAIL("no error");
+  } catch (const config::ConfigError& e) {
+    CHECK_THAT(e.what(), Contains("gate.yaml: admission: limits act on the adaptive policy's gate only; policy "
+                                  "orchestrated has none"));
+  }
+}
+
 TEST_CASE("a bad policy file is refused with file, line and key", "[config][policy]") {
   CHECK_THAT(error_of("priority:\n  battery: 60\n  speed: 3\n"),
              Contains("policy.yaml:3: priority.speed: unknown key (known: battery, completed, overtime, trust)"));
@@ -53,7 +74,13 @@ TEST_CASE("a bad policy file is refused with file, line and key", "[config][poli
   CHECK_THAT(error_of("planning:\n  horizon: 300\n"), Contains("planning.horizon: must be in [1, 255] ticks"));
   CHECK_THAT(error_of("planning:\n  horizon: 100\n  wait_slack: 101\n"),
              Contains("policy.yaml:3: planning.wait_slack: must be in [0, horizon] (100)"));
-  CHECK_THAT(error_of("weights: {}\n"), Contains("policy.yaml:1: weights: unknown key (known: planning, priority)"));
+  CHECK_THAT(error_of("weights: {}\n"),
+             Contains("policy.yaml:1: weights: unknown key (known: admission, planning, priority)"));
+  CHECK_THAT(error_of("admission:\n  max_in_yard: -3\n"),
+             Contains("policy.yaml:2: admission.max_in_yard: must be in [0, 1000000]"));
+  CHECK_THAT(error_of("admission:\n  reserve: 3\n"),
+             Contains("policy.yaml:2: admission.reserve: unknown key (known: max_in_yard, parking_reserve)"));
+  CHECK_THAT(error_of("admission: 5\n"), Contains("policy.yaml:1: admission: expected a mapping"));
   CHECK_THAT(error_of("- 1\n- 2\n"), Contains("policy.yaml:1: (document)"));
   CHECK_THAT(error_of("priority: [1, 2\n"), Contains("policy.yaml:"));
   try {

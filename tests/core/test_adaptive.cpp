@@ -32,14 +32,17 @@ core::Yard corridor_one_parking_bay() {
 
 /// Runs the adaptive policy and checks that it ends with every vehicle served: no failure,
 /// no gridlock, no collision, a valid trace.
-void check_completes(const core::Yard& yard, std::uint32_t demand, std::uint64_t seed) {
+test::TraceReport check_completes(const core::Yard& yard, std::uint32_t demand, std::uint64_t seed,
+                                  const core::OrchestratedConfig& parameters = {}, std::string* trace_text = nullptr) {
   sim::RunOptions options;
   options.world.policy = core::PolicyKind::adaptive;
   options.world.seed = seed;
   options.world.demand = demand;
+  options.orchestrated = parameters;
   std::stringstream trace;
   options.trace = &trace;
   const auto s = sim::run_in_process(yard, options);
+  if (trace_text != nullptr) *trace_text = trace.str();
   const auto report = test::check_trace(trace);
   INFO(yard.name() << " demand " << demand << " seed " << seed << ": " << sim::to_string(s.result) << " " << s.cause);
   for (const auto& v : report.violations) UNSCOPED_INFO(v);
@@ -49,6 +52,7 @@ void check_completes(const core::Yard& yard, std::uint32_t demand, std::uint64_t
   CHECK(s.capacity_violations == 0);
   CHECK(s.illegal_moves == 0);
   CHECK(s.exited + s.failed_inspections == s.arrivals);
+  return report;
 }
 
 }  // namespace
@@ -75,6 +79,27 @@ TEST_CASE("adaptive serves every vehicle of an overloaded two-way yard", "[sim][
     for (std::uint64_t seed = 1; seed <= 3; ++seed) check_completes(corridor, demand, seed);
   }
   check_completes(corridor_one_parking_bay(), 30, 1);
+}
+
+TEST_CASE("adaptive's admission limits hold and every vehicle is still served", "[sim][adaptive]") {
+  const auto small = test::preset("small");
+  std::string unlimited;
+  const auto free_gate = check_completes(small, 140, 1, {}, &unlimited);
+  core::OrchestratedConfig capped;
+  capped.admission.max_in_yard = 12;
+  REQUIRE(free_gate.peak_in_yard > capped.admission.max_in_yard);  // else the cap proves nothing
+  std::string limited;
+  CHECK(check_completes(small, 140, 1, capped, &limited).peak_in_yard <= 12);
+  CHECK(limited != unlimited);
+  core::OrchestratedConfig reserve;
+  reserve.admission.parking_reserve = 8;
+  std::string reserved;
+  (void)check_completes(small, 140, 1, reserve, &reserved);
+  CHECK(reserved != unlimited);
+  core::OrchestratedConfig one_at_a_time;  // the tightest gate on the tightest yard
+  one_at_a_time.admission.max_in_yard = 1;
+  one_at_a_time.admission.parking_reserve = 1;
+  CHECK(check_completes(corridor_one_parking_bay(), 10, 2, one_at_a_time).peak_in_yard == 1);
 }
 
 TEST_CASE("adaptive serves every vehicle of the presets above their bound", "[sim][adaptive]") {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -63,6 +64,7 @@ TraceReport check_trace(std::istream& in) {
     // Vertex and swap conflicts on the road, capacity of every station.
     std::map<Cell, long> now;
     std::map<std::string, int> inside;
+    std::size_t in_yard = 0;
     for (const auto& [id, v] : vehicles) {
       if (v.status == "exited") continue;
       const bool on_road = v.has_cell && (v.status == "driving" || v.status == "at_gate" ||
@@ -73,11 +75,12 @@ TraceReport check_trace(std::istream& in) {
           violate("t=" + std::to_string(t) + ": vehicles " + std::to_string(it->second) + " and " + std::to_string(id) +
                   " share a cell");
       }
-      if (v.status == "in_station" || v.status == "parked" || v.status == "failed_inspection" ||
-          (v.status == "stranded" && !v.station.empty())) {
-        ++inside[v.station];
-      }
+      const bool in_bay = v.status == "in_station" || v.status == "parked" || v.status == "failed_inspection" ||
+                          (v.status == "stranded" && !v.station.empty());
+      if (in_bay) ++inside[v.station];
+      if (on_road || in_bay) ++in_yard;
     }
+    report.peak_in_yard = std::max(report.peak_in_yard, in_yard);
     for (const auto& [cell, id] : now) {
       auto prev = before.find(id);
       if (prev == before.end() || prev->second == cell) continue;

@@ -13,6 +13,7 @@ struct TraceReport {
   std::size_t violation_count = 0;
   std::size_t vehicles = 0;
   std::size_t exited = 0;
+  std::size_t peak_in_yard = 0;  ///< most vehicles on the road or in a station at one tick
   std::string result;
   long end_tick = -1;
 };

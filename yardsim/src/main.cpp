@@ -124,7 +124,10 @@ yard::sim::RunOptions run_options(RunArgs& a) {
   options.world.policy = parse_policy(a.policy);
   options.world.seed = a.seed;
   options.world.drain = !a.no_drain;
-  if (!a.policy_file.empty()) options.orchestrated = yard::config::load_policy_file(a.policy_file);
+  if (!a.policy_file.empty()) {
+    options.orchestrated = yard::config::load_policy_file(a.policy_file);
+    yard::config::check_parameters_apply(options.world.policy, options.orchestrated, a.policy_file);
+  }
   if (a.command->count("--window") > 0) {
     options.world.window_ticks = yard::core::ticks_from_seconds(a.window_minutes * 60.0);
   }
@@ -254,6 +257,9 @@ int experiment_command(const ExperimentArgs& a) {
   if (!a.policies.empty()) {
     options.policies.clear();
     for (const auto& p : a.policies) options.policies.push_back(parse_policy(p));
+  }
+  for (const auto policy : options.policies) {
+    yard::config::check_parameters_apply(policy, options.parameters, a.policy_file);
   }
   for (auto& cell : experiment_cells(a)) options.yards.push_back(std::move(cell));
   if (!yard::sim::run_experiment(options)) {

@@ -9,6 +9,8 @@ namespace {
 /// Weights of equation (1) are integers of one point each; a million keeps every product
 /// of the fixed-point score far inside 64 bits.
 constexpr std::int64_t kMaxWeight = 1'000'000;
+/// Admission limits count vehicles or bays: far beyond any yard, far inside 32 bits.
+constexpr std::int64_t kMaxLimit = 1'000'000;
 
 class PolicyReader : public YamlReader {
  public:
@@ -23,10 +25,11 @@ class PolicyReader : public YamlReader {
     }
     core::OrchestratedConfig config;
     if (root.IsNull()) return config;  // an empty file: the paper's parameters
-    if (!root.IsMap()) fail(1, "(document)", "a policy file is a mapping with keys priority and planning");
-    check_keys(root, {"priority", "planning"}, "");
+    if (!root.IsMap()) fail(1, "(document)", "a policy file is a mapping with keys priority, planning and admission");
+    check_keys(root, {"priority", "planning", "admission"}, "");
     if (const auto priority = root["priority"]) read_priority(priority, config.weights);
     if (const auto planning = root["planning"]) read_planning(planning, config);
+    if (const auto admission = root["admission"]) read_admission(admission, config.admission);
     return config;
   }
 
@@ -65,7 +68,30 @@ class PolicyReader : public YamlReader {
       }
     }
   }
+
+  void read_admission(const YAML::Node& node, core::AdmissionLimits& limits) const {
+    if (!node.IsMap()) fail(line_of(node), "admission", "expected a mapping with max_in_yard and parking_reserve");
+    check_keys(node, {"max_in_yard", "parking_reserve"}, "admission.");
+    limit(node, "max_in_yard", "a number of vehicles", limits.max_in_yard);
+    limit(node, "parking_reserve", "a number of parking bays", limits.parking_reserve);
+  }
+
+  void limit(const YAML::Node& map, const char* key, const char* what, std::uint32_t& out) const {
+    const YAML::Node node = map[key];
+    if (!node) return;
+    const std::string name = std::string("admission.") + key;
+    const auto value = scalar<std::int64_t>(node, name, what);
+    if (value < 0 || value > kMaxLimit) fail(line_of(node), name, "must be in [0, " + std::to_string(kMaxLimit) + "]");
+    out = static_cast<std::uint32_t>(value);
+  }
 };
+
+std::string admission_words(const core::AdmissionLimits& limits) {
+  std::string words;
+  if (limits.max_in_yard > 0) words += ", at most " + std::to_string(limits.max_in_yard) + " in the yard";
+  if (limits.parking_reserve > 0) words += ", " + std::to_string(limits.parking_reserve) + " parking bays kept free";
+  return words;
+}
 
 }  // namespace
 
@@ -77,10 +103,17 @@ core::OrchestratedConfig load_policy_file(const std::string& path) {
   return load_policy_text(read_config_text(path, "policy file"), path);
 }
 
+void check_parameters_apply(core::PolicyKind policy, const core::OrchestratedConfig& parameters,
+                            const std::string& source) {
+  if (policy == core::PolicyKind::adaptive || parameters.admission == core::AdmissionLimits{}) return;
+  throw ConfigError(source + ": admission: limits act on the adaptive policy's gate only; policy " +
+                    core::to_string(policy) + " has none (set them to 0 or leave them out)");
+}
+
 std::string describe(const core::OrchestratedConfig& p) {
   return "priority " + std::to_string(p.weights.battery) + "/" + std::to_string(p.weights.completed) + "/" +
          std::to_string(p.weights.overtime) + "/" + std::to_string(p.weights.trust) + ", horizon " +
-         std::to_string(p.horizon) + ", wait slack " + std::to_string(p.wait_slack);
+         std::to_string(p.horizon) + ", wait slack " + std::to_string(p.wait_slack) + admission_words(p.admission);
 }
 
 }  // namespace yard::config

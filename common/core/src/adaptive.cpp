@@ -132,6 +132,7 @@ class AdaptivePlanner {
     const auto stations = yard_.stations().size();
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
       const auto& v = vehicles_[i];
+      if (is_inside(v) || is_on_road(v)) ++in_yard_;
       if (is_inside(v) && v.station < stations) ++used_[v.station];
       const bool heading = is_on_road(v) || (roles_[i] == Role::follow && !v.path.empty());
       if (heading && v.assignment < stations) ++used_[v.assignment];
@@ -197,6 +198,7 @@ class AdaptivePlanner {
   StationId choose_place(const VehicleState& v) {
     const auto kind = next_kind(v);
     if (!kind) return kToExit;
+    if (v.status == VehicleStatus::waiting_outside && !gate_open()) return kNoStation;
     const int from = start_cell_of(v);
     StationId place = nearest_station_with_room(yard_, from, {*kind}, used_);
     // A done vehicle whose next kind is full makes way for whoever waits for its bay.
@@ -207,6 +209,22 @@ class AdaptivePlanner {
     }
     if (place < used_.size()) ++used_[place];
     return place;
+  }
+
+  /// The policy file's admission limits, for the head of the queue outside (at most one
+  /// vehicle a tick enters, so counts taken before it stay right).
+  [[nodiscard]] bool gate_open() const {
+    const AdmissionLimits& limits = config_.admission;
+    if (limits.max_in_yard > 0 && in_yard_ >= limits.max_in_yard) return false;
+    if (limits.parking_reserve == 0) return true;
+    std::uint32_t free_parking = 0;
+    for (std::size_t i = 0; i < used_.size(); ++i) {
+      const Station& station = yard_.stations()[i];
+      if (station.kind == StationKind::parking && station.capacity > used_[i]) {
+        free_parking += static_cast<std::uint32_t>(station.capacity - used_[i]);
+      }
+    }
+    return free_parking >= limits.parking_reserve;
   }
 
   [[nodiscard]] PathQuery query_for(const VehicleState& v, StationId target) const {
@@ -307,6 +325,7 @@ class AdaptivePlanner {
   std::vector<int> used_;               ///< places taken or counted, by station
   std::vector<int> wanted_;             ///< movers wanting each kind next, by kind
   std::vector<std::int64_t> priority_;  ///< equation (1) of the vehicles planned, by index
+  std::uint32_t in_yard_ = 0;           ///< vehicles on the road or in a station
   PlannerScratch& scratch_;
   TickPlan result_;
 };

@@ -328,6 +328,10 @@ std::uint64_t parameters_hash(const OrchestratedConfig& config) {
   h.value(config.weights.trust);
   h.value(config.horizon);
   h.value(config.wait_slack);
+  if (config.admission != AdmissionLimits{}) {
+    h.value(config.admission.max_in_yard);
+    h.value(config.admission.parking_reserve);
+  }
   return h.digest();
 }
 

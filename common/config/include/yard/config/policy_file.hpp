@@ -16,6 +16,11 @@ core::OrchestratedConfig load_policy_file(const std::string& path);
 /// Same, from text; `source_name` stands for the file name in messages.
 core::OrchestratedConfig load_policy_text(const std::string& text, const std::string& source_name);
 
+/// Throws ConfigError, naming `source` (the file), when `parameters` turn on an admission
+/// limit and `policy` is not adaptive: no other policy has a gate to apply it to.
+void check_parameters_apply(core::PolicyKind policy, const core::OrchestratedConfig& parameters,
+                            const std::string& source);
+
 /// The parameters in words, for logs and refusals ("priority 60/20/5/1, horizon 250, wait
 /// slack 64").
 std::string describe(const core::OrchestratedConfig& parameters);

@@ -13,6 +13,15 @@ namespace yard::core {
 
 struct PlannerScratch;
 
+/// Extra limits on the adaptive policy's gate, from a policy file: the head of the queue
+/// outside enters only while both hold. They can only keep vehicles outside longer, so the
+/// policy's guarantees stand whatever their values. 0 turns a limit off.
+struct AdmissionLimits {
+  std::uint32_t max_in_yard = 0;      ///< vehicles on the road or in a station, at most
+  std::uint32_t parking_reserve = 0;  ///< parking bays that must stay free after an entry
+  friend bool operator==(const AdmissionLimits&, const AdmissionLimits&) = default;
+};
+
 struct OrchestratedConfig {
   PriorityWeights weights;
   Tick horizon = 250;    ///< ticks a path may look ahead; below kMaxPathLength
@@ -22,10 +31,12 @@ struct OrchestratedConfig {
   /// for every vehicle in the yard that has tasks left and is not parked; else it waits
   /// outside. So a vehicle finishing a task can always fall back on parking.
   bool meter_entrance = false;
+  AdmissionLimits admission;  ///< policy adaptive only
 };
 
-/// Digest of the parameters a policy file sets (weights, horizon, wait slack; not
-/// meter_entrance, which the policy decides): every planner of a run must use the same.
+/// Digest of the parameters a policy file sets (weights, horizon, wait slack, admission
+/// limits that are on; not meter_entrance, which the policy decides): every planner of a run
+/// must use the same. Limits that are off leave the digest as it was before they existed.
 std::uint64_t parameters_hash(const OrchestratedConfig& config);
 
 struct TickPlan {
