@@ -16,11 +16,13 @@ add_executable(yard_tests
   core/test_adaptive.cpp
   core/test_assignment.cpp
   core/test_isolated.cpp
+  core/test_motion.cpp
   core/test_orchestrated.cpp
   core/test_priority.cpp
   core/test_snapshot.cpp
   core/test_space_time_astar.cpp
   core/test_station_rules.cpp
+  core/test_yard.cpp
   sim/test_determinism.cpp
   sim/test_faults.cpp
   sim/test_invariants.cpp
