@@ -34,26 +34,11 @@ fi
 bash deploy/setup.sh
 main_filter=(-LE full)
 [ "$mode" = full ] && main_filter=()
+ctest --test-dir build --output-on-failure -j2 "${main_filter[@]}"
 
-# The sanitizer and fuzz trees build at the lowest CPU priority while the main set runs: its
-# multi-process and namespace tests leave much of the CPU idle while they wait on the
-# network, and at nice 19 the compilers yield whenever a test wants a core.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
   -DYARD_BUILD_BENCHMARKS=OFF >/dev/null
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DYARD_FUZZ=ON -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
-  -DYARD_BUILD_TESTS=OFF -DYARD_BUILD_BENCHMARKS=OFF -DYARD_FUZZ_SECONDS="${YARD_FUZZ_SECONDS:-30}" >/dev/null
-side_log=$(mktemp)
-setsid nice -n 19 bash -c 'cmake --build build-asan -j2 && cmake --build build-fuzz -j2 --target fuzz-yard-file fuzz-messages fuzz-wire' \
-  >"$side_log" 2>&1 &
-side_build=$!
-trap 'kill -- -"$side_build" 2>/dev/null || true; rm -f "$side_log"' EXIT
-ctest --test-dir build --output-on-failure -j2 "${main_filter[@]}"
-if ! wait "$side_build"; then
-  tail -50 "$side_log" >&2
-  echo "test.sh: the sanitizer or fuzz build failed (above)" >&2
-  exit 1
-fi
+cmake --build build-asan -j2
 # intercept_tls_get_addr=0: up to GCC 13, the sanitizer's __tls_get_addr hook takes a dynamic
 # TLS block that malloc happened to place 16 bytes past a 4 KiB boundary for a pre-2.25 glibc
 # block with a header, and reads an address and a length from the two words before it; the
@@ -63,5 +48,9 @@ fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -LE "slow|full|processes|hosts"
 
-# libFuzzer targets (clang, ASan+UBSan, built above), each fuzzing for YARD_FUZZ_SECONDS.
+# libFuzzer targets (clang, ASan+UBSan), each fuzzing for YARD_FUZZ_SECONDS.
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DYARD_FUZZ=ON -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
+  -DYARD_BUILD_TESTS=OFF -DYARD_BUILD_BENCHMARKS=OFF -DYARD_FUZZ_SECONDS="${YARD_FUZZ_SECONDS:-30}" >/dev/null
+cmake --build build-fuzz -j2 --target fuzz-yard-file fuzz-messages fuzz-wire
 ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz

@@ -144,10 +144,12 @@ PY
     # process trees.
     for h in $killed_hosts; do pkill -KILL -P "$launcher" -f "yard-agent.*--host $h/$hosts"; done
     echo "killed agent host(s) $killed_hosts of $hosts at $(( $(date +%s) - start )) s"
-    # Back within 1 s (224 ticks at 500x): its stopped vehicles block the one-way loop, and 805
-    # ticks (30 min of yard time, 3.6 s here) without a move on the road is a gridlock. 500x,
-    # not faster, so that a loaded CI machine keeps up with the clock.
-    sleep 1
+    # Down for 5 s (1,120 ticks at 500x), longer than the 805 ticks (30 min of yard time)
+    # without a road move that make a gridlock: while its vehicles are stopped they block the
+    # one-way loop, and the world counts no gridlock time until they are heard from again,
+    # however long the new process takes to join. 500x, not faster, so that a loaded CI
+    # machine keeps up with the clock.
+    sleep 5
     restarted=""
     for h in $killed_hosts; do
       "$build/agent/yard-agent" --yard small --host $h/$hosts --policy orchestrated --seed 8 --transport cyclonedds \
@@ -186,8 +188,7 @@ PY
     echo "killed the stations host at $(( $(date +%s) - start )) s"
     # Down for 2 s (448 ticks at 500x), longer than --stop-after 1: yardsim declares every
     # station stopped and publishes the statuses everyone last agreed on, which the new
-    # process carries on from. Shorter than the 805 ticks without a road move that make a
-    # gridlock.
+    # process carries on from. No gridlock time counts while the stations are stopped.
     sleep 2
     "$build/station/yard-station" --yard small --all --transport cyclonedds \
       --profile "$src/deploy/dds/cyclonedds-loopback.xml" 2>"$dir/restarted.log" &

@@ -1,5 +1,7 @@
 #include "station_watch.hpp"
 
+#include <algorithm>
+
 namespace yard::sim {
 
 StationWatch::StationWatch(const core::Yard& yard, core::Tick stop_after_ticks)
@@ -60,6 +62,10 @@ StationWatch::Opened StationWatch::open_tick(core::Tick k) {
   }
   received_.erase(received_.begin(), received_.lower_bound(k));
   return opened;
+}
+
+bool StationWatch::any_stopped() const {
+  return std::any_of(stations_.begin(), stations_.end(), [](const Station& s) { return s.stopped; });
 }
 
 }  // namespace yard::sim

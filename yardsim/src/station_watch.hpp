@@ -32,6 +32,8 @@ class StationWatch {
   /// Tick k opens now: a station whose status of k-1 is here is agreed on from it, one whose
   /// status is missing is stale in Tick k, and everyone keeps using its last agreed status.
   Opened open_tick(core::Tick k);
+  /// True while some station is declared stopped (its host silent).
+  [[nodiscard]] bool any_stopped() const;
 
  private:
   struct Station {

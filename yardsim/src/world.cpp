@@ -159,6 +159,12 @@ void World::begin_tick(core::Tick k) {
   bus_.publish(tick);
 }
 
+bool World::outage() const {
+  if (!config_.paced) return false;
+  if (stations_ != nullptr && stations_->any_stopped()) return true;
+  return std::any_of(vehicles_.begin(), vehicles_.end(), [](const Vehicle& v) { return v.active && v.stopped; });
+}
+
 void World::resend() {
   // A host that lost RunConfig (transient-local only helps one that joins later) has joined
   // nothing and holds every sample of the run: without this it would wait for good.
@@ -391,7 +397,9 @@ bool World::end_one_tick(core::Tick k) {
     const auto& station = yard_.station(static_cast<core::StationId>(i));
     if (inside[i] > station.capacity) ++summary_.capacity_violations;
   }
-  if (!any_on_road) last_road_move_ = k;
+  // While a host is silent its stopped vehicles or stations hold others up: the road is
+  // waiting for the host, not locked by the plan, so the clock starts once it is back.
+  if (!any_on_road || outage()) last_road_move_ = k;
   if (any_on_road && k - last_road_move_ >= config_.gridlock_ticks) {
     fail(k, RunResult::gridlock,
          "no vehicle on the road moved for " + std::to_string(core::seconds_from_ticks(config_.gridlock_ticks) / 60.0) +

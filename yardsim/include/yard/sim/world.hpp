@@ -136,6 +136,8 @@ class World {
   bool end_one_tick(core::Tick k);
   [[nodiscard]] core::VehicleState held_state(core::VehicleId id, core::Tick t) const;
   void start_task(core::Tick k, const core::VehicleState& state, Vehicle& record);
+  /// Paced runs: true while a vehicle or station is stopped because its host went silent.
+  [[nodiscard]] bool outage() const;
   void fail(core::Tick k, RunResult result, std::string cause);
 
   const core::Yard& yard_;
