@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <string>
 
 #include "recorded_run.hpp"
 #include "yard/config/yard_file.hpp"
@@ -88,20 +90,45 @@ void BM_FullReplanEveryTick(benchmark::State& state) {
 }
 BENCHMARK(BM_FullReplanEveryTick)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-/// The adaptive policy on the snapshots of its own run (large yard, 340): every tick as the
-/// run planned it, and the same ticks with one vehicle on the road blocked, which makes it
-/// re-plan every vehicle on the road.
+/// `name` from the environment, or `otherwise`.
+std::string from_environment(const char* name, const char* otherwise) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0' ? value : otherwise;
+}
+
+/// The adaptive policy on the snapshots of its own run: every tick as the run planned it, and
+/// the same ticks with one vehicle on the road blocked, which makes it re-plan every vehicle
+/// on the road. The large yard at 340 unless YARD_BENCH_YARD (a preset or a yard file) and
+/// YARD_BENCH_DEMAND say otherwise (tests/bench/scaling.sh).
 struct RecordedAdaptive {
-  core::Yard yard = config::load_yard_file(config::resolve_yard_path("large"));
+  core::Yard yard = config::load_yard_file(config::resolve_yard_path(from_environment("YARD_BENCH_YARD", "large")));
   std::vector<core::Snapshot> snapshots;
   RecordedAdaptive() {
     sim::WorldConfig c;
-    c.demand = 340;
+    c.demand = static_cast<std::uint32_t>(std::stoul(from_environment("YARD_BENCH_DEMAND", "340")));
     c.seed = 1;
     c.policy = core::PolicyKind::adaptive;
     snapshots = bench::record_snapshots(yard, c);
   }
 };
+
+/// Mean vehicles present per tick and mean broadcast path length of a vehicle on the road:
+/// what the planner's work should grow with.
+void report_work(benchmark::State& state, const std::vector<core::Snapshot>& snapshots) {
+  double present = 0;
+  double path_cells = 0;
+  double on_road = 0;
+  for (const auto& s : snapshots) {
+    present += static_cast<double>(s.vehicles.size());
+    for (const auto& v : s.vehicles) {
+      if (!core::is_on_road(v)) continue;
+      on_road += 1;
+      path_cells += static_cast<double>(v.path.size());
+    }
+  }
+  state.counters["vehicles_mean"] = present / static_cast<double>(std::max<std::size_t>(1, snapshots.size()));
+  state.counters["path_mean"] = on_road > 0 ? path_cells / on_road : 0.0;
+}
 
 const RecordedAdaptive& recorded_adaptive() {
   static const RecordedAdaptive r;
@@ -133,6 +160,7 @@ void adaptive_every_tick(benchmark::State& state, bool blocked) {
     }
   }
   report_percentiles(state, micros);
+  report_work(state, r.snapshots);
 }
 
 void BM_AdaptiveEveryTick(benchmark::State& state) {
