@@ -81,7 +81,7 @@ TEST_CASE("adaptive serves every vehicle of an overloaded two-way yard", "[sim][
   check_completes(corridor_one_parking_bay(), 30, 1);
 }
 
-TEST_CASE("adaptive's admission limits hold and every vehicle is still served", "[sim][adaptive]") {
+TEST_CASE("adaptive's admission limits hold and every vehicle is still served", "[sim][adaptive][slow]") {
   const auto small = test::preset("small");
   std::string unlimited;
   const auto free_gate = check_completes(small, 140, 1, {}, &unlimited);

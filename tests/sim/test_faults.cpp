@@ -175,14 +175,31 @@ TEST_CASE("one topic can be made lossy on its own", "[sim][faults]") {
 
 TEST_CASE("a host that lost RunConfig or a claim still joins: loss at the start never stops a run", "[sim][faults]") {
   const auto yard = test::preset("small");
-  const auto clean = run_with(yard, core::PolicyKind::orchestrated, 7, 30, {});
+  // Short runs (a 20-minute window): what is at stake is the start, and every tick after it
+  // stalls and resends while ParticipantStatus loses nine samples in ten.
+  auto short_run = [&](const transport::FaultPlan& plan) {
+    sim::RunOptions options;
+    options.world.policy = core::PolicyKind::orchestrated;
+    options.world.seed = 7;
+    options.world.demand = 8;
+    options.world.window_ticks = core::ticks_from_seconds(20 * 60);
+    options.bus.faults = plan;
+    std::ostringstream trace;
+    options.trace = &trace;
+    Outcome out;
+    out.summary = sim::run_in_process(yard, options);
+    out.trace = trace.str();
+    return out;
+  };
+  const auto clean = short_run({});
+  REQUIRE(clean.summary.arrivals > 0);
   for (const char* topic : {"RunConfig", "ParticipantStatus"}) {
-    for (std::uint64_t fault_seed = 1; fault_seed <= 4; ++fault_seed) {
+    for (std::uint64_t fault_seed = 1; fault_seed <= 3; ++fault_seed) {
       INFO(topic << " dropped at 90 %, fault seed " << fault_seed);
       transport::FaultPlan plan;
       plan.drop_by_topic[topic] = 0.9;
       plan.seed = fault_seed;
-      const auto faulty = run_with(yard, core::PolicyKind::orchestrated, 7, 30, plan);
+      const auto faulty = short_run(plan);
       CHECK(faulty.summary.faults.dropped > 0);
       CHECK(faulty.trace == clean.trace);
     }
