@@ -20,11 +20,12 @@ struct Outcome {
 };
 
 Outcome run_with(const core::Yard& yard, core::PolicyKind policy, std::uint64_t seed, std::uint32_t demand,
-                 const transport::FaultPlan& faults) {
+                 const transport::FaultPlan& faults, core::Tick window_ticks = core::kWindowTicks) {
   sim::RunOptions options;
   options.world.policy = policy;
   options.world.seed = seed;
   options.world.demand = demand;
+  options.world.window_ticks = window_ticks;
   options.bus.faults = faults;
   std::ostringstream trace;
   options.trace = &trace;
@@ -177,19 +178,8 @@ TEST_CASE("a host that lost RunConfig or a claim still joins: loss at the start 
   const auto yard = test::preset("small");
   // Short runs (a 20-minute window): what is at stake is the start, and every tick after it
   // stalls and resends while ParticipantStatus loses nine samples in ten.
-  auto short_run = [&](const transport::FaultPlan& plan) {
-    sim::RunOptions options;
-    options.world.policy = core::PolicyKind::orchestrated;
-    options.world.seed = 7;
-    options.world.demand = 8;
-    options.world.window_ticks = core::ticks_from_seconds(20 * 60);
-    options.bus.faults = plan;
-    std::ostringstream trace;
-    options.trace = &trace;
-    Outcome out;
-    out.summary = sim::run_in_process(yard, options);
-    out.trace = trace.str();
-    return out;
+  const auto short_run = [&](const transport::FaultPlan& plan) {
+    return run_with(yard, core::PolicyKind::orchestrated, 7, 8, plan, core::ticks_from_seconds(20 * 60));
   };
   const auto clean = short_run({});
   REQUIRE(clean.summary.arrivals > 0);
