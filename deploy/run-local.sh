@@ -7,7 +7,7 @@
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
 #                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
-#                       [--policy-file FILE]
+#                       [--policy-file FILE] [--security DIR]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --faults passes fault-injection options (yardsim run --help) to every process.
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
@@ -15,6 +15,10 @@
 # --window MIN makes the arrival window MIN minutes long (default 300, the paper's five hours);
 # --no-drain ends the run with the window instead of draining the yard.
 # --policy-file FILE gives every process the policy parameters of FILE (docs/policy-file.md).
+# --security DIR secures every participant with DDS Security: DIR is the yard's PKI
+# (deploy/security/make-pki.sh DIR --hosts K), yardsim is its identity world, yard-station
+# stations and agent host I host-I. A secured yard runs one vendor: Cyclone DDS 0.10 and Fast
+# DDS 2.9 do not complete a secure handshake with each other, so --vendor mixed is refused.
 # YARD_BIN names the build directory (default: build); YARD_TICK_TIMEOUT the seconds a tick may
 # take before yardsim gives up (default 30); YARD_STOP_AFTER the seconds a paced run lets a
 # vehicle's state be late before it is stopped as an obstacle (default 5); YARD_CYCLONEDDS_PROFILE
@@ -44,11 +48,19 @@ while (($#)); do
     --window) window=(--window "$2"); shift 2 ;;
     --policy-file) [ -r "$2" ] || { echo "run-local: cannot read policy file $2" >&2; exit 2; }
       export YARD_POLICY_FILE; YARD_POLICY_FILE=$(realpath "$2"); shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --security) [ -d "$2" ] || { echo "run-local: no PKI folder $2 (make one with deploy/security/make-pki.sh)" >&2; exit 2; }
+      export YARD_DDS_SECURITY; YARD_DDS_SECURITY=$(realpath "$2"); shift 2 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     *) echo "run-local: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case $vendor in cyclonedds|fastdds|mixed) ;; *) echo "run-local: --vendor is cyclonedds, fastdds or mixed" >&2; exit 2 ;; esac
+if [ -n "${YARD_DDS_SECURITY:-}" ] && [ "$vendor" = mixed ]; then
+  echo "run-local: a secured yard runs one vendor: Cyclone DDS 0.10 cannot parse the key agreement Fast DDS 2.9" \
+    "proposes in the secure handshake (DH+MODP-2048), so their participants never authenticate each other;" \
+    "choose --vendor cyclonedds or fastdds" >&2
+  exit 2
+fi
 [[ $hosts =~ ^[1-9][0-9]*$ ]] || { echo "run-local: --hosts must be a positive number" >&2; exit 2; }
 for exe in yardsim/yardsim station/yard-station agent/yard-agent; do
   [ -x "$bin/$exe" ] || { echo "run-local: $bin/$exe not built (run deploy/setup.sh)" >&2; exit 2; }
@@ -75,10 +87,14 @@ profile_of() {
   else echo "$here/dds/$1-loopback.xml"; fi
 }
 
+# Fast DDS 2.9's secure discovery races when several participants authenticate at once (a
+# pair may never match); one process at a time, each given 0.5 s, sidesteps it.
+stagger() { if [ -n "${YARD_DDS_SECURITY:-}" ] && [ "$vendor" = fastdds ]; then sleep 0.5; fi; }
 v=$(vendor_of 0)
 "$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \
   >"$logs/stations.log" 2>&1 &
 pids+=($!)
+stagger
 for ((i = 0; i < hosts; i++)); do
   v=$(vendor_of "$i")
   late=()
@@ -86,6 +102,7 @@ for ((i = 0; i < hosts; i++)); do
   "$bin/agent/yard-agent" --yard "$yard" --host "$i/$hosts" --policy "$policy" --seed "$seed" --transport "$v" \
     --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" "${late[@]}" >"$logs/agent-$i.log" 2>&1 &
   pids+=($!)
+  stagger
 done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"

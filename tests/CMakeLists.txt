@@ -31,8 +31,10 @@ add_executable(yard_tests
   sim/test_stale_stations.cpp
   sim/test_validation.cpp
   transport/test_lockstep.cpp
+  transport/test_security.cpp
 )
 target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
+target_compile_definitions(yard_tests PRIVATE YARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the
 # sanitizer build; "full" cases run only with deploy/test.sh --full.
@@ -201,6 +203,18 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
       set_tests_properties("processes: equivalence matrix over ${vendor}, ${yard}" PROPERTIES
         TIMEOUT 1200 COST 300 LABELS "transport;processes;${matrix_set}")
     endforeach()
+  endforeach()
+endif()
+
+# DDS Security (deploy/security/make-pki.sh): secured runs of processes per vendor, intruders,
+# a mixed secured yard refused, and secured under 10 % UDP loss (tests/transport/secure.sh).
+if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
+  foreach(secure_case IN ITEMS equal-cyclonedds equal-fastdds intruders-cyclonedds intruders-fastdds mixed lossy-cyclonedds)
+    add_test(NAME "secure: ${secure_case}"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/secure.sh
+                     ${secure_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties("secure: ${secure_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600
+      LABELS "transport;processes;secure")
   endforeach()
 endif()
 

@@ -23,6 +23,9 @@ struct EmbeddedVehicle::Impl {
     participant.transport = options.transport;
     participant.domain = options.domain;
     participant.profile = options.profile;
+    participant.role = transport::Role::vehicles;
+    participant.security = options.security;
+    participant.identity = options.identity.empty() ? "vehicle-" + std::to_string(options.vehicle) : options.identity;
     bus = process::open_participant(participant);
   }
 };

@@ -94,6 +94,14 @@ std::pair<std::uint32_t, std::uint32_t> served_ids(const AgentArgs& a, const yar
   return {first, last};
 }
 
+/// The identity a secured host uses unless --identity names one: host-I for --host I/K (as
+/// deploy/security/make-pki.sh makes them), vehicle-V for --vehicle V, vehicles-A-B for a range.
+std::string default_identity(const AgentArgs& a) {
+  if (a.vehicle) return "vehicle-" + std::to_string(*a.vehicle);
+  if (!a.range.empty()) return "vehicles-" + a.range;
+  return "host-" + a.share.substr(0, a.share.find('/'));
+}
+
 /// Joins the run, serves its vehicles until the final tick and logs what happened.
 int serve(AgentArgs& a, spdlog::logger& log) {
   if (!a.vehicle && a.range.empty() && a.share.empty()) {
@@ -109,6 +117,8 @@ int serve(AgentArgs& a, spdlog::logger& log) {
   participant.label = a.vehicle          ? "vehicle " + std::to_string(*a.vehicle)
                       : !a.range.empty() ? "vehicles " + a.range
                                          : "host " + a.share;
+  participant.role = yard::transport::Role::vehicles;
+  if (participant.identity.empty()) participant.identity = default_identity(a);
   auto bus = yard::process::open_participant(participant);
   log.info("{}", bus->describe());
   const auto joined = yard::process::join_run(*bus, participant, yard, policy, a.seed);

@@ -5,12 +5,13 @@ add_library(yard_transport STATIC
   src/inproc_bus.cpp
   src/lockstep.cpp
   src/registry.cpp
+  src/security.cpp
   src/validation.cpp
   src/world_inbox.cpp
 )
 add_library(yard::transport ALIAS yard_transport)
 target_include_directories(yard_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(yard_transport PUBLIC yard::core Threads::Threads PRIVATE yard_warnings)
+target_link_libraries(yard_transport PUBLIC yard::core Threads::Threads PRIVATE OpenSSL::Crypto yard_warnings)
 
 # yard_transport_plugin(VENDOR SOURCE): yard::transport_VENDOR as the module
 # yardmesh-transport-VENDOR.so, which yard::transports loads only in a process that chooses

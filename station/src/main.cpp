@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   bool all = false;
   yard::process::ParticipantOptions participant;
+  participant.role = yard::transport::Role::stations;
+  participant.identity = "stations";
   app.add_option("--yard", yard_arg, "yard file or preset name; must be the run's yard")->required();
   auto* one = app.add_option("--station", names, "serve this station (repeatable)");
   auto* every = app.add_flag("--all", all, "serve every station of the yard");

@@ -3,6 +3,7 @@
 #include "yard/core/station_rules.hpp"
 
 namespace yard::testing {
+using transport::kTopic;
 namespace {
 
 // Marks the rogue's own states, which DDS hands back to it, so that it attacks only real ones.
@@ -15,10 +16,14 @@ Rogue::Rogue(const core::Yard& yard, transport::Bus& bus, std::uint64_t seed) : 
 void Rogue::listen() {
   std::vector<transport::Received<core::RunConfig>> configs;
   bus_.receive(configs);
-  if (!joined_ && !configs.empty()) {
-    run_ = configs.front().sample;
-    world_ = configs.front().sender;
-    joined_ = true;
+  for (const auto& [config, sender] : configs) {
+    if (config.seed == kForged)
+      self_ = sender;  // a blind forgery come back
+    else if (!joined_) {
+      run_ = config;
+      world_ = sender;
+      joined_ = true;
+    }
   }
   // Only yardsim's ticks: the rogue's own forgeries come back to it too.
   std::vector<transport::Received<core::TickMessage>> ticks;
@@ -28,24 +33,76 @@ void Rogue::listen() {
     newest_ = std::max(newest_, t.tick);
     over_ = over_ || t.final_tick;
   }
-  std::vector<core::VehicleState> states;
-  bus_.take(states);
-  for (auto& s : states) {
+  std::vector<transport::Received<core::VehicleState>> states;
+  bus_.receive(states);
+  for (auto& [s, sender] : states) {
+    if (s.plan_hash == kForged) self_ = sender;
     if (s.run_id != run_.run_id || s.tick > newest_ || s.plan_hash == kForged) continue;
     auto& latest = latest_[s.vehicle];
     if (s.tick >= latest.tick) latest = std::move(s);
   }
-  // Drain the rest so that waits stay meaningful.
-  std::vector<core::Arrival> a;
-  std::vector<core::TaskCompletion> c;
-  std::vector<core::InspectionFailure> f;
-  std::vector<core::StationStatus> st;
-  std::vector<core::ParticipantStatus> p;
-  bus_.take(a);
-  bus_.take(c);
-  bus_.take(f);
-  bus_.take(st);
-  bus_.take(p);
+  std::vector<transport::Received<core::Arrival>> a;
+  std::vector<transport::Received<core::TaskCompletion>> c;
+  std::vector<transport::Received<core::InspectionFailure>> f;
+  std::vector<transport::Received<core::StationStatus>> st;
+  std::vector<transport::Received<core::ParticipantStatus>> p;
+  bus_.receive(a);
+  bus_.receive(c);
+  bus_.receive(f);
+  bus_.receive(st);
+  bus_.receive(p);
+  auto heard = [this](const auto& received) {
+    for (const auto& r : received) {
+      if (r.sender == self_) continue;
+      senders_.insert(r.sender);
+      ++heard_[transport::kTopic<std::decay_t<decltype(r.sample)>>.name];
+    }
+  };
+  heard(configs);
+  heard(ticks);
+  heard(states);
+  heard(a);
+  heard(c);
+  heard(f);
+  heard(st);
+  heard(p);
+  senders_.erase(self_);
+}
+
+void Rogue::attack_blind(core::Tick k, transport::Role role) {
+  // A run id and vehicle ids the rogue has to guess; the seed marks its own RunConfig.
+  const std::uint64_t guessed_run = random_();
+  if (kTopic<core::RunConfig>.written_by(role)) {
+    core::RunConfig config;
+    config.run_id = guessed_run;
+    config.seed = kForged;
+    config.yard_name = "forged";
+    send("blind", config);
+  }
+  if (kTopic<core::TickMessage>.written_by(role)) {
+    send("blind", core::TickMessage{k, 0, 0, 0, 0, false, guessed_run, {}, {}});
+  }
+  if (kTopic<core::Arrival>.written_by(role)) {
+    send("blind", core::Arrival{static_cast<core::VehicleId>(k % 8), k, 10, 5'000'000, guessed_run});
+  }
+  if (kTopic<core::VehicleState>.written_by(role)) {
+    core::VehicleState state;
+    state.vehicle = static_cast<core::VehicleId>(k % 8);
+    state.tick = k;
+    state.cell = yard_.entrance();
+    state.run_id = guessed_run;
+    state.plan_hash = kForged;
+    send("blind", state);
+  }
+  if (kTopic<core::ParticipantStatus>.written_by(role)) {
+    core::ParticipantStatus claim;
+    claim.name = "vehicles 0-9";
+    claim.role = core::ParticipantRole::vehicles;
+    claim.last_vehicle = 9;
+    claim.tick = k;
+    claim.run_id = guessed_run;
+    send("blind", claim);
+  }
 }
 
 core::Cell Rogue::far_road_cell(core::Cell from) {

@@ -8,11 +8,13 @@
 #include <cstdint>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "yard/core/messages.hpp"
 #include "yard/transport/bus.hpp"
+#include "yard/transport/topics.hpp"
 
 namespace yard::testing {
 
@@ -26,6 +28,13 @@ class Rogue {
   /// One round of every attack against the newest tick seen; false until a RunConfig and a
   /// Tick and a vehicle state have been seen.
   bool attack();
+  /// Forgeries that need nothing seen (a participant that cannot read the run): a RunConfig,
+  /// ticks, events and states of the topics `role` writes, claiming tick `k`.
+  void attack_blind(core::Tick k, transport::Role role);
+  /// Participants other than this one whose samples arrived, any topic.
+  [[nodiscard]] std::size_t senders_heard() const { return senders_.size(); }
+  /// How many samples of each topic arrived from others.
+  [[nodiscard]] const std::map<std::string, std::uint64_t>& heard() const { return heard_; }
   [[nodiscard]] core::Tick newest_tick() const { return newest_; }
   [[nodiscard]] bool run_over() const { return over_; }
   /// Samples sent so far by kind ("teleport", "impersonation", ...).
@@ -50,6 +59,9 @@ class Rogue {
   core::Tick newest_ = -1;
   std::map<core::VehicleId, core::VehicleState> latest_;
   std::map<std::string, std::uint64_t> sent_;
+  std::set<transport::SenderId> senders_;
+  std::map<std::string, std::uint64_t> heard_;
+  transport::SenderId self_ = 0;  ///< learnt from the first forgery that comes back
 };
 
 }  // namespace yard::testing

@@ -64,6 +64,7 @@ struct RunArgs {
   std::string transport = "inproc";
   int domain = 0;
   std::string profile;
+  std::string security;
   int external = 0;
   int start_timeout_s = 60;
   int tick_timeout_s = 30;
@@ -94,6 +95,11 @@ void add_run_command(CLI::App& app, RunArgs& a) {
       ->envname("YARD_TRANSPORT");
   run->add_option("--domain", a.domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
   run->add_option("--profile", a.profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
+  run->add_option("--security", a.security,
+                  "DDS Security: the yard's PKI folder (deploy/security/make-pki.sh); yardsim is its identity "
+                  "world, in-process stations and vehicles stations and host-0; every participant must use the "
+                  "same vendor")
+      ->envname("YARD_DDS_SECURITY");
   run->add_option("--external", a.external,
                   "stations and vehicle agents are this many other processes (yard-station, yard-agent); "
                   "0 runs them in this process")
@@ -135,6 +141,18 @@ yard::sim::RunOptions run_options(RunArgs& a) {
   options.bus.domain_id = a.domain;
   options.bus.profile = a.profile;
   options.bus.faults = a.faults;
+  if (!a.security.empty() && a.transport == "inproc") {
+    throw std::runtime_error("--security secures DDS participants; choose --transport cyclonedds or fastdds");
+  }
+  if (!a.security.empty() && a.transport == "cyclonedds" && a.external == 0) {
+    // Observed with Cyclone DDS 0.10.2: the second and later secured participants of a process
+    // are refused writers that their own permissions grant and the first's do not.
+    throw std::runtime_error(
+        "--security over cyclonedds needs one participant per process: Cyclone DDS 0.10 checks the writers of "
+        "every secured participant of a process against the first one's permissions; run the stations and "
+        "agents as processes (--external N, or deploy/run-local.sh --security DIR)");
+  }
+  options.security = a.security;
   options.external_participants = a.external;
   options.start_timeout = std::chrono::seconds(a.start_timeout_s);
   options.tick_timeout = std::chrono::seconds(a.tick_timeout_s);

@@ -157,6 +157,15 @@ class RunLoop {
 
 }  // namespace
 
+transport::BusOptions participant_options(const RunOptions& options, const transport::BusOptions& common,
+                                          const std::string& label, transport::Role role, const std::string& identity) {
+  transport::BusOptions o = common;
+  o.label = label;
+  o.role = role;
+  if (!options.security.empty()) o.security = transport::security_files(options.security, identity);
+  return o;
+}
+
 RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   transport::register_builtin_transports();
   transport::BusOptions bus_options = options.bus;
@@ -164,8 +173,8 @@ RunSummary run_in_process(const core::Yard& yard, const RunOptions& options) {
   if (local && transport::transport_features(options.transport).needs_network) {
     bus_options.network = transport::InprocNetwork::create({options.shuffle_seed});
   }
-  transport::BusOptions world_options = bus_options;
-  world_options.label = "world";
+  transport::BusOptions world_options =
+      participant_options(options, bus_options, "world", transport::Role::world, "world");
   auto world_bus = transport::make_bus(options.transport, world_options);
   if (options.on_transport) options.on_transport(world_bus->describe());
   std::optional<TraceWriter> trace;

@@ -5,6 +5,7 @@
 #include "yard/agent/vehicle_host.hpp"
 #include "yard/station/station_host.hpp"
 #include "yard/transport/inproc_bus.hpp"
+#include "yard/transport/security.hpp"
 
 namespace yard::sim {
 namespace {
@@ -31,7 +32,8 @@ class ProcessPeers final : public RunPeers {
         throw std::runtime_error("not every station and agent process joined within " +
                                  seconds(options_.start_timeout) + " over " + options_.transport + ": expected " +
                                  std::to_string(options_.external_participants) +
-                                 " and all matched both ways, joined: " + world.participants());
+                                 " and all matched both ways, joined: " + world.participants() +
+                                 (options_.security.empty() ? "" : std::string("; ") + transport::kSecuredPeersHint));
       }
       world_bus_.wait(std::chrono::milliseconds(10));
     }
@@ -138,7 +140,8 @@ class LocalPeers final : public RunPeers {
  private:
   static constexpr std::size_t kParticipants = 3;
   static bool matched(const transport::Bus& bus) {
-    return bus.matched_readers() >= kParticipants && bus.matched_writers() >= kParticipants;
+    // Every role reads every topic; the writers differ by role (World::all_joined).
+    return bus.matched_readers() >= kParticipants && bus.matched_writers() >= 1;
   }
   static std::string counts(const transport::Bus& bus) {
     return std::to_string(bus.matched_readers()) + "/" + std::to_string(bus.matched_writers());
@@ -160,12 +163,12 @@ class LocalPeers final : public RunPeers {
 
 std::unique_ptr<RunPeers> local_peers(const core::Yard& yard, const RunOptions& options, transport::Bus& world_bus,
                                       const transport::BusOptions& bus_options) {
-  auto labelled = [&](const char* label) {
-    transport::BusOptions o = bus_options;
-    o.label = label;
-    return transport::make_bus(options.transport, o);
+  auto open = [&](const char* label, transport::Role role, const char* identity) {
+    return transport::make_bus(options.transport, participant_options(options, bus_options, label, role, identity));
   };
-  return std::make_unique<LocalPeers>(yard, options, world_bus, labelled("stations"), labelled("vehicles"));
+  auto stations = open("stations", transport::Role::stations, "stations");
+  auto vehicles = open("vehicles", transport::Role::vehicles, "host-0");
+  return std::make_unique<LocalPeers>(yard, options, world_bus, std::move(stations), std::move(vehicles));
 }
 
 std::unique_ptr<RunPeers> process_peers(const RunOptions& options, transport::Bus& world_bus) {

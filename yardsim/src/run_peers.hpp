@@ -35,6 +35,11 @@ class RunPeers {
   [[nodiscard]] virtual bool measures_ticks() const = 0;
 };
 
+/// `common` with the participant's label and role, secured as `identity` when the run is
+/// (options.security). Throws transport::TransportError for missing security files.
+transport::BusOptions participant_options(const RunOptions& options, const transport::BusOptions& common,
+                                          const std::string& label, transport::Role role, const std::string& identity);
+
 /// Stations and vehicle agents in this process, each on a participant of its own made with
 /// `bus_options` (the world's network, for inproc).
 std::unique_ptr<RunPeers> local_peers(const core::Yard& yard, const RunOptions& options, transport::Bus& world_bus,

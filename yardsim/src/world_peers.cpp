@@ -10,24 +10,36 @@
 
 namespace yard::sim {
 
+namespace {
+
+/// Every participant reads every topic (transport/topics.hpp), so each writer must have
+/// matched `everyone`, itself included. Which roles write a topic differs (the world alone
+/// writes Tick), so for its readers a participant needs at least one writer on every topic:
+/// the world's events reach it once it has matched the world's writers.
+bool discovered(std::size_t matched_readers, std::size_t matched_writers, std::size_t everyone) {
+  return matched_readers >= everyone && matched_writers >= 1;
+}
+
+}  // namespace
+
 bool World::all_joined() {
   inbox_.poll_hosts();
   summary_.rejected = inbox_.rejections();
   const auto& hosts = inbox_.hosts();
   if (hosts.size() < config_.participants) return false;
   const std::size_t everyone = std::size_t{config_.participants} + 1;
-  if (bus_.matched_readers() < everyone || bus_.matched_writers() < everyone) return false;
+  if (!discovered(bus_.matched_readers(), bus_.matched_writers(), everyone)) return false;
   return std::all_of(hosts.begin(), hosts.end(), [everyone](const auto& entry) {
-    return entry.second.matched_readers >= everyone && entry.second.matched_writers >= everyone;
+    return discovered(entry.second.matched_readers, entry.second.matched_writers, everyone);
   });
 }
 
 std::string World::participants() const {
   const std::size_t everyone = std::size_t{config_.participants} + 1;
   auto matches = [everyone](std::size_t readers, std::size_t writers) {
-    if (readers >= everyone && writers >= everyone) return std::string();
-    return " (matched " + std::to_string(readers) + " readers and " + std::to_string(writers) + " writers of " +
-           std::to_string(everyone) + ")";
+    if (discovered(readers, writers, everyone)) return std::string();
+    return " (matched " + std::to_string(readers) + " of " + std::to_string(everyone) + " readers, " +
+           std::to_string(writers) + " writers)";
   };
   std::string text = "yardsim" + matches(bus_.matched_readers(), bus_.matched_writers());
   for (const auto& [name, p] : inbox_.hosts()) {

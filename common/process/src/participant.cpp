@@ -4,6 +4,7 @@
 
 #include "yard/transport/builtin.hpp"
 #include "yard/transport/registry.hpp"
+#include "yard/transport/security.hpp"
 
 namespace yard::process {
 
@@ -13,6 +14,12 @@ void add_participant_options(CLI::App& app, ParticipantOptions& options) {
       ->capture_default_str();
   app.add_option("--domain", options.domain, "DDS domain id")->envname("YARD_DDS_DOMAIN")->check(CLI::Range(0, 232));
   app.add_option("--profile", options.profile, "DDS XML profile (deploy/dds/)")->envname("YARD_DDS_PROFILE");
+  app.add_option("--security", options.security,
+                 "DDS Security: the yard's PKI folder (deploy/security/make-pki.sh); same vendor everywhere")
+      ->envname("YARD_DDS_SECURITY");
+  app.add_option("--identity", options.identity, "the identity in the --security folder")
+      ->envname("YARD_DDS_IDENTITY")
+      ->capture_default_str();
   app.add_option("--policy-file", options.policy_file,
                  "policy parameters (YAML, docs/policy-file.md); must be the run's")
       ->envname("YARD_POLICY_FILE");
@@ -81,6 +88,8 @@ std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& optio
   bus.profile = options.profile;
   bus.faults = options.faults;
   bus.label = options.label;
+  bus.role = options.role;
+  if (!options.security.empty()) bus.security = transport::security_files(options.security, options.identity);
   return transport::make_bus(options.transport, bus);
 }
 
@@ -88,7 +97,13 @@ transport::Received<core::RunConfig> join_run(transport::Bus& bus, const Partici
                                               const core::Yard& yard, std::optional<core::PolicyKind> policy,
                                               std::optional<std::uint64_t> seed) {
   const auto parameters = policy_parameters(options);
-  auto run = transport::await_run_config(bus, options.join_timeout);
+  transport::Received<core::RunConfig> run;
+  try {
+    run = transport::await_run_config(bus, options.join_timeout);
+  } catch (const std::runtime_error& e) {
+    if (options.security.empty()) throw;
+    throw std::runtime_error(std::string(e.what()) + " (" + transport::kSecuredPeersHint + ")");
+  }
   auto diff = transport::run_mismatch(run.sample, yard, policy, seed);
   if (const auto hash = core::parameters_hash(parameters); run.sample.policy_hash != hash) {
     diff += (diff.empty() ? "" : "; ") + std::string("policy parameters: the run's digest ") +

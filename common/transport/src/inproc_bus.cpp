@@ -2,6 +2,7 @@
 
 #include "yard/core/hash.hpp"
 #include "yard/transport/bounds.hpp"
+#include "yard/transport/registry.hpp"
 #include "yard/transport/topics.hpp"
 
 #include <algorithm>
@@ -64,8 +65,8 @@ namespace {
 class InprocBus final : public Bus {
  public:
   InprocBus(std::shared_ptr<InprocNetwork> network, InprocNetwork::State& state, std::shared_ptr<Inbox> inbox,
-            SenderId self)
-      : network_(std::move(network)), state_(state), inbox_(std::move(inbox)), self_(self) {}
+            SenderId self, Role role)
+      : network_(std::move(network)), state_(state), inbox_(std::move(inbox)), self_(self), role_(role) {}
   ~InprocBus() override {
     std::lock_guard lock(state_.mutex);
     auto& boxes = state_.inboxes;
@@ -124,6 +125,10 @@ class InprocBus final : public Bus {
  private:
   template <typename T>
   void deliver(const T& sample) {
+    if (!kTopic<T>.written_by(role_)) {
+      throw TransportError("[inproc] a " + std::string(role_name(role_)) + " participant does not publish " +
+                           kTopic<T>.name);
+    }
     {
       std::lock_guard lock(state_.mutex);
       const Received<T> received{sample, self_};
@@ -167,6 +172,7 @@ class InprocBus final : public Bus {
   InprocNetwork::State& state_;
   std::shared_ptr<Inbox> inbox_;
   SenderId self_;
+  Role role_;
 };
 
 }  // namespace
@@ -182,7 +188,7 @@ std::shared_ptr<InprocNetwork> InprocNetwork::create(InprocOptions options) {
   return std::make_shared<InprocNetwork>(options);
 }
 
-std::unique_ptr<Bus> InprocNetwork::join() {
+std::unique_ptr<Bus> InprocNetwork::join(Role role) {
   auto inbox = std::make_shared<Inbox>();
   SenderId self = 0;
   {
@@ -194,7 +200,7 @@ std::unique_ptr<Bus> InprocNetwork::join() {
     state_->inboxes.push_back(inbox);
     self = ++state_->last_sender;  // participants of one network never share an id
   }
-  return std::make_unique<InprocBus>(shared_from_this(), *state_, std::move(inbox), self);
+  return std::make_unique<InprocBus>(shared_from_this(), *state_, std::move(inbox), self, role);
 }
 
 }  // namespace yard::transport

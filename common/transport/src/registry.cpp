@@ -14,7 +14,7 @@ struct Registry {
   Registry() {
     factories["inproc"] = [](const BusOptions& options) -> std::unique_ptr<Bus> {
       if (!options.network) throw TransportError("[yard::transport::make_bus] inproc needs a network to join");
-      return options.network->join();
+      return options.network->join(options.role);
     };
     features["inproc"] = TransportFeatures{false, true};
   }
@@ -46,6 +46,10 @@ std::unique_ptr<Bus> make_bus(const std::string& name, const BusOptions& options
     std::string list;
     for (const auto& known : available_transports()) list += (list.empty() ? "" : ", ") + known;
     throw TransportError("unknown transport [" + name + "]; available: " + list);
+  }
+  if (options.security.enabled() && options.domain_id > kMaxSecuredDomain) {
+    throw TransportError("[security] a secured participant's domain must be 0-" + std::to_string(kMaxSecuredDomain) +
+                         ", not " + std::to_string(options.domain_id));
   }
   auto bus = factory(options);
   if (options.faults.any()) return with_faults(std::move(bus), options.faults, options.label);

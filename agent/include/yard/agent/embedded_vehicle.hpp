@@ -29,6 +29,10 @@ class EmbeddedVehicle {
     std::string transport = "cyclonedds";
     int domain = 0;       ///< DDS domain id
     std::string profile;  ///< DDS XML profile, empty for the vendor's defaults
+    /// DDS Security: the PKI folder (deploy/security/make-pki.sh) and the identity in it
+    /// (empty: vehicle-ID); an empty folder makes a plain participant.
+    std::string security;
+    std::string identity;
   };
 
   /// Loads the yard and opens the participant. Throws std::runtime_error (bad yard file,

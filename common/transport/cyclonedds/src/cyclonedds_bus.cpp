@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <utility>
 
 #include "convert.hpp"
 #include "yard/transport/bounds.hpp"
@@ -73,6 +74,32 @@ dds_qos_t* make_qos(const TopicQos& q) {
   return qos;
 }
 
+/// The participant QoS: plain, or with the DDS Security builtin plugins (loaded by their
+/// plain names from Cyclone's library folder) and the identity's files.
+dds_qos_t* participant_qos(const SecurityFiles& files) {
+  dds_qos_t* qos = dds_create_qos();
+  if (!files.enabled()) return qos;
+  const std::pair<const char*, const char*> plugins[] = {
+      {"dds.sec.auth.library.path", "dds_security_auth"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", "dds_security_crypto"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", "dds_security_ac"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+  };
+  for (const auto& [name, value] : plugins) dds_qset_prop(qos, name, value);
+  const std::pair<const char*, const std::string*> documents[] = {
+      {"dds.sec.auth.identity_ca", &files.identity_ca}, {"dds.sec.auth.identity_certificate", &files.certificate},
+      {"dds.sec.auth.private_key", &files.private_key}, {"dds.sec.access.permissions_ca", &files.permissions_ca},
+      {"dds.sec.access.governance", &files.governance}, {"dds.sec.access.permissions", &files.permissions},
+  };
+  for (const auto& [name, path] : documents) dds_qset_prop(qos, name, ("file:" + *path).c_str());
+  return qos;
+}
+
 /// One topic with its writer and reader.
 struct Endpoint {
   const char* name = "";  ///< the topic name, for errors
@@ -86,7 +113,11 @@ struct Endpoint {
 
 class CycloneBus final : public Bus {
  public:
-  explicit CycloneBus(const BusOptions& options) : domain_(options.domain_id), profile_(options.profile) {
+  explicit CycloneBus(const BusOptions& options)
+      : domain_(options.domain_id),
+        profile_(options.profile),
+        role_(options.role),
+        identity_(options.security.identity) {
     std::string xml;
     if (!options.profile.empty()) {
       std::ifstream in(options.profile);
@@ -97,8 +128,10 @@ class CycloneBus final : public Bus {
     }
     Domains::instance().acquire(domain_, xml);
     try {
-      participant_ = check(dds_create_participant(static_cast<dds_domainid_t>(domain_), nullptr, nullptr),
-                           "cannot create a participant on domain " + std::to_string(domain_));
+      dds_qos_t* qos = participant_qos(options.security);
+      participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain_), qos, nullptr);
+      dds_delete_qos(qos);
+      check(participant_, "cannot create a participant on domain " + std::to_string(domain_) + secured_as());
       waitset_ = check(dds_create_waitset(participant_), "cannot create a waitset");
       open(run_config_, &yard_RunConfig_desc, kTopic<core::RunConfig>);
       open(tick_, &yard_Tick_desc, kTopic<core::TickMessage>);
@@ -175,6 +208,7 @@ class CycloneBus final : public Bus {
     write(participant_status_, &c);
   }
   void retire_vehicle(core::VehicleId vehicle) override {
+    if (vehicle_.writer == 0) return;
     core::VehicleState key;
     key.vehicle = vehicle;
     const auto c = cyclonedds::to_c(key, cells_);
@@ -191,6 +225,7 @@ class CycloneBus final : public Bus {
   [[nodiscard]] std::string transport() const override { return "cyclonedds"; }
   [[nodiscard]] std::size_t matched_readers() const override {
     return least_over_topics([](const Endpoint& e) -> std::int64_t {
+      if (e.writer == 0) return INT64_MAX;  // a topic this role does not write
       dds_publication_matched_status_t status{};
       return dds_get_publication_matched_status(e.writer, &status) < 0 ? -1 : status.current_count;
     });
@@ -205,11 +240,12 @@ class CycloneBus final : public Bus {
     return "cyclonedds domain " + std::to_string(domain_) + ", profile " +
            (profile_.empty() ? std::string("(CYCLONEDDS_URI or defaults)") : profile_) + "; state topics " +
            transport::describe(kStateQos) + "; RunConfig " + transport::describe(kConfigQos) + "; events " +
-           transport::describe(kEventQos);
+           transport::describe(kEventQos) + "; role " + std::string(role_name(role_)) + secured_as();
   }
 
  private:
-  /// The least over topics of `count(endpoint)`; 0 when a query fails (-1).
+  /// The least over topics of `count(endpoint)`, skipping topics it counts as INT64_MAX; 0
+  /// when a query fails (-1) or every topic is skipped.
   template <typename Count>
   [[nodiscard]] std::size_t least_over_topics(Count count) const {
     std::size_t least = SIZE_MAX;
@@ -217,9 +253,9 @@ class CycloneBus final : public Bus {
          {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
       const std::int64_t n = count(*e);
       if (n < 0) return 0;
-      least = std::min(least, static_cast<std::size_t>(n));
+      if (n != INT64_MAX) least = std::min(least, static_cast<std::size_t>(n));
     }
-    return least;
+    return least == SIZE_MAX ? 0 : least;
   }
 
   void open(Endpoint& e, const dds_topic_descriptor_t* descriptor, const TopicSpec& spec) {
@@ -228,20 +264,24 @@ class CycloneBus final : public Bus {
     e.name = name;
     dds_qos_t* qos = make_qos(q);
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
-    if (e.topic >= 0) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
+    if (e.topic >= 0 && spec.written_by(role_)) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
     dds_qos_t* reader_qos = make_qos(q.for_reader());
     if (e.topic >= 0 && e.writer >= 0) e.reader = dds_create_reader(participant_, e.topic, reader_qos, nullptr);
     dds_delete_qos(reader_qos);
     dds_delete_qos(qos);
-    check(e.topic, std::string("cannot create topic ") + name);
-    check(e.writer, std::string("cannot create the writer of ") + name);
-    check(e.reader, std::string("cannot create the reader of ") + name);
+    check(e.topic, std::string("cannot create topic ") + name + secured_as());
+    check(e.writer, std::string("cannot create the writer of ") + name + secured_as());
+    check(e.reader, std::string("cannot create the reader of ") + name + secured_as());
     e.condition = check(dds_create_readcondition(e.reader, DDS_ANY_STATE), "cannot create a read condition");
     const dds_return_t rc = dds_waitset_attach(waitset_, e.condition, 0);
     if (rc < 0) fail("cannot attach a read condition", rc);
   }
 
   void write(const Endpoint& e, const void* sample) {
+    if (e.writer == 0) {
+      throw TransportError("[cyclonedds] a " + std::string(role_name(role_)) + " participant does not publish " +
+                           e.name);
+    }
     const dds_return_t rc = dds_write(e.writer, sample);
     if (rc < 0) fail(std::string("cannot write ") + e.name, rc);
   }
@@ -279,8 +319,13 @@ class CycloneBus final : public Bus {
     }
   }
 
+  /// ", secured as NAME" when the participant has a DDS Security identity.
+  [[nodiscard]] std::string secured_as() const { return identity_.empty() ? "" : ", secured as " + identity_; }
+
   int domain_;
   std::string profile_;
+  Role role_;
+  std::string identity_;
   dds_entity_t participant_ = 0;
   dds_entity_t waitset_ = 0;
   Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;

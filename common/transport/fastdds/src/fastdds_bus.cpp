@@ -42,6 +42,25 @@ void load_profile(const std::string& path) {
   loaded.push_back(path);
 }
 
+/// Adds the DDS Security builtin plugins (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the
+/// identity's files to `qos`; a plain participant when `files` is not enabled.
+void secure(dds::DomainParticipantQos& qos, const SecurityFiles& files) {
+  if (!files.enabled()) return;
+  auto& properties = qos.properties().properties();
+  const std::pair<const char*, std::string> settings[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + files.identity_ca},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + files.certificate},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", "file://" + files.private_key},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + files.permissions_ca},
+      {"dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : settings) properties.emplace_back(name, value);
+}
+
 template <typename Qos>
 void apply(Qos& qos, const TopicQos& q) {
   qos.reliability().kind = q.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
@@ -81,7 +100,11 @@ struct Endpoint {
 
 class FastBus final : public Bus {
  public:
-  explicit FastBus(const BusOptions& options) : domain_(options.domain_id), profile_(options.profile) {
+  explicit FastBus(const BusOptions& options)
+      : domain_(options.domain_id),
+        profile_(options.profile),
+        role_(options.role),
+        identity_(options.security.identity) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     if (!profile_.empty()) load_profile(profile_);
     // Until load_profiles() runs, the default participant QoS is the built-in one whatever
@@ -90,9 +113,10 @@ class FastBus final : public Bus {
     if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) throw TransportError("[fastdds] cannot load profiles");
     dds::DomainParticipantQos participant_qos;
     factory->get_default_participant_qos(participant_qos);
+    secure(participant_qos, options.security);
     participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_), participant_qos);
     if (participant_ == nullptr) {
-      throw TransportError("[fastdds] cannot create a participant on domain " + std::to_string(domain_));
+      throw TransportError("[fastdds] cannot create a participant on domain " + std::to_string(domain_) + secured_as());
     }
     try {
       publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
@@ -196,7 +220,7 @@ class FastBus final : public Bus {
            (profile_.empty() ? std::string("(defaults)") : profile_) + "; state topics " +
            transport::describe(kStateQos) + "; RunConfig " + transport::describe(kConfigQos) + "; events " +
            transport::describe(kEventQos) + "; max instances " + std::to_string(kMaxInstances) + ", heartbeat " +
-           std::to_string(heartbeat_milliseconds_) + " ms";
+           std::to_string(heartbeat_milliseconds_) + " ms; role " + std::string(role_name(role_)) + secured_as();
   }
 
  private:
@@ -219,14 +243,14 @@ class FastBus final : public Bus {
   /// it. Every heartbeat then announces each sequence number written since as a GAP, and every
   /// reader handles those one by one with a system call each: the cost grows with the run
   /// until the readers' receive threads fall behind, their socket buffers overflow and ticks
-  /// stall (docs/vendor-issues.md, "GAPs handled one sequence number at a time"). A fresh writer has a fresh history, so a
-  /// state topic's writer is replaced every kWriterTicks ticks: the next one is created ahead
-  /// and takes over once it has matched as many readers as the current one (its first samples
-  /// must not wait for discovery); the one it replaces stays for kWriterTicks more, so that
-  /// late joiners still get the last 64 ticks, and is then deleted with whatever it left,
-  /// the states of the vehicles retired meanwhile included (retire_vehicle).
+  /// stall (docs/vendor-issues.md, "GAPs handled one sequence number at a time"). A fresh writer has a fresh history,
+  /// so a state topic's writer is replaced every kWriterTicks ticks: the next one is created ahead and takes over once
+  /// it has matched as many readers as the current one (its first samples must not wait for discovery); the one it
+  /// replaces stays for kWriterTicks more, so that late joiners still get the last 64 ticks, and is then deleted with
+  /// whatever it left, the states of the vehicles retired meanwhile included (retire_vehicle).
   template <typename PubSubType>
   void rotate(Endpoint<PubSubType>& e, core::Tick tick) {
+    if (e.writer == nullptr) return;                     // not this role's topic: write() says so
     if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
     if (tick - e.serving_since < kWriterTicks) return;
     if (e.next == nullptr) {
@@ -272,21 +296,30 @@ class FastBus final : public Bus {
     // thread can deadlock on an acknowledged unregistration (docs/vendor-issues.md).
     writer_qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
     e.writer_qos = writer_qos;
-    e.writer = publisher_->create_datawriter(e.topic, writer_qos);
-    if (e.writer == nullptr) throw TransportError(std::string("[fastdds] cannot create the writer of ") + name);
+    if (spec.written_by(role_)) {
+      e.writer = publisher_->create_datawriter(e.topic, writer_qos);
+      if (e.writer == nullptr) {
+        throw TransportError(std::string("[fastdds] cannot create the writer of ") + name + secured_as());
+      }
+      writers_.push_back(e.writer);
+    }
     dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
     apply(reader_qos, q.for_reader());
     e.reader = subscriber_->create_datareader(e.topic, reader_qos);
-    if (e.reader == nullptr) throw TransportError(std::string("[fastdds] cannot create the reader of ") + name);
+    if (e.reader == nullptr) {
+      throw TransportError(std::string("[fastdds] cannot create the reader of ") + name + secured_as());
+    }
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
     waitset_.attach_condition(e.reader->get_statuscondition());
     readers_.push_back(e.reader);
-    writers_.push_back(e.writer);
     topics_.push_back(e.topic);
   }
 
   template <typename Sample, typename PubSubType>
   void write(Endpoint<PubSubType>& e, Sample sample) {
+    if (e.writer == nullptr) {
+      throw TransportError("[fastdds] a " + std::string(role_name(role_)) + " participant does not publish " + e.name);
+    }
     if (!e.writer->write(&sample)) throw TransportError(std::string("[fastdds] cannot write ") + e.name);
   }
 
@@ -325,8 +358,13 @@ class FastBus final : public Bus {
     participant_ = nullptr;
   }
 
+  /// ", secured as NAME" when the participant has a DDS Security identity.
+  [[nodiscard]] std::string secured_as() const { return identity_.empty() ? "" : ", secured as " + identity_; }
+
   int domain_;
   std::string profile_;
+  Role role_;
+  std::string identity_;
   // Counted by the registered types' deserializers (DropsMalformed), on whichever thread takes.
   std::atomic<std::uint64_t> undecodable_{0};
   dds::DomainParticipant* participant_ = nullptr;

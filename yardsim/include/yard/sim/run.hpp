@@ -22,11 +22,14 @@ namespace yard::sim {
 struct RunOptions {
   WorldConfig world;
   core::OrchestratedConfig orchestrated;
-  std::ostream* trace = nullptr;                    ///< JSON-lines trace, if wanted
-  std::optional<std::uint64_t> shuffle_seed;        ///< deliver each batch in a shuffled order
-  bool share_plans = true;                          ///< agents share one plan evaluation per tick
-  std::string transport = "inproc";                 ///< registry name of the backend
-  transport::BusOptions bus;                        ///< domain and profile for DDS backends
+  std::ostream* trace = nullptr;              ///< JSON-lines trace, if wanted
+  std::optional<std::uint64_t> shuffle_seed;  ///< deliver each batch in a shuffled order
+  bool share_plans = true;                    ///< agents share one plan evaluation per tick
+  std::string transport = "inproc";           ///< registry name of the backend
+  transport::BusOptions bus;                  ///< domain and profile for DDS backends
+  /// DDS Security: the PKI folder (deploy/security/make-pki.sh); empty: plain participants.
+  /// The world is its identity "world"; in-process stations and vehicles "stations", "host-0".
+  std::string security;
   std::chrono::milliseconds start_timeout{30'000};  ///< participants must match within this
   std::chrono::milliseconds tick_timeout{30'000};   ///< a tick must complete within this
   /// 0: stations and vehicle agents run in this process. N > 0: only the world runs here;

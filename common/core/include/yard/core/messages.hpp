@@ -155,9 +155,10 @@ struct ParticipantStatus {
   VehicleId last_vehicle = 0;
   Tick tick = -1;  ///< last tick decided; -1 on joining
   std::uint64_t run_id = 0;
-  /// Discovery as this host sees it: the least, over topics, of readers matched to its
-  /// writers and of writers matched to its readers (its own included). The world starts
-  /// tick 0 only when every host sees every participant both ways.
+  /// Discovery as this host sees it: the least, over the topics it writes, of readers matched
+  /// to its writers, and the least, over every topic, of writers matched to its readers (its
+  /// own included). Every participant reads every topic, so the world starts tick 0 only when
+  /// each host's writers have matched every participant and each of its readers some writer.
   std::uint32_t matched_readers = 0;
   std::uint32_t matched_writers = 0;
   friend bool operator==(const ParticipantStatus&, const ParticipantStatus&) = default;

@@ -16,6 +16,7 @@
 #include "yard/core/yard.hpp"
 #include "yard/transport/fault_bus.hpp"
 #include "yard/transport/lockstep.hpp"
+#include "yard/transport/topics.hpp"
 
 namespace yard::process {
 
@@ -25,9 +26,13 @@ struct ParticipantOptions {
   std::string profile;  ///< DDS XML profile; empty: the vendor's defaults or its own variable
   std::chrono::milliseconds join_timeout{std::chrono::seconds(60)};  ///< wait this long for RunConfig
   std::chrono::milliseconds idle_timeout{std::chrono::seconds(60)};  ///< one tick may take this long
-  transport::FaultPlan faults;        ///< injected into what this participant receives (chaos tests)
-  std::string label = "participant";  ///< names the participant for its fault draws
-  std::string policy_file;            ///< policy parameters (docs/policy-file.md); empty: the paper's
+  transport::FaultPlan faults;                       ///< injected into what this participant receives (chaos tests)
+  std::string label = "participant";                 ///< names the participant for its fault draws
+  std::string policy_file;                           ///< policy parameters (docs/policy-file.md); empty: the paper's
+  transport::Role role = transport::Role::vehicles;  ///< what the participant writes (topics.hpp)
+  std::string security;  ///< PKI folder (deploy/security/make-pki.sh); empty: a plain participant
+  /// The identity in `security` to use; the executable sets its default before parsing.
+  std::string identity;
 };
 
 /// The policy parameters `options` names: its policy file, or the paper's without one.
@@ -41,14 +46,15 @@ void add_fault_options(CLI::App& app, transport::FaultPlan& faults);
 /// saying what is wrong when the plan is not valid.
 void finish_fault_options(transport::FaultPlan& faults);
 
-/// Adds --transport, --domain, --profile (with YARD_TRANSPORT, YARD_DDS_DOMAIN and
-/// YARD_DDS_PROFILE), --policy-file (YARD_POLICY_FILE), --join-timeout, --idle-timeout and
-/// the fault options to `app`. `options` must outlive
-/// parsing.
+/// Adds --transport, --domain, --profile, --security, --identity (with YARD_TRANSPORT,
+/// YARD_DDS_DOMAIN, YARD_DDS_PROFILE, YARD_DDS_SECURITY and YARD_DDS_IDENTITY), --policy-file
+/// (YARD_POLICY_FILE), --join-timeout, --idle-timeout and the fault options to `app`.
+/// `options` must outlive parsing.
 void add_participant_options(CLI::App& app, ParticipantOptions& options);
 
-/// Opens this process's participant. Throws std::runtime_error for a transport that is
-/// unknown, not built, or cannot reach other processes.
+/// Opens this process's participant, secured when `options.security` names a PKI folder.
+/// Throws std::runtime_error for a transport that is unknown, not built, or cannot reach other
+/// processes, and transport::TransportError for missing or unreadable security files.
 std::unique_ptr<transport::Bus> open_participant(const ParticipantOptions& options);
 
 /// The run differs from what this process was started for (yard, policy or seed).

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "yard/transport/bus.hpp"
+#include "yard/transport/topics.hpp"
 
 namespace yard::transport {
 
@@ -20,8 +21,9 @@ struct InprocOptions {
 class InprocNetwork : public std::enable_shared_from_this<InprocNetwork> {
  public:
   static std::shared_ptr<InprocNetwork> create(InprocOptions options = {});
-  /// A new participant. The network lives as long as any participant does.
-  std::unique_ptr<Bus> join();
+  /// A new participant of `role`; publishing a topic the role does not write (topics.hpp)
+  /// throws TransportError, as on DDS. The network lives as long as any participant does.
+  std::unique_ptr<Bus> join(Role role = Role::any);
 
   struct State;
   explicit InprocNetwork(InprocOptions options);

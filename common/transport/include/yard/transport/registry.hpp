@@ -11,6 +11,7 @@
 #include "yard/transport/bus.hpp"
 #include "yard/transport/fault_bus.hpp"
 #include "yard/transport/inproc_bus.hpp"
+#include "yard/transport/security.hpp"
 
 namespace yard::transport {
 
@@ -22,6 +23,11 @@ struct BusOptions {
   /// the participant so that each draws its own. See fault_bus.hpp.
   FaultPlan faults;
   std::string label = "participant";
+  /// DDS backends open a writer for each topic the role writes and a reader for each it
+  /// reads (topics.hpp); publishing another topic is a TransportError. Ignored by inproc.
+  Role role = Role::any;
+  /// DDS Security identity (security.hpp); not enabled: a plain participant. Ignored by inproc.
+  SecurityFiles security;
 };
 
 class TransportError : public std::runtime_error {

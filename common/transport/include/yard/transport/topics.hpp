@@ -1,9 +1,11 @@
 #pragma once
-/// The topic table: every topic's wire name and QoS, by sample type. The DDS backends
-/// create their topics from it, the fault bus names drop rates by it and validation names
-/// rejected samples by it, so a topic is described in one place.
+/// The topic table: every topic's wire name, QoS and which roles write and read it, by sample
+/// type. The DDS backends create their topics and endpoints from it, the fault bus names drop
+/// rates by it, validation names rejected samples by it and the secured yard's permissions
+/// (deploy/security/make-pki.sh) grant what it says, so a topic is described in one place.
 
 #include <array>
+#include <cstdint>
 #include <string_view>
 
 #include "yard/core/messages.hpp"
@@ -11,36 +13,68 @@
 
 namespace yard::transport {
 
+/// What a participant is in the run. It decides the endpoints a DDS participant opens, and
+/// in a secured yard the permissions of its certificate.
+enum class Role : std::uint8_t {
+  world,     ///< yardsim: the clock, the events and the referee
+  stations,  ///< a yard-station host
+  vehicles,  ///< a yard-agent host or an embedded vehicle
+  monitor,   ///< an outside reader: reads everything, writes nothing
+  any,       ///< every endpoint (tests and tools that play several parts)
+};
+
+/// A set of roles, one bit per Role.
+using Roles = std::uint8_t;
+constexpr Roles roles_bit(Role r) {
+  return static_cast<Roles>(1U << static_cast<unsigned>(r));
+}
+
+/// Every role reads every topic, so that each writer of a run is matched by every participant
+/// (its own included) before the run starts, whatever its role (World::all_joined); what
+/// roles differ in is what they write.
 struct TopicSpec {
   const char* name;  ///< the DDS topic name (the IDL type is yard::<name>)
   TopicQos qos;      ///< writer QoS; readers use qos.for_reader()
+  Roles writers;     ///< roles that publish it (Role::any always does)
+
+  [[nodiscard]] constexpr bool written_by(Role r) const { return r == Role::any || (writers & roles_bit(r)) != 0; }
 };
 
-/// The topic of sample type T; defined for the eight message types only.
+inline constexpr Roles kWorld = roles_bit(Role::world);
+
+/// The topic of sample type T; defined for the eight message types only. The world also
+/// writes vehicle and station states: those it holds for a stopped host.
 template <typename T>
 inline constexpr TopicSpec kTopic = T::no_topic_for_this_type;
 
 template <>
-inline constexpr TopicSpec kTopic<core::RunConfig>{"RunConfig", kConfigQos};
+inline constexpr TopicSpec kTopic<core::RunConfig>{"RunConfig", kConfigQos, kWorld};
 template <>
-inline constexpr TopicSpec kTopic<core::TickMessage>{"Tick", kEventQos};
+inline constexpr TopicSpec kTopic<core::TickMessage>{"Tick", kEventQos, kWorld};
 template <>
-inline constexpr TopicSpec kTopic<core::Arrival>{"Arrival", kEventQos};
+inline constexpr TopicSpec kTopic<core::Arrival>{"Arrival", kEventQos, kWorld};
 template <>
-inline constexpr TopicSpec kTopic<core::TaskCompletion>{"TaskCompletion", kEventQos};
+inline constexpr TopicSpec kTopic<core::TaskCompletion>{"TaskCompletion", kEventQos, kWorld};
 template <>
-inline constexpr TopicSpec kTopic<core::InspectionFailure>{"InspectionFailure", kEventQos};
+inline constexpr TopicSpec kTopic<core::InspectionFailure>{"InspectionFailure", kEventQos, kWorld};
 template <>
-inline constexpr TopicSpec kTopic<core::VehicleState>{"VehicleState", kStateQos};
+inline constexpr TopicSpec kTopic<core::VehicleState>{"VehicleState", kStateQos, kWorld | roles_bit(Role::vehicles)};
 template <>
-inline constexpr TopicSpec kTopic<core::StationStatus>{"StationStatus", kStateQos};
+inline constexpr TopicSpec kTopic<core::StationStatus>{"StationStatus", kStateQos, kWorld | roles_bit(Role::stations)};
 template <>
-inline constexpr TopicSpec kTopic<core::ParticipantStatus>{"ParticipantStatus", kStateQos};
+inline constexpr TopicSpec kTopic<core::ParticipantStatus>{"ParticipantStatus", kStateQos,
+                                                           roles_bit(Role::stations) | roles_bit(Role::vehicles)};
 
 /// Every topic name, in the order of the Bus interface.
 inline constexpr std::array<std::string_view, 8> kTopicNames{
     kTopic<core::RunConfig>.name,      kTopic<core::TickMessage>.name,       kTopic<core::Arrival>.name,
     kTopic<core::TaskCompletion>.name, kTopic<core::InspectionFailure>.name, kTopic<core::VehicleState>.name,
     kTopic<core::StationStatus>.name,  kTopic<core::ParticipantStatus>.name};
+
+/// The role's name as options and identities spell it ("world", "vehicles", ...).
+constexpr std::string_view role_name(Role r) {
+  constexpr std::array<std::string_view, 5> names{"world", "stations", "vehicles", "monitor", "any"};
+  return names[static_cast<std::size_t>(r)];
+}
 
 }  // namespace yard::transport
