@@ -216,6 +216,11 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
     set_tests_properties("secure: ${secure_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600
       LABELS "transport;processes;secure")
   endforeach()
+  # A secured Fast DDS 2.9.1 yard fails to start about once in eight (docs/vendor-issues.md,
+  # "Secure discovery races"): its cases stay out of CI, in the full set.
+  foreach(secure_case IN ITEMS equal-fastdds intruders-fastdds)
+    set_tests_properties("secure: ${secure_case}" PROPERTIES LABELS "transport;processes;secure;full")
+  endforeach()
 endif()
 
 # A reader built from idl/yard.idl alone with each vendor's own generator decodes a live run.

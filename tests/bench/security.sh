@@ -2,7 +2,7 @@
 # What DDS Security costs: the same run of separate processes (deploy/run-local.sh) plain and
 # secured (deploy/security/make-pki.sh), over each vendor, inside a private network namespace.
 # Prints one Markdown row per vendor and mode: lockstep tick p50 and p99 as yardsim measures
-# them, the run's wall time, and whether its trace equals the plain run's.
+# them, the run's wall time, and whether its trace equals the in-process run's.
 #
 #   tests/bench/security.sh [--yard small] [--demand 60] [--seed 8] [--hosts 3] [--vendors "cyclonedds fastdds"]
 # YARD_BIN names the build directory (default: build). Needs root (unshare -n).
@@ -29,6 +29,8 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$src/deploy/security/make-pki.sh" "$work/pki" --hosts "$hosts" >/dev/null
+"$YARD_BIN/yardsim/yardsim" run --yard "$yard" --demand "$demand" --seed "$seed" --policy orchestrated \
+  --trace "$work/in.jsonl" >/dev/null
 echo "| vendor | mode | tick p50 ms | tick p99 ms | wall s | trace |"
 echo "|---|---|---|---|---|---|"
 for vendor in $vendors; do
@@ -40,7 +42,7 @@ for vendor in $vendors; do
       --hosts "$hosts" --vendor "$vendor" "${security[@]}" --trace "$work/$mode.jsonl" --json \
       --logs "$work/logs-$vendor-$mode" >"$work/summary.json"
     same=identical
-    [ "$mode" = plain ] || cmp -s "$work/plain.jsonl" "$work/$mode.jsonl" || same=DIFFERS
+    cmp -s "$work/in.jsonl" "$work/$mode.jsonl" || same=DIFFERS
     python3 - "$work/summary.json" "$vendor" "$mode" "$start" "$same" <<'PY'
 import json, sys, time
 s = json.load(open(sys.argv[1]))
