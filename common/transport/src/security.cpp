@@ -92,8 +92,4 @@ SecurityFiles security_files(const std::string& dir, const std::string& identity
   return files;
 }
 
-std::string default_identity(Role role, const std::string& host) {
-  return role == Role::vehicles ? host : std::string(role_name(role));
-}
-
 }  // namespace yard::transport

@@ -38,8 +38,4 @@ inline constexpr const char* kSecuredPeersHint =
 /// certificate that is out of its validity or not signed by the folder's identity CA.
 SecurityFiles security_files(const std::string& dir, const std::string& identity);
 
-/// The identity a process of `role` uses when none is named: "world", "stations" or
-/// "monitor"; vehicle hosts have one each, so for Role::vehicles this is `host` (say "host-0").
-std::string default_identity(Role role, const std::string& host);
-
 }  // namespace yard::transport
