@@ -62,6 +62,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Curses REQUIRED)
 
 add_subdirectory(common/core)
 add_subdirectory(common/config)
@@ -86,6 +88,7 @@ add_subdirectory(common/process)
 add_subdirectory(station)
 add_subdirectory(agent)
 add_subdirectory(yardsim)
+add_subdirectory(view)
 
 # find_package(yardmesh) for software that embeds the vehicle agent (deploy/examples/embed).
 set(YARD_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/yardmesh)

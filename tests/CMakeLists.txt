@@ -32,8 +32,9 @@ add_executable(yard_tests
   sim/test_validation.cpp
   transport/test_lockstep.cpp
   transport/test_security.cpp
+  view/test_timeline.cpp
 )
-target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard_test_support Catch2::Catch2 yard_warnings)
+target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard::view yard_test_support Catch2::Catch2 yard_warnings)
 target_compile_definitions(yard_tests PRIVATE YARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the
@@ -179,6 +180,9 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   # completes alone). So it runs alone, and over Cyclone DDS only: over mixed vendors it
   # gridlocked in CI even alone (tests/transport/processes.sh).
   set_tests_properties("processes: paced-late" PROPERTIES RUN_SERIAL TRUE)
+  # Two hosts killed at once repeats what one killed host proves, with twice the processes:
+  # in the full set, to keep CI short.
+  set_tests_properties("processes: restarted-two" PROPERTIES LABELS "transport;processes;full")
   # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
   # takes seconds (deploy/dds/fastdds-lossy.xml): in the full set.
   add_test(NAME "processes: lossy-fastdds"
@@ -254,3 +258,30 @@ if(YARD_WITH_CYCLONEDDS)
   set_tests_properties("embed: example built against the installed package drives a vehicle" PROPERTIES
     TIMEOUT 600 LABELS "transport;processes")
 endif()
+
+# yard-view (view/, tests/view/view.sh): replays and live runs held to the run's trace, the page
+# drawn by headless Chromium, bad input refused. Each case in its own network namespace, so
+# that its ports and DDS domain meet nobody else's. The live cases run processes.
+set(view_cases replay errors)
+if(YARD_WITH_CYCLONEDDS)
+  list(APPEND view_cases live-cyclonedds live-failure live-secure)
+endif()
+if(YARD_WITH_FASTDDS)
+  list(APPEND view_cases live-fastdds)
+endif()
+foreach(view_case IN LISTS view_cases)
+  add_test(NAME "view: ${view_case}"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view/view.sh
+                   ${view_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set(view_labels view)
+  if(view_case MATCHES "^live-")
+    set(view_labels "view;processes")
+  endif()
+  # A run of processes over Fast DDS takes about four times as long: in the full set.
+  if(view_case STREQUAL "live-fastdds")
+    set(view_labels "view;processes;full")
+  endif()
+  set_tests_properties("view: ${view_case}" PROPERTIES
+    ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${vendor_asan}" TIMEOUT 600 LABELS "${view_labels}")
+  math(EXPR domain "${domain} + 1")
+endforeach()

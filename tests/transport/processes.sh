@@ -2,7 +2,7 @@
 # processes.sh CASE BUILD_DIR SOURCE_DIR: multi-process runs through deploy/run-local.sh,
 # inside the caller's network namespace.
 #   equal-<vendor>  the trace of a run in processes equals the in-process trace, both paper
-#                   policies (mixed: and adaptive)
+#                   policies (mixed: orchestrated and adaptive)
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
@@ -39,8 +39,9 @@ case $case_name in
     vendor=${case_name#equal-}
     scenario=(--yard small --demand 30 --window 150 --seed 5)
     policies=(isolated orchestrated)
-    # Over both vendors at once, the adaptive policy too.
-    [ "$vendor" = mixed ] && policies+=(adaptive)
+    # Over both vendors at once the policies that plan together (isolated runs over each
+    # vendor on its own).
+    [ "$vendor" = mixed ] && policies=(orchestrated adaptive)
     for policy in "${policies[@]}"; do
       "$build/yardsim/yardsim" run "${scenario[@]}" --policy $policy --trace "$dir/in.jsonl" --json >/dev/null
       "$src/deploy/run-local.sh" "${scenario[@]}" --policy $policy --hosts 3 --vendor "$vendor" \

@@ -1,5 +1,6 @@
 #include "yard/sim/trace.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace yard::sim {
@@ -11,13 +12,7 @@ nlohmann::ordered_json cell_json(core::Cell c) {
 
 }  // namespace
 
-void TraceWriter::header(const core::Yard& yard, std::uint64_t seed, core::PolicyKind policy, std::uint32_t demand) {
-  nlohmann::ordered_json j;
-  j["type"] = "header";
-  j["seed"] = seed;
-  j["policy"] = core::to_string(policy);
-  j["demand"] = demand;
-  j["tick_seconds"] = core::kTickSeconds;
+nlohmann::ordered_json yard_json(const core::Yard& yard) {
   nlohmann::ordered_json y;
   y["name"] = yard.name();
   y["map"] = yard.map();
@@ -37,7 +32,36 @@ void TraceWriter::header(const core::Yard& yard, std::uint64_t seed, core::Polic
     stations.push_back(st);
   }
   y["stations"] = stations;
-  j["yard"] = y;
+  return y;
+}
+
+std::string stranded_cause(const core::Yard& yard, const core::VehicleState& state) {
+  std::string where = "at the entrance";
+  if (state.station < yard.stations().size())
+    where = "leaving " + yard.station(state.station).name;
+  else if (state.cell.on_grid())
+    where = "at [" + std::to_string(state.cell.x) + ", " + std::to_string(state.cell.y) + "]";
+  return "vehicle " + std::to_string(state.vehicle) + " stranded " + where +
+         ": no station it may enter and no parking with room";
+}
+
+std::string road_gridlock_cause(core::Tick ticks) {
+  return "no vehicle on the road moved for " + std::to_string(core::seconds_from_ticks(ticks) / 60.0) + " min";
+}
+
+std::string drain_gridlock_cause(core::Tick ticks) {
+  return "no vehicle left the yard for " + std::to_string(std::lround(core::seconds_from_ticks(ticks) / 60.0)) +
+         " min after the window";
+}
+
+void TraceWriter::header(const core::Yard& yard, std::uint64_t seed, core::PolicyKind policy, std::uint32_t demand) {
+  nlohmann::ordered_json j;
+  j["type"] = "header";
+  j["seed"] = seed;
+  j["policy"] = core::to_string(policy);
+  j["demand"] = demand;
+  j["tick_seconds"] = core::kTickSeconds;
+  j["yard"] = yard_json(yard);
   out_ << j.dump() << '\n';
 }
 

@@ -243,16 +243,7 @@ void World::check_vehicle(core::Tick k, const core::VehicleState& s, Vehicle& re
     if (k < config_.window_ticks) ++summary_.exited_in_window;
     metrics_->exited(k, schedule_[s.vehicle].tick);
   }
-  if (s.status == core::VehicleStatus::stranded) {
-    std::string where = "at the entrance";
-    if (s.station < yard_.stations().size())
-      where = "leaving " + yard_.station(s.station).name;
-    else if (s.cell.on_grid())
-      where = "at [" + std::to_string(s.cell.x) + ", " + std::to_string(s.cell.y) + "]";
-    fail(k, RunResult::facility_failure,
-         "vehicle " + std::to_string(s.vehicle) + " stranded " + where +
-             ": no station it may enter and no parking with room");
-  }
+  if (s.status == core::VehicleStatus::stranded) fail(k, RunResult::facility_failure, stranded_cause(yard_, s));
   record.last = s;
   record.has_last = true;
   // Whoever decided this state applied the events of its tick and before.
@@ -401,9 +392,7 @@ bool World::end_one_tick(core::Tick k) {
   // waiting for the host, not locked by the plan, so the clock starts once it is back.
   if (!any_on_road || outage()) last_road_move_ = k;
   if (any_on_road && k - last_road_move_ >= config_.gridlock_ticks) {
-    fail(k, RunResult::gridlock,
-         "no vehicle on the road moved for " + std::to_string(core::seconds_from_ticks(config_.gridlock_ticks) / 60.0) +
-             " min");
+    fail(k, RunResult::gridlock, road_gridlock_cause(config_.gridlock_ticks));
   }
   const bool all_arrived = next_arrival_ == schedule_.size() && k >= config_.window_ticks - 1;
   bool anyone_left = false;
@@ -416,10 +405,7 @@ bool World::end_one_tick(core::Tick k) {
   // left for the whole limit is a gridlock (vehicles holding bays, waiting on each other).
   const core::Tick quiet_since = std::max(config_.window_ticks, metrics_->last_exit());
   if (!over_ && k - quiet_since >= config_.drain_limit_ticks) {
-    fail(k, RunResult::gridlock,
-         "no vehicle left the yard for " +
-             std::to_string(std::lround(core::seconds_from_ticks(config_.drain_limit_ticks) / 60.0)) +
-             " min after the window");
+    fail(k, RunResult::gridlock, drain_gridlock_cause(config_.drain_limit_ticks));
   }
   return over_;
 }

@@ -9,6 +9,14 @@
 namespace yard::process {
 
 void add_participant_options(CLI::App& app, ParticipantOptions& options) {
+  add_dds_options(app, options);
+  app.add_option("--policy-file", options.policy_file,
+                 "policy parameters (YAML, docs/policy-file.md); must be the run's")
+      ->envname("YARD_POLICY_FILE");
+  add_fault_options(app, options.faults);
+}
+
+void add_dds_options(CLI::App& app, ParticipantOptions& options) {
   app.add_option("--transport", options.transport, "cyclonedds or fastdds")
       ->envname("YARD_TRANSPORT")
       ->capture_default_str();
@@ -20,9 +28,6 @@ void add_participant_options(CLI::App& app, ParticipantOptions& options) {
   app.add_option("--identity", options.identity, "the identity in the --security folder")
       ->envname("YARD_DDS_IDENTITY")
       ->capture_default_str();
-  app.add_option("--policy-file", options.policy_file,
-                 "policy parameters (YAML, docs/policy-file.md); must be the run's")
-      ->envname("YARD_POLICY_FILE");
   auto seconds_of = [](std::chrono::milliseconds& into) {
     return [&into](int seconds) { into = std::chrono::seconds(seconds); };
   };
@@ -32,7 +37,6 @@ void add_participant_options(CLI::App& app, ParticipantOptions& options) {
   app.add_option_function<int>("--idle-timeout", seconds_of(options.idle_timeout),
                                "seconds a tick may take before giving up (default 60)")
       ->check(CLI::PositiveNumber);
-  add_fault_options(app, options.faults);
 }
 
 void add_fault_options(CLI::App& app, transport::FaultPlan& faults) {

@@ -169,6 +169,11 @@ std::optional<core::TickMessage> LockstepInbox::tick(core::Tick k) const {
   return it->second;
 }
 
+std::optional<core::Tick> LockstepInbox::newest_tick() const {
+  if (ticks_.empty()) return std::nullopt;
+  return ticks_.rbegin()->first;
+}
+
 bool LockstepInbox::has_events_of(core::Tick k) const {
   const auto t = tick(k);
   if (!t) return false;

@@ -51,6 +51,9 @@ void finish_fault_options(transport::FaultPlan& faults);
 /// (YARD_POLICY_FILE), --join-timeout, --idle-timeout and the fault options to `app`.
 /// `options` must outlive parsing.
 void add_participant_options(CLI::App& app, ParticipantOptions& options);
+/// Only the DDS ones: --transport, --domain, --profile, --security, --identity, --join-timeout
+/// and --idle-timeout, for a participant that reads without planning or being tested by chaos.
+void add_dds_options(CLI::App& app, ParticipantOptions& options);
 
 /// Opens this process's participant, secured when `options.security` names a PKI folder.
 /// Throws std::runtime_error for a transport that is unknown, not built, or cannot reach other

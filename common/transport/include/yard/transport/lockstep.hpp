@@ -28,6 +28,8 @@ class LockstepInbox {
   /// Without it, the inbox joins the first RunConfig it receives.
   void join(const Received<core::RunConfig>& run);
   [[nodiscard]] bool joined() const { return validator_.joined(); }
+  /// This inbox reads the run from outside the lockstep (MessageValidator::read_from_outside).
+  void read_from_outside() { validator_.read_from_outside(); }
   /// The run joined; run_id 0 before that.
   [[nodiscard]] const core::RunConfig& run() const { return validator_.run(); }
   /// Called with a line for the 1st to 10th rejection of each reason, then for every 1000th.
@@ -51,6 +53,8 @@ class LockstepInbox {
   /// Takes everything the bus holds.
   void poll();
   [[nodiscard]] std::optional<core::TickMessage> tick(core::Tick k) const;
+  /// The newest Tick held (older ones may be missing, or dropped by forget_before).
+  [[nodiscard]] std::optional<core::Tick> newest_tick() const;
   /// True when Tick k and all the events it announces are here.
   [[nodiscard]] bool has_events_of(core::Tick k) const;
   /// States of tick t received so far (sorted by vehicle id, one per vehicle, newest kept).

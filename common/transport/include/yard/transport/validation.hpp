@@ -75,6 +75,10 @@ class MessageValidator {
   /// peers' samples of up to kPacedLead ticks it has not seen opened.
   void saw_tick(core::Tick k) { newest_tick_ = std::max(newest_tick_, k); }
   static constexpr core::Tick kPacedLead = 1024;
+  /// For a reader outside the lockstep (yard-view): nobody waits for it, so it may fall behind
+  /// the run and see samples of ticks it has not read opened yet, paced or not, as a paced
+  /// receiver may (kPacedLead).
+  void read_from_outside() { outside_ = true; }
 
   Verdict check(const Received<core::RunConfig>& r);
   Verdict check(const Received<core::TickMessage>& r);
@@ -131,7 +135,8 @@ class MessageValidator {
   core::RunConfig run_;
   SenderId world_ = 0;
   core::Tick newest_tick_ = -1;
-  [[nodiscard]] core::Tick future_lead() const { return run_.paced ? kPacedLead : 1; }
+  bool outside_ = false;
+  [[nodiscard]] core::Tick future_lead() const { return run_.paced || outside_ ? kPacedLead : 1; }
   struct Claim {
     core::VehicleId first;
     core::VehicleId last;
