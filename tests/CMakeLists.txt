@@ -24,6 +24,7 @@ add_executable(yard_tests
   core/test_station_rules.cpp
   core/test_yard.cpp
   sim/test_determinism.cpp
+  sim/test_experiment.cpp
   sim/test_faults.cpp
   sim/test_invariants.cpp
   sim/test_outcomes.cpp
@@ -285,3 +286,10 @@ foreach(view_case IN LISTS view_cases)
     ENVIRONMENT "YARD_DDS_DOMAIN=${domain};${vendor_asan}" TIMEOUT 600 LABELS "${view_labels}")
   math(EXPR domain "${domain} + 1")
 endforeach()
+
+# A sharded sweep (deploy/sweep.sh, GNU parallel) with a shard killed and resumed merges into
+# exactly the unsharded grid's files.
+add_test(NAME "sweep: sharded, a shard killed and resumed, merged equals the whole grid"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("sweep: sharded, a shard killed and resumed, merged equals the whole grid" PROPERTIES
+  TIMEOUT 600 LABELS "sweep;processes")

@@ -206,11 +206,22 @@ struct ExperimentArgs {
   std::string policy_file;
   bool no_plots = false;
   bool quiet = false;
+  std::string shard;
+  bool merge = false;
+  std::vector<std::string> merge_dirs;
 };
 
 void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   auto* experiment = app.add_subcommand("experiment", "run the paper's grid and write CSV files and plots");
-  experiment->add_option("--out", a.out_dir, "output directory")->required();
+  experiment->add_option("--out", a.out_dir, "output directory (required)");
+  experiment->add_option("--shard", a.shard,
+                         "run share I of N of the grid (0-based), into --out with a shard.json for merge");
+  auto* merge =
+      experiment->add_subcommand("merge", "join the shards' folders into the files one run of the grid writes");
+  merge->add_option("--out", a.out_dir, "output directory")->required();
+  merge->add_option("shards", a.merge_dirs, "the shards' --out folders")->required();
+  merge->add_flag("--no-plots", a.no_plots, "write the CSV files only");
+  merge->callback([&a] { a.merge = true; });
   experiment->add_option("--seeds", a.seeds, "seeds 1..N per configuration")->check(CLI::Range(1U, 100000U));
   experiment->add_option("--jobs", a.jobs, "worker threads")->check(CLI::Range(1U, 256U));
   experiment->add_option("--yards", a.yards,
@@ -261,7 +272,30 @@ std::vector<yard::sim::ExperimentCell> experiment_cells(const ExperimentArgs& a)
   return cells;
 }
 
+/// "I/N" of --shard.
+yard::sim::Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  yard::sim::Shard shard;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    shard.index = static_cast<std::uint32_t>(std::stoul(text.substr(0, slash)));
+    shard.count = static_cast<std::uint32_t>(std::stoul(text.substr(slash + 1)));
+  } catch (const std::exception&) {
+    throw CLI::ValidationError("--shard", "expected I/N, got [" + text + "]");
+  }
+  if (shard.count < 1 || shard.index >= shard.count) {
+    throw CLI::ValidationError("--shard", "I/N needs 0 <= I < N, got [" + text + "]");
+  }
+  return shard;
+}
+
 int experiment_command(const ExperimentArgs& a) {
+  if (a.merge) {
+    yard::sim::merge_experiment(a.out_dir, a.merge_dirs, !a.no_plots);
+    if (!a.quiet) std::cerr << "yardsim: merged " << a.merge_dirs.size() << " shards into " << a.out_dir << "\n";
+    return 0;
+  }
+  if (a.out_dir.empty()) throw CLI::ValidationError("--out", "yardsim experiment needs --out DIR");
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   yard::sim::ExperimentOptions options;
@@ -271,6 +305,7 @@ int experiment_command(const ExperimentArgs& a) {
   options.plots = !a.no_plots;
   options.quiet = a.quiet;
   options.interrupted = &g_interrupted;
+  if (!a.shard.empty()) options.shard = parse_shard(a.shard);
   if (!a.policy_file.empty()) options.parameters = yard::config::load_policy_file(a.policy_file);
   if (!a.policies.empty()) {
     options.policies.clear();
@@ -284,7 +319,11 @@ int experiment_command(const ExperimentArgs& a) {
     std::cerr << "yardsim: interrupted; no result file was written\n";
     return 130;
   }
-  if (!a.quiet) std::cerr << "yardsim: wrote " << a.out_dir << "/runs.csv, summary.csv and plots\n";
+  if (!a.quiet && options.shard.count > 1) {
+    std::cerr << "yardsim: wrote shard " << a.shard << " to " << a.out_dir << " (runs.csv, summary.csv, shard.json)\n";
+  } else if (!a.quiet) {
+    std::cerr << "yardsim: wrote " << a.out_dir << "/runs.csv, summary.csv and plots\n";
+  }
   return 0;
 }
 

@@ -24,8 +24,17 @@ struct ExperimentCell {
 /// times what its bottleneck serves in the window.
 std::vector<ExperimentCell> generated_cells(std::uint32_t count);
 
+/// One deterministic share of a grid: the runs whose index in the grid's order (yard, demand,
+/// policy, seed) leaves `index` over `count`. A shard writes its own runs.csv and summary.csv
+/// and a shard.json that merge_experiment joins with the others' into the files of one run.
+struct Shard {
+  std::uint32_t index = 0;
+  std::uint32_t count = 1;  ///< 1: the whole grid, no shard.json
+};
+
 struct ExperimentOptions {
   std::string out_dir;
+  Shard shard;
   std::vector<ExperimentCell> yards;  ///< default: the paper's three presets and demands
   std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
                                          core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
@@ -55,7 +64,13 @@ struct ConfigurationSummary {
 
 std::vector<ConfigurationSummary> summarize(const std::vector<RunSummary>& runs);
 
-/// Runs the grid and writes the files. Returns false if interrupted (nothing complete written).
+/// Runs the grid (or its shard) and writes the files. Returns false if interrupted (nothing
+/// complete written).
 bool run_experiment(const ExperimentOptions& options);
+
+/// Joins the shard.json of every folder in `shard_dirs` into `out_dir`'s runs.csv, summary.csv
+/// and plots, byte for byte what the unsharded grid writes. Throws std::runtime_error naming
+/// the folder when a shard is missing, given twice, of another grid or incomplete.
+void merge_experiment(const std::string& out_dir, const std::vector<std::string>& shard_dirs, bool plots);
 
 }  // namespace yard::sim
