@@ -245,8 +245,14 @@ foreach(vendor IN ITEMS cyclonedds fastdds)
     foreach(kind IN ITEMS lan unicast)
       add_test(NAME "hosts: ${vendor} ${kind} profile across namespace hosts"
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/hosts.sh ${vendor} ${kind} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+      # Each vendor's LAN profile and Cyclone DDS's unicast one in CI; Fast DDS unicast (a
+      # minute, run one at a time with the others) in the full set.
+      set(hosts_labels "transport;hosts")
+      if(vendor STREQUAL "fastdds" AND kind STREQUAL "unicast")
+        set(hosts_labels "transport;hosts;full")
+      endif()
       set_tests_properties("hosts: ${vendor} ${kind} profile across namespace hosts" PROPERTIES
-        ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;hosts" RESOURCE_LOCK namespace_hosts)
+        ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "${hosts_labels}" RESOURCE_LOCK namespace_hosts)
     endforeach()
   endif()
 endforeach()
