@@ -151,8 +151,9 @@ EOF
     [ -f "$dir/t.jsonl" ] || { echo "the run left no trace" >&2; cat "$dir/logs"/*.log >&2; exit 1; }
     kill $stream 2>/dev/null || true
     wait $stream 2>/dev/null || true
-    # The run is over; the view records its last tick as soon as the final Tick reaches it.
-    for _ in $(seq 1 100); do
+    # The run is over; the view, which may be behind it (docs/performance.md), records the
+    # rest from what it holds and its last tick once the final Tick reaches it.
+    for _ in $(seq 1 600); do
       grep -q "the run is over" "$dir/view.err" && break
       sleep 0.1
     done
