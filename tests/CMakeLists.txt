@@ -23,6 +23,7 @@ add_executable(yard_tests
   core/test_space_time_astar.cpp
   core/test_station_rules.cpp
   core/test_yard.cpp
+  planner/test_plan.cpp
   sim/test_determinism.cpp
   sim/test_experiment.cpp
   sim/test_faults.cpp
@@ -35,7 +36,7 @@ add_executable(yard_tests
   transport/test_security.cpp
   view/test_timeline.cpp
 )
-target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::sim yard::agent yard::station yard::view yard_test_support Catch2::Catch2 yard_warnings)
+target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::planner yard::sim yard::agent yard::station yard::view yard_test_support Catch2::Catch2 yard_warnings)
 target_compile_definitions(yard_tests PRIVATE YARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the
@@ -299,3 +300,8 @@ add_test(NAME "sweep: sharded, a shard killed and resumed, merged equals the who
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("sweep: sharded, a shard killed and resumed, merged equals the whole grid" PROPERTIES
   TIMEOUT 600 LABELS "sweep;processes")
+
+# The capacity planner from the command line, and its forecast against simulated runs.
+add_test(NAME "plan: forecasts, refusals and a cell against simulation"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/plan.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("plan: forecasts, refusals and a cell against simulation" PROPERTIES TIMEOUT 300 LABELS "plan")

@@ -5,12 +5,14 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <thread>
 
 #include "yard/config/policy_file.hpp"
 #include "yard/config/yard_file.hpp"
 #include "yard/config/yard_generator.hpp"
+#include "yard/planner/plan.hpp"
 #include "yard/process/participant.hpp"
 #include "yard/sim/experiment.hpp"
 #include "yard/sim/run.hpp"
@@ -380,6 +382,93 @@ int generate_command(GenerateArgs& a) {
   return 0;
 }
 
+/// `yardsim plan`: the capacity planner's forecast of one scenario.
+struct PlanArgs {
+  std::string yard;
+  int demand = 0;
+  std::string policy = "adaptive";
+  double window_minutes = yard::core::seconds_from_ticks(yard::core::kWindowTicks) / 60.0;
+  bool json = false;
+  CLI::App* command = nullptr;
+};
+
+void add_plan_command(CLI::App& app, PlanArgs& a) {
+  a.command =
+      app.add_subcommand("plan", "predict a scenario's throughput, bottleneck and failure risk without simulating");
+  a.command->add_option("--yard", a.yard, "preset name (small, medium, large) or yard file")->required();
+  a.command->add_option("--demand", a.demand, "vehicles arriving in the window")
+      ->required()
+      ->check(CLI::Range(0, 1'000'000));
+  a.command->add_option("--policy", a.policy, "isolated, orchestrated, orchestrated-metered or adaptive")
+      ->capture_default_str();
+  a.command->add_option("--window", a.window_minutes, "arrival window in minutes")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100'000.0));
+  a.command->add_flag("--json", a.json, "print the forecast as JSON (keys as in the run summary)");
+}
+
+nlohmann::json forecast_json(const yard::planner::PlanForecast& f, const PlanArgs& a, const yard::core::Yard& y) {
+  nlohmann::json kinds = nlohmann::json::object();
+  for (int k = 0; k < yard::core::kStationKindCount; ++k) {
+    const auto& kf = f.kinds[static_cast<std::size_t>(k)];
+    kinds[yard::core::to_string(static_cast<yard::core::StationKind>(k))] = {{"capacity", kf.capacity},
+                                                                             {"bound_per_hour", kf.bound_per_hour},
+                                                                             {"utilization", kf.utilization},
+                                                                             {"peak_waiting", kf.peak_waiting}};
+  }
+  return {{"yard", y.name()},
+          {"demand", a.demand},
+          {"policy", a.policy},
+          {"window_minutes", a.window_minutes},
+          {"throughput_window", f.throughput_window},
+          {"throughput_drain", f.throughput_drain},
+          {"exited_in_window", f.exited_in_window},
+          {"exited", f.exited},
+          {"last_exit_hours", f.last_exit_hours},
+          {"bottleneck", yard::core::to_string(f.bottleneck)},
+          {"bound_per_hour", f.bound_per_hour},
+          {"load", f.load},
+          {"peak_outside", f.peak_outside},
+          {"peak_in_yard", f.peak_in_yard},
+          {"failure_risk", f.failure_risk},
+          {"failure_basis", f.failure_basis},
+          {"utilization", kinds}};
+}
+
+void print_forecast(const yard::planner::PlanForecast& f, const PlanArgs& a, const yard::core::Yard& y) {
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << "yard " << y.name() << ", demand " << a.demand << " in " << a.window_minutes << " min, policy "
+            << a.policy << " (forecast of the fluid model, docs/sizing.md)\n";
+  std::cout << "  bottleneck: " << yard::core::to_string(f.bottleneck) << ", bound " << f.bound_per_hour
+            << " veh/h, load " << f.load << (f.load > 1.0 ? " (overloaded)" : "") << "\n";
+  std::cout << "  throughput: window " << f.throughput_window << " veh/h, drain " << f.throughput_drain
+            << " veh/h; last exit after " << f.last_exit_hours << " h\n";
+  std::cout << "  peak: " << f.peak_in_yard << " vehicles inside, " << f.peak_outside << " waiting outside\n";
+  std::cout << "  failure risk: " << f.failure_risk << " (" << f.failure_basis << ")\n";
+  std::cout << "  kind        bays  bound/h  utilization  peak waiting\n";
+  for (int k = 0; k < yard::core::kStationKindCount; ++k) {
+    const auto& kf = f.kinds[static_cast<std::size_t>(k)];
+    std::cout << "  " << std::left << std::setw(11) << yard::core::to_string(static_cast<yard::core::StationKind>(k))
+              << std::right << std::setw(5) << kf.capacity << std::setw(9) << kf.bound_per_hour << std::setw(13)
+              << kf.utilization << std::setw(14) << kf.peak_waiting << "\n";
+  }
+}
+
+int plan_command(const PlanArgs& a) {
+  const auto y = yard::config::load_yard_file(yard::config::resolve_yard_path(a.yard));
+  yard::planner::PlanRequest request;
+  request.demand = a.demand;
+  request.policy = parse_policy(a.policy);
+  request.window_minutes = a.window_minutes;
+  const auto forecast = yard::planner::plan(y, request);
+  if (a.json) {
+    std::cout << forecast_json(forecast, a, y).dump(2) << "\n";
+  } else {
+    print_forecast(forecast, a, y);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -389,6 +478,8 @@ int main(int argc, char** argv) {
   add_run_command(app, run);
   ExperimentArgs experiment;
   add_experiment_command(app, experiment);
+  PlanArgs plan;
+  add_plan_command(app, plan);
   auto* yard_cmd = app.add_subcommand("yard", "inspect yard files");
   yard_cmd->require_subcommand(1);
   auto* show = yard_cmd->add_subcommand("show", "print the map and the capacities of a yard");
@@ -406,6 +497,7 @@ int main(int argc, char** argv) {
     if (yard_cmd->got_subcommand("generate")) return generate_command(generate);
     if (*run.command) return run_command(run);
     if (app.got_subcommand("experiment")) return experiment_command(experiment);
+    if (*plan.command) return plan_command(plan);
   } catch (const CLI::Error& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

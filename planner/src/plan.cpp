@@ -1,0 +1,527 @@
+#include "yard/planner/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "yard/core/adaptive.hpp"
+#include "yard/core/units.hpp"
+
+namespace yard::planner {
+namespace {
+
+using core::StationKind;
+
+/// Minutes of one integration step: fine against the shortest task's spread (2 min).
+constexpr double kStepMinutes = 0.5;
+/// Fluid below this many vehicles counts as none in a queue.
+constexpr double kNegligible = 1e-9;
+/// The drain is over once less than this much of a vehicle is still to leave.
+constexpr double kDrained = 1e-4;
+
+double normal_cdf(double z) {
+  return 0.5 * std::erfc(-z / std::sqrt(2.0));
+}
+
+/// A task time as the world draws it (Table I's normal, charging truncated to [0, 120] min,
+/// the others to non-negative times), binned by step: pmf[j] is the chance that a task
+/// started at step n ends at step n + 1 + j.
+struct TaskTime {
+  std::vector<double> pmf;
+  double mean_minutes = 0.0;
+  double squared_cv = 0.0;  ///< variance over squared mean
+};
+
+TaskTime task_time(StationKind kind) {
+  const double mean = core::mean_service_minutes(kind);
+  const double sd = kind == StationKind::charging ? 30.0 : 2.0;
+  const double high = kind == StationKind::charging ? 120.0 : mean + 8.0 * sd;
+  const double low_mass = normal_cdf((0.0 - mean) / sd);
+  const double mass = normal_cdf((high - mean) / sd) - low_mass;
+  TaskTime t;
+  double m1 = 0.0;
+  double m2 = 0.0;
+  for (double from = 0.0; from < high; from += kStepMinutes) {
+    const double to = std::min(high, from + kStepMinutes);
+    const double p = (normal_cdf((to - mean) / sd) - normal_cdf((from - mean) / sd)) / mass;
+    const double mid = 0.5 * (from + to);
+    t.pmf.push_back(p);
+    m1 += p * mid;
+    m2 += p * mid * mid;
+  }
+  t.mean_minutes = m1;
+  t.squared_cv = (m2 - m1 * m1) / (m1 * m1);
+  return t;
+}
+
+/// At least one step, so that what is scheduled now is handled in a later step.
+int steps_from_ticks(int ticks) {
+  return std::max(1, static_cast<int>(std::lround(core::seconds_from_ticks(ticks) / 60.0 / kStepMinutes)));
+}
+
+/// The circuit in the adaptive task order with its free-road driving: steps into each kind
+/// (from the entrance, then from the previous kind's stations), and from loading to the exit.
+struct Route {
+  std::array<StationKind, 4> order{};
+  std::array<int, 4> steps_in{};
+  int steps_out = 0;
+};
+
+/// Capacity-weighted mean over the stations of `from` of the drive to the nearest station
+/// of `to` (the exit when `to` is empty), plus the two moves through a gate and a bay.
+int mean_drive_ticks(const core::Yard& yard, const std::vector<int>& from_cells, const std::vector<int>& weights,
+                     std::optional<StationKind> to) {
+  double total = 0.0;
+  double weight = 0.0;
+  for (std::size_t i = 0; i < from_cells.size(); ++i) {
+    int best = core::kUnreachable;
+    if (to) {
+      for (core::StationId id : yard.stations_of(*to))
+        best = std::min(best, yard.distance_to_gate(id, from_cells[i]) + 2);
+    } else {
+      best = yard.distance_to_exit(from_cells[i]) + 1;
+    }
+    total += static_cast<double>(weights[i]) * best;
+    weight += weights[i];
+  }
+  return static_cast<int>(std::lround(total / weight));
+}
+
+Route route_of(const core::Yard& yard) {
+  Route r;
+  r.order = core::adaptive_task_order(yard);
+  std::vector<int> cells{yard.index(yard.entrance())};
+  std::vector<int> weights{1};
+  for (std::size_t i = 0; i < r.order.size(); ++i) {
+    r.steps_in[i] = steps_from_ticks(mean_drive_ticks(yard, cells, weights, r.order[i]));
+    cells.clear();
+    weights.clear();
+    for (core::StationId id : yard.stations_of(r.order[i])) {
+      cells.push_back(yard.index(yard.station(id).exit));
+      weights.push_back(yard.station(id).capacity);
+    }
+  }
+  r.steps_out = steps_from_ticks(mean_drive_ticks(yard, cells, weights, std::nullopt));
+  return r;
+}
+
+/// How a policy lets vehicles in and where they wait for a bay.
+enum class Rules {
+  admit_all,      ///< everyone enters at once; waiting vehicles use parking, even past its size
+  parking_cover,  ///< enters while parking has a bay for every vehicle inside with tasks left
+  hold_bay,       ///< enters and moves on only into a counted bay; holds its bay otherwise
+};
+
+Rules rules_of(core::PolicyKind policy) {
+  switch (policy) {
+    case core::PolicyKind::isolated:
+    case core::PolicyKind::orchestrated:
+      return Rules::admit_all;
+    case core::PolicyKind::orchestrated_metered:
+      return Rules::parking_cover;
+    case core::PolicyKind::adaptive:
+      return Rules::hold_bay;
+  }
+  return Rules::admit_all;
+}
+
+/// Vehicles that want a charging bay, by charge need, served in the order of Eq. 1 under
+/// its default weights: a vehicle past the mean circuit time first, oldest first (the
+/// overtime term grows by the second and outweighs the rest within a minute), the others
+/// shortest need first (the battery term). Charge needs are known at arrival; the other
+/// task times are drawn when a task starts, so only charging is ordered by them.
+class NeedQueue {
+ public:
+  NeedQueue(std::vector<double> need_pmf, std::size_t old_after_steps)
+      : pmf_(std::move(need_pmf)), old_after_(old_after_steps), taken_(pmf_.size(), 0.0) {}
+
+  void join(std::size_t n, double vehicles) {
+    if (vehicles <= 0.0) return;
+    Cohort c{n, std::vector<double>(pmf_.size()), vehicles};
+    for (std::size_t j = 0; j < pmf_.size(); ++j) c.by_need[j] = vehicles * pmf_[j];
+    cohorts_.push_back(std::move(c));
+  }
+
+  /// Takes `vehicles` (no more than have joined) in priority order; returns them by need bin.
+  const std::vector<double>& take(std::size_t n, double vehicles) {
+    std::fill(taken_.begin(), taken_.end(), 0.0);
+    double left = vehicles;
+    std::size_t young = 0;
+    for (; young < cohorts_.size() && cohorts_[young].joined + old_after_ <= n && left > kNegligible; ++young) {
+      left -= take_share(cohorts_[young], std::min(1.0, left / cohorts_[young].total));
+    }
+    while (young < cohorts_.size() && cohorts_[young].joined + old_after_ <= n) ++young;
+    for (std::size_t j = 0; j < pmf_.size() && left > kNegligible; ++j) {
+      double mass = 0.0;
+      for (std::size_t c = young; c < cohorts_.size(); ++c) mass += cohorts_[c].by_need[j];
+      if (mass <= 0.0) continue;
+      const double share = std::min(1.0, left / mass);
+      for (std::size_t c = young; c < cohorts_.size(); ++c) {
+        const double t = cohorts_[c].by_need[j] * share;
+        cohorts_[c].by_need[j] -= t;
+        cohorts_[c].total -= t;
+        taken_[j] += t;
+      }
+      left -= mass * share;
+    }
+    while (!cohorts_.empty() && cohorts_.front().total <= kNegligible) cohorts_.pop_front();
+    return taken_;
+  }
+
+ private:
+  struct Cohort {
+    std::size_t joined = 0;
+    std::vector<double> by_need;
+    double total = 0.0;
+  };
+
+  double take_share(Cohort& c, double share) {
+    double took = 0.0;
+    for (std::size_t j = 0; j < pmf_.size(); ++j) {
+      const double t = c.by_need[j] * share;
+      c.by_need[j] -= t;
+      taken_[j] += t;
+      took += t;
+    }
+    c.total -= took;
+    return took;
+  }
+
+  std::vector<double> pmf_;
+  std::size_t old_after_;
+  std::deque<Cohort> cohorts_;
+  std::vector<double> taken_;
+};
+
+/// One kind's pool of bays in the fluid: vehicles working, done but still in a bay, waiting
+/// inside for a bay, and scheduled events by step.
+struct Pool {
+  int capacity = 0;
+  TaskTime time;
+  int steps_in = 0;
+  double working = 0.0;
+  double done = 0.0;
+  double waiting = 0.0;
+  double incoming = 0.0;             ///< on the way to a bay counted for them (hold_bay)
+  std::vector<double> ends;          ///< tasks ending at each step
+  std::vector<double> arrivals;      ///< vehicles reaching this kind at each step
+  std::optional<NeedQueue> by_need;  ///< the order of those who want a bay, for charging
+  double occupied() const { return working + done + incoming; }
+};
+
+class FluidYard {
+ public:
+  FluidYard(const core::Yard& yard, const PlanRequest& request, std::size_t steps)
+      : route_(route_of(yard)),
+        rules_(rules_of(request.policy)),
+        parking_(yard.capacity_of(StationKind::parking)),
+        rate_per_step_(request.demand / request.window_minutes * kStepMinutes),
+        window_steps_(static_cast<std::size_t>(std::lround(request.window_minutes / kStepMinutes))),
+        failure_rate_(request.inspection_failure_rate),
+        exits_(steps + 1, 0.0) {
+    for (std::size_t i = 0; i < pools_.size(); ++i) {
+      pools_[i].capacity = yard.capacity_of(route_.order[i]);
+      pools_[i].time = task_time(route_.order[i]);
+      pools_[i].steps_in = route_.steps_in[i];
+      pools_[i].ends.assign(steps + 1, 0.0);
+      pools_[i].arrivals.assign(steps + 1, 0.0);
+    }
+    if (request.policy != core::PolicyKind::isolated) order_charging_by_need(yard);
+  }
+
+  /// Advances the fluid by one step; returns the vehicles that left the yard in it.
+  double step(std::size_t n) {
+    if (n < window_steps_) {
+      outside_ += rate_per_step_;
+      if (rules_ == Rules::hold_bay && pools_[0].by_need) pools_[0].by_need->join(n, rate_per_step_);
+    }
+    finish_tasks(n);
+    reach_pools(n);
+    if (rules_ == Rules::hold_bay) {
+      move_holding_bays(n);
+    } else {
+      move_freely(n);
+    }
+    exited_ += exits_[n];
+    return exits_[n];
+  }
+
+  const std::array<Pool, 4>& pools() const { return pools_; }
+  const Route& route() const { return route_; }
+  double outside() const { return outside_; }
+  double exited() const { return exited_; }
+  double failed() const { return failed_; }
+  double waiting_inside() const {
+    double w = 0.0;
+    for (const auto& p : pools_) w += p.waiting;
+    return w;
+  }
+  double in_yard() const { return admitted_ - exited_ - failed_; }
+
+ private:
+  /// The charging pool's queue in Eq. 1's order. A vehicle joins it after the kinds before
+  /// charging, so it is past the mean circuit time that much later.
+  void order_charging_by_need(const core::Yard& yard) {
+    double upstream_minutes = 0.0;
+    for (std::size_t i = 0; i < pools_.size(); ++i) {
+      upstream_minutes += pools_[i].steps_in * kStepMinutes;
+      if (route_.order[i] == StationKind::charging) {
+        const double circuit_minutes = core::seconds_from_ticks(yard.expected_circuit_travel_ticks()) / 60.0 + 110.0;
+        const double old_after = std::max(0.0, circuit_minutes - upstream_minutes) / kStepMinutes;
+        pools_[i].by_need.emplace(pools_[i].time.pmf, static_cast<std::size_t>(old_after));
+        return;
+      }
+      upstream_minutes += pools_[i].time.mean_minutes;
+    }
+  }
+
+  void finish_tasks(std::size_t n) {
+    for (std::size_t i = 0; i < pools_.size(); ++i) {
+      auto& p = pools_[i];
+      double ended = p.ends[n];
+      p.working -= ended;
+      if (route_.order[i] == StationKind::inspection) {
+        // Failed vehicles stay in parking for good; the fluid counts them out of the circuit.
+        failed_ += ended * failure_rate_;
+        ended -= ended * failure_rate_;
+      }
+      if (i + 1 == pools_.size()) {
+        schedule(exits_, n + static_cast<std::size_t>(route_.steps_out), ended);
+      } else {
+        p.done += ended;
+        // Under hold_bay a vehicle done here already wants the next kind's bay.
+        if (rules_ == Rules::hold_bay && pools_[i + 1].by_need) pools_[i + 1].by_need->join(n, ended);
+      }
+    }
+  }
+
+  void reach_pools(std::size_t n) {
+    for (auto& p : pools_) {
+      const double reached = p.arrivals[n];
+      if (reached <= 0.0) continue;
+      if (rules_ == Rules::hold_bay) {
+        p.incoming -= reached;
+        if (p.by_need) {
+          p.working += reached;  // their task ends were scheduled when the bay was counted
+        } else {
+          start(p, n, reached);
+        }
+      } else {
+        p.waiting += reached;
+        if (p.by_need) p.by_need->join(n, reached);
+      }
+    }
+  }
+
+  void start(Pool& p, std::size_t n, double vehicles) {
+    p.working += vehicles;
+    if (p.by_need) {
+      schedule_ends(p, n, p.by_need->take(n, vehicles));
+      return;
+    }
+    for (std::size_t j = 0; j < p.time.pmf.size(); ++j) schedule(p.ends, n + 1 + j, vehicles * p.time.pmf[j]);
+  }
+
+  static void schedule_ends(Pool& p, std::size_t n, const std::vector<double>& by_need) {
+    for (std::size_t j = 0; j < by_need.size(); ++j) schedule(p.ends, n + 1 + j, by_need[j]);
+  }
+
+  static void schedule(std::vector<double>& events, std::size_t at, double vehicles) {
+    if (vehicles <= 0.0) return;
+    events[std::min(at, events.size() - 1)] += vehicles;
+  }
+
+  /// admit_all and parking_cover: a done vehicle leaves its bay at once for the next kind
+  /// and waits there (in parking) until a bay is free.
+  void move_freely(std::size_t n) {
+    for (std::size_t i = 0; i + 1 < pools_.size(); ++i) {
+      schedule(pools_[i + 1].arrivals, n + static_cast<std::size_t>(pools_[i + 1].steps_in), pools_[i].done);
+      pools_[i].done = 0.0;
+    }
+    for (auto& p : pools_) {
+      const double entering = std::min(p.waiting, std::max(0.0, p.capacity - p.working));
+      p.waiting -= entering;
+      start(p, n, entering);
+    }
+    double admitted = outside_;
+    if (rules_ == Rules::parking_cover) {
+      admitted = std::clamp(parking_ - with_tasks_left(n), 0.0, outside_);
+    }
+    outside_ -= admitted;
+    admitted_ += admitted;
+    schedule(pools_[0].arrivals, n + static_cast<std::size_t>(pools_[0].steps_in), admitted);
+  }
+
+  /// Vehicles inside that still have a task: all but those driving from loading to the exit.
+  double with_tasks_left(std::size_t n) const {
+    double leaving = 0.0;
+    const auto out = static_cast<std::size_t>(route_.steps_out);
+    for (std::size_t k = n + 1; k <= n + out && k < exits_.size(); ++k) leaving += exits_[k];
+    return in_yard() - leaving;
+  }
+
+  /// hold_bay: the next place is counted before anyone moves, downstream kinds first so
+  /// that the bays they free are offered upstream in the same step; waiting in parking goes
+  /// first, then the vehicles done in the previous kind's bays (or outside, for the first).
+  void move_holding_bays(std::size_t n) {
+    for (std::size_t i = pools_.size(); i-- > 0;) {
+      auto& p = pools_[i];
+      double room = std::max(0.0, p.capacity - p.occupied());
+      const double from_parking = std::min(room, p.waiting);
+      p.waiting -= from_parking;
+      room -= from_parking;
+      double& upstream = i == 0 ? outside_ : pools_[i - 1].done;
+      const double from_upstream = std::min(room, upstream);
+      upstream -= from_upstream;
+      if (i == 0) admitted_ += from_upstream;
+      const double moving = from_parking + from_upstream;
+      p.incoming += moving;
+      const auto reach = n + static_cast<std::size_t>(p.steps_in);
+      schedule(p.arrivals, reach, moving);
+      if (p.by_need && moving > 0.0) schedule_ends(p, reach, p.by_need->take(n, moving));
+    }
+    // A done vehicle whose next kind is full gives its bay up for parking when someone waits.
+    for (std::size_t i = 0; i + 1 < pools_.size(); ++i) {
+      auto& p = pools_[i];
+      const double someone_waits = p.waiting + (i == 0 ? outside_ : pools_[i - 1].done);
+      if (p.done <= kNegligible || someone_waits <= kNegligible) continue;
+      const double parking_room = std::max(0.0, parking_ - waiting_inside());
+      const double parked = std::min({p.done, parking_room, someone_waits});
+      p.done -= parked;
+      pools_[i + 1].waiting += parked;
+    }
+  }
+
+  Route route_;
+  Rules rules_;
+  double parking_;
+  double rate_per_step_;
+  std::size_t window_steps_;
+  double failure_rate_;
+  std::array<Pool, 4> pools_{};
+  std::vector<double> exits_;
+  double outside_ = 0.0;
+  double admitted_ = 0.0;
+  double exited_ = 0.0;
+  double failed_ = 0.0;
+};
+
+void check(const core::Yard& yard, const PlanRequest& r) {
+  if (r.demand < 0) throw std::invalid_argument("[yard::planner::plan] demand must not be negative");
+  if (!(r.window_minutes > 0.0)) throw std::invalid_argument("[yard::planner::plan] the window must be positive");
+  if (!(r.inspection_failure_rate >= 0.0 && r.inspection_failure_rate < 1.0)) {
+    throw std::invalid_argument("[yard::planner::plan] the inspection failure rate must be in [0, 1)");
+  }
+  for (StationKind kind :
+       {StationKind::charging, StationKind::inspection, StationKind::cleaning, StationKind::loading}) {
+    if (yard.capacity_of(kind) <= 0) {
+      throw std::invalid_argument(std::string("[yard::planner::plan] the yard has no ") + core::to_string(kind) +
+                                  " bays");
+    }
+  }
+}
+
+/// Integration steps enough for the drain: the window, the bottleneck's work at its bound
+/// twice over, and a day on top; the fluid stops earlier once it is empty.
+std::size_t step_limit(const PlanRequest& r, double bound_per_hour) {
+  const double minutes = r.window_minutes + 2.0 * 60.0 * r.demand / bound_per_hour + 24.0 * 60.0;
+  return static_cast<std::size_t>(minutes / kStepMinutes) + 1;
+}
+
+/// The Gaussian approximation behind failure_risk: the waiting count's variance grows while
+/// vehicles wait, by arrivals (Poisson) and by the bottleneck's departures (the task time's
+/// squared coefficient of variation), per minute.
+struct RiskMeter {
+  double variance = 0.0;
+  double risk = 0.0;
+  void add(double waiting, double parking, double arrival_rate, double service_rate, double squared_cv) {
+    if (waiting <= 0.5) return;
+    variance += (arrival_rate + service_rate * squared_cv) * kStepMinutes;
+    const double z = (waiting - parking - 0.5) / std::sqrt(variance);
+    risk = std::max(risk, normal_cdf(z));
+  }
+};
+
+double drivable_cells(const core::Yard& yard) {
+  int cells = 0;
+  for (int i = 0; i < yard.cell_count(); ++i) cells += yard.drivable(yard.cell(i)) ? 1 : 0;
+  return cells;
+}
+
+}  // namespace
+
+PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
+  check(yard, request);
+  PlanForecast f;
+  f.bottleneck = core::bottleneck_kind(yard);
+  f.bound_per_hour = core::bound_per_hour(yard, f.bottleneck);
+  f.load = request.demand / (request.window_minutes / 60.0) / f.bound_per_hour;
+  const std::size_t limit = step_limit(request, f.bound_per_hour);
+  FluidYard fluid(yard, request, limit);
+  const Rules rules = rules_of(request.policy);
+  const double exitable = request.demand * (1.0 - request.inspection_failure_rate);
+  const auto window_steps = static_cast<std::size_t>(std::lround(request.window_minutes / kStepMinutes));
+  const double arrival_rate = request.demand / request.window_minutes;
+  const double service_rate = f.bound_per_hour / 60.0;
+  const double parking = yard.capacity_of(StationKind::parking);
+  // An isolated vehicle that finds its stations full drives another lap, and the entrance
+  // yields to vehicles on the road: its waiting room is parking and the road itself.
+  const double waiting_room = request.policy == core::PolicyKind::isolated ? parking + drivable_cells(yard) : parking;
+  const double bottleneck_cv2 = task_time(f.bottleneck).squared_cv;
+  RiskMeter risk;
+  std::array<double, core::kStationKindCount> bay_minutes{};
+  double last_exit_minutes = 0.0;
+  std::size_t n = 0;
+  for (; n < limit; ++n) {
+    fluid.step(n);
+    if (n + 1 == window_steps) f.exited_in_window = fluid.exited();
+    const double remaining = exitable - fluid.exited();
+    // The number still to leave is Poisson-like: the last exit is after t with chance 1 - e^-m(t).
+    last_exit_minutes += (1.0 - std::exp(-std::max(0.0, remaining))) * kStepMinutes;
+    for (std::size_t i = 0; i < fluid.pools().size(); ++i) {
+      const auto& p = fluid.pools()[i];
+      const auto kind = static_cast<std::size_t>(fluid.route().order[i]);
+      bay_minutes[kind] += (p.working + p.done) * kStepMinutes;
+      f.kinds[kind].peak_waiting = std::max(f.kinds[kind].peak_waiting, p.waiting);
+    }
+    const double waiting = fluid.waiting_inside();
+    bay_minutes[static_cast<std::size_t>(StationKind::parking)] += std::min(waiting, parking) * kStepMinutes;
+    f.kinds[static_cast<std::size_t>(StationKind::parking)].peak_waiting =
+        std::max(f.kinds[static_cast<std::size_t>(StationKind::parking)].peak_waiting, waiting);
+    f.peak_outside = std::max(f.peak_outside, fluid.outside());
+    f.peak_in_yard = std::max(f.peak_in_yard, fluid.in_yard());
+    if (rules == Rules::admit_all) {
+      risk.add(waiting, waiting_room, n < window_steps ? arrival_rate : 0.0, service_rate, bottleneck_cv2);
+    }
+    if (n >= window_steps && remaining < kDrained) break;
+  }
+  const double first_arrival_minutes = request.demand > 0 ? request.window_minutes / request.demand : 0.0;
+  f.exited = fluid.exited();
+  f.last_exit_hours = last_exit_minutes / 60.0;
+  f.throughput_window = f.exited_in_window / (request.window_minutes / 60.0);
+  const double drain_hours = (last_exit_minutes - first_arrival_minutes) / 60.0;
+  f.throughput_drain = f.exited > 0.0 && drain_hours > 0.0 ? f.exited / drain_hours : 0.0;
+  for (int k = 0; k < core::kStationKindCount; ++k) {
+    auto& kf = f.kinds[static_cast<std::size_t>(k)];
+    const auto kind = static_cast<StationKind>(k);
+    kf.capacity = yard.capacity_of(kind);
+    kf.bound_per_hour = kind == StationKind::parking ? 0.0 : core::bound_per_hour(yard, kind);
+    if (kf.capacity > 0 && last_exit_minutes > 0.0) {
+      kf.utilization = bay_minutes[static_cast<std::size_t>(k)] / (kf.capacity * last_exit_minutes);
+    }
+  }
+  if (rules == Rules::admit_all) {
+    f.failure_risk = risk.risk;
+    f.failure_basis = request.policy == core::PolicyKind::isolated
+                          ? "vehicles waiting for a bay against parking and the road they circle on"
+                          : "vehicles waiting for a bay against the parking bays, at their worst moment";
+  } else {
+    f.failure_basis = "none: the gate admits a vehicle only with a place for it to wait";
+  }
+  return f;
+}
+
+}  // namespace yard::planner

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""The capacity planner against simulation: for every cell of an experiment's summary.csv,
+`yardsim plan` for the same yard, demand and policy, and the error of its window and drain
+throughput against the simulated means. Prints a Markdown table and the largest errors.
+
+  tests/bench/plan_error.py [--yardsim build/yardsim/yardsim] OUT/summary.csv [...]
+
+Yards named generated-N are written again with `yardsim yard generate --seed N` (the
+experiment's generated:N yards use the generator's defaults). A cell whose runs all failed
+has no simulated mean and is listed without errors.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def yard_argument(yardsim, name, scratch):
+    if not name.startswith("generated-"):
+        return name
+    path = os.path.join(scratch, name + ".yaml")
+    if not os.path.exists(path):
+        seed = name[len("generated-"):]
+        subprocess.run([yardsim, "yard", "generate", "--seed", seed, "--out", path], check=True)
+    return path
+
+
+def forecast(yardsim, yard, demand, policy):
+    out = subprocess.run([yardsim, "plan", "--yard", yard, "--demand", demand, "--policy", policy, "--json"],
+                         check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def error(predicted, simulated):
+    return 100.0 * (predicted - simulated) / simulated
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--yardsim", default="build/yardsim/yardsim")
+    parser.add_argument("summaries", nargs="+")
+    args = parser.parse_args()
+    rows = []
+    for path in args.summaries:
+        with open(path, newline="") as f:
+            rows.extend(csv.DictReader(f))
+    worst = {"window": (0.0, ""), "drain": (0.0, "")}
+    print("| yard | demand | policy | runs ok | window sim | window plan | error | drain sim | drain plan | error |"
+          " failures | risk |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as scratch:
+        for r in rows:
+            runs, failures = int(r["runs"]), int(r["failures"]) + int(r["gridlocks"])
+            p = forecast(args.yardsim, yard_argument(args.yardsim, r["yard"], scratch), r["demand"], r["policy"])
+            cell = f"{r['yard']} {r['demand']} {r['policy']}"
+            line = [r["yard"], r["demand"], r["policy"], str(runs - failures)]
+            for key in ("window", "drain"):
+                sim = float(r[f"throughput_{key}_mean"])
+                plan = p[f"throughput_{key}"]
+                if runs == failures or sim <= 0.0:
+                    line += ["-", f"{plan:.2f}", "-"]
+                    continue
+                e = error(plan, sim)
+                if abs(e) > abs(worst[key][0]):
+                    worst[key] = (e, cell)
+                line += [f"{sim:.2f} ± {float(r[f'throughput_{key}_ci95']):.2f}", f"{plan:.2f}", f"{e:+.1f} %"]
+            line += [f"{failures}/{runs}", f"{p['failure_risk']:.2f}"]
+            print("| " + " | ".join(line) + " |")
+    print()
+    for key, (e, cell) in worst.items():
+        print(f"largest {key} error: {e:+.1f} % ({cell})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,109 @@
+#include <catch2/catch.hpp>
+
+#include "../support/test_yards.hpp"
+#include "yard/config/yard_generator.hpp"
+#include "yard/planner/plan.hpp"
+
+using namespace yard;
+
+namespace {
+
+planner::PlanForecast forecast(const core::Yard& yard, int demand, core::PolicyKind policy) {
+  planner::PlanRequest request;
+  request.demand = demand;
+  request.policy = policy;
+  return planner::plan(yard, request);
+}
+
+constexpr core::PolicyKind kPolicies[] = {core::PolicyKind::isolated, core::PolicyKind::orchestrated,
+                                          core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
+
+}  // namespace
+
+TEST_CASE("planner: every vehicle that does not fail inspection leaves, within the bound", "[planner]") {
+  const auto yard = test::preset("medium");
+  for (auto policy : kPolicies) {
+    for (int demand : {20, 160, 400}) {
+      INFO(core::to_string(policy) << " at " << demand);
+      const auto f = forecast(yard, demand, policy);
+      CHECK(f.exited == Approx(demand * 0.995).epsilon(1e-4));
+      CHECK(f.exited_in_window <= f.exited);
+      CHECK(f.throughput_drain <= f.bound_per_hour);
+      CHECK(f.throughput_window <= f.bound_per_hour);
+      CHECK(f.last_exit_hours > 5.0);
+      for (const auto& kind : f.kinds) {
+        CHECK(kind.utilization >= 0.0);
+        CHECK(kind.utilization <= 1.0 + 1e-9);
+      }
+    }
+  }
+}
+
+TEST_CASE("planner: a light yard is its circuit time, an overloaded one its bound", "[planner]") {
+  const auto yard = test::preset("large");
+  const auto light = forecast(yard, 40, core::PolicyKind::adaptive);
+  CHECK(light.load < 0.25);
+  // Few vehicles wait: each leaves about a circuit (110 min of tasks) after it came.
+  CHECK(light.throughput_window == Approx(8.0 * (300.0 - 115.0) / 300.0).epsilon(0.05));
+  CHECK(light.kinds[0].peak_waiting < 1.0);
+  const auto heavy = forecast(yard, 2000, core::PolicyKind::adaptive);
+  CHECK(heavy.load > 5.0);
+  CHECK(heavy.throughput_drain > 0.9 * heavy.bound_per_hour);
+  CHECK(heavy.kinds[0].utilization > 0.9);
+  CHECK(heavy.peak_outside > 1000.0);
+}
+
+TEST_CASE("planner: the gated policies carry no risk, orchestrated overloaded does", "[planner]") {
+  const auto yard = test::preset("medium");
+  CHECK(forecast(yard, 400, core::PolicyKind::adaptive).failure_risk == 0.0);
+  CHECK(forecast(yard, 400, core::PolicyKind::orchestrated_metered).failure_risk == 0.0);
+  CHECK(forecast(yard, 400, core::PolicyKind::orchestrated).failure_risk > 0.99);
+  CHECK(forecast(yard, 80, core::PolicyKind::orchestrated).failure_risk < 0.01);
+  const auto at_225 = forecast(yard, 225, core::PolicyKind::orchestrated).failure_risk;
+  CHECK(at_225 > forecast(yard, 160, core::PolicyKind::orchestrated).failure_risk);
+  CHECK(at_225 < forecast(yard, 300, core::PolicyKind::orchestrated).failure_risk);
+}
+
+TEST_CASE("planner: the bottleneck is the kind with the lowest bound, not always charging", "[planner]") {
+  config::GeneratorOptions options;
+  options.seed = 4;
+  options.stations = {2, 1, 1, 1, 1};
+  options.capacity = {8, 4, 4, 2, 8};  // loading: 2 bays of 20 min = 6 vehicles/h
+  const auto yard = config::generate_yard(options, "loading-bound");
+  const auto f = forecast(yard, 120, core::PolicyKind::adaptive);
+  CHECK(f.bottleneck == core::StationKind::loading);
+  CHECK(f.bound_per_hour == Approx(6.0));
+  CHECK(f.throughput_drain <= 6.0);
+  CHECK(f.throughput_drain > 0.8 * 6.0);
+  CHECK(f.kinds[static_cast<std::size_t>(core::StationKind::loading)].utilization >
+        f.kinds[static_cast<std::size_t>(core::StationKind::charging)].utilization);
+}
+
+TEST_CASE("planner: the same request gives the same forecast", "[planner]") {
+  const auto yard = test::preset("small");
+  const auto a = forecast(yard, 100, core::PolicyKind::orchestrated);
+  const auto b = forecast(yard, 100, core::PolicyKind::orchestrated);
+  CHECK(a.throughput_window == b.throughput_window);
+  CHECK(a.throughput_drain == b.throughput_drain);
+  CHECK(a.failure_risk == b.failure_risk);
+}
+
+TEST_CASE("planner: bad requests are refused with the value named", "[planner]") {
+  const auto yard = test::preset("small");
+  planner::PlanRequest r;
+  r.demand = -1;
+  CHECK_THROWS_WITH(planner::plan(yard, r), Catch::Matchers::Contains("demand"));
+  r.demand = 10;
+  r.window_minutes = 0.0;
+  CHECK_THROWS_WITH(planner::plan(yard, r), Catch::Matchers::Contains("window"));
+  r.window_minutes = 300.0;
+  r.inspection_failure_rate = 1.0;
+  CHECK_THROWS_WITH(planner::plan(yard, r), Catch::Matchers::Contains("failure rate"));
+  r.inspection_failure_rate = 0.0;
+  CHECK(planner::plan(yard, r).exited == Approx(10.0));
+  r.demand = 0;
+  const auto empty = planner::plan(yard, r);
+  CHECK(empty.exited == 0.0);
+  CHECK(empty.throughput_drain == 0.0);
+  CHECK(empty.failure_risk == 0.0);
+}

@@ -1,0 +1,57 @@
+#!/bin/bash
+# plan.sh BUILD_DIR SOURCE_DIR: `yardsim plan` on a preset and on a generated yard file gives
+# the run summary's keys with sane values; bad input is refused with a reason; and its
+# forecast of an overloaded cell is within 10 % of the mean of 12 simulated runs, for the
+# window and the drain throughput, under each gated policy.
+set -euo pipefail
+build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+yardsim=$build/yardsim/yardsim
+
+"$yardsim" plan --yard medium --demand 225 --policy orchestrated --json >"$dir/medium.json"
+"$yardsim" yard generate --seed 9 --out "$dir/g9.yaml"
+"$yardsim" plan --yard "$dir/g9.yaml" --demand 90 --policy adaptive --json >"$dir/g9.json"
+"$yardsim" plan --yard small --demand 100 >"$dir/small.txt"
+grep -q "bottleneck: charging, bound 14.00 veh/h" "$dir/small.txt" || { cat "$dir/small.txt" >&2; exit 1; }
+python3 - "$dir" <<'PY'
+import json, sys
+d = sys.argv[1]
+m = json.load(open(f"{d}/medium.json"))
+g = json.load(open(f"{d}/g9.json"))
+for f in (m, g):
+    for key in ("throughput_window", "throughput_drain", "bottleneck", "bound_per_hour", "failure_risk", "utilization"):
+        assert key in f, key
+    assert 0 < f["throughput_window"] < f["throughput_drain"] <= f["bound_per_hour"], f
+assert m["bottleneck"] == "charging" and m["bound_per_hour"] == 28.0, m
+assert m["load"] > 1.5 and 0.5 < m["failure_risk"] < 1.0, m
+assert g["failure_risk"] == 0.0, g
+assert set(m["utilization"]) == {"charging", "inspection", "cleaning", "loading", "parking"}, m
+PY
+
+refused() {  # refused "reason" command...: the command fails and says why
+  local reason=$1; shift
+  if "$@" >"$dir/out" 2>"$dir/err"; then echo "accepted: $*" >&2; exit 1; fi
+  grep -q -- "$reason" "$dir/err" || { echo "no [$reason] in:" >&2; cat "$dir/err" >&2; exit 1; }
+}
+refused "unknown policy \[fast\]" "$yardsim" plan --yard small --demand 60 --policy fast
+refused "no-such.yaml" "$yardsim" plan --yard no-such.yaml --demand 60
+refused "demand" "$yardsim" plan --yard small --demand -4
+refused "demand" "$yardsim" plan --yard small
+
+for policy in orchestrated-metered adaptive; do
+  "$yardsim" experiment --out "$dir/$policy" --yards small --demands 100 --policies $policy --seeds 12 --jobs 2 \
+    --quiet --no-plots
+  "$yardsim" plan --yard small --demand 100 --policy $policy --json >"$dir/$policy.json"
+  python3 - "$dir/$policy/summary.csv" "$dir/$policy.json" <<'PY'
+import csv, json, sys
+row = next(csv.DictReader(open(sys.argv[1])))
+plan = json.load(open(sys.argv[2]))
+for key in ("window", "drain"):
+    sim = float(row[f"throughput_{key}_mean"])
+    error = (plan[f"throughput_{key}"] - sim) / sim
+    print(f"{row['policy']} {key}: simulated {sim:.2f}, planned {plan[f'throughput_{key}']:.2f}, {100 * error:+.1f} %")
+    assert abs(error) <= 0.10, key
+PY
+done
+echo "plan: ok"
