@@ -2,6 +2,7 @@
 # utilization and the risk of facility failure without simulating vehicles.
 add_library(yard_planner STATIC
   src/plan.cpp
+  src/size.cpp
 )
 add_library(yard::planner ALIAS yard_planner)
 target_include_directories(yard_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -24,6 +24,7 @@ add_executable(yard_tests
   core/test_station_rules.cpp
   core/test_yard.cpp
   planner/test_plan.cpp
+  planner/test_size.cpp
   sim/test_determinism.cpp
   sim/test_experiment.cpp
   sim/test_faults.cpp

@@ -3,6 +3,7 @@ add_library(yard_config STATIC
   src/policy_file.cpp
   src/yard_file.cpp
   src/yard_generator.cpp
+  src/yard_writer.cpp
 )
 add_library(yard::config ALIAS yard_config)
 target_include_directories(yard_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

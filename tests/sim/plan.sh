@@ -1,8 +1,9 @@
 #!/bin/bash
 # plan.sh BUILD_DIR SOURCE_DIR: `yardsim plan` on a preset and on a generated yard file gives
-# the run summary's keys with sane values; bad input is refused with a reason; and its
-# forecast of an overloaded cell is within 10 % of the mean of 12 simulated runs, for the
-# window and the drain throughput, under each gated policy.
+# the run summary's keys with sane values; bad input is refused with a reason; its forecast
+# of an overloaded cell is within 10 % of the mean of 12 simulated runs, for the window and
+# the drain throughput, under each gated policy; and `yardsim size` recommends a yard that
+# simulation confirms, or says by how much a target nothing reaches falls short.
 set -euo pipefail
 build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
 dir=$(mktemp -d)
@@ -54,4 +55,23 @@ for key in ("window", "drain"):
     assert abs(error) <= 0.10, key
 PY
 done
+"$yardsim" size --yard small --demand 100 --policy adaptive --throughput 11 --seeds 4 --out "$dir/sized.yaml" \
+  2>"$dir/size.err"
+cat "$dir/size.err"
+grep -q "recommended: the yard below meets the target" "$dir/size.err"
+"$yardsim" yard show "$dir/sized.yaml" >"$dir/sized.txt"
+charging=$(sed -n 's/.*capacity by kind: charging \([0-9]*\).*/\1/p' "$dir/sized.txt")
+[ "$charging" -gt 14 ] || { echo "sizing added no charging bay: $charging" >&2; exit 1; }
+python3 - "$dir/size.err" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+window = float(re.findall(r"simulated \(4 seeds\): window ([0-9.]+)", text)[-1])
+assert window >= 11.0, window
+PY
+rc=0
+"$yardsim" size --yard small --demand 100 --throughput 40 --seeds 2 >"$dir/unmet.yaml" 2>"$dir/unmet.err" || rc=$?
+[ "$rc" = 3 ] || { echo "an unreachable target exited $rc, not 3" >&2; exit 1; }
+grep -q "falls short by" "$dir/unmet.err" && grep -q "window throughput [0-9.]* of 40.00 veh/h" "$dir/unmet.err"
+"$yardsim" yard show "$dir/unmet.yaml" >/dev/null
+refused "give --throughput, --drain or both" "$yardsim" size --yard small --demand 100
 echo "plan: ok"

@@ -93,9 +93,20 @@ EOF
     echo "screenshot of tick $((end / 2)): $build/view/yard-view-medium.png"
     "$view" --trace "$dir/t.jsonl" --frame "$mid" >"$dir/frame.txt" 2>/dev/null
     check frame "$dir/t.jsonl" "$dir/frame.txt" "$mid"
-    # The ncurses view in a pseudo-terminal: it plays, and 'q' ends it.
-    (sleep 2; printf q) | TERM=xterm timeout 20 script -qefc "$view --trace $dir/t.jsonl --terminal --speed 1000" \
-      "$dir/terminal.log" >/dev/null
+    # The ncurses view in a pseudo-terminal: it plays, and 'q' ends it. The key goes in once
+    # it has drawn a tick past 0, however long loading the trace took.
+    mkfifo "$dir/keys"
+    TERM=xterm timeout 60 script -qefc "$view --trace $dir/t.jsonl --terminal --speed 1000" "$dir/terminal.log" \
+      <"$dir/keys" >/dev/null &
+    terminal=$!
+    exec 7>"$dir/keys"
+    for _ in $(seq 1 500); do
+      grep -aq "tick [1-9][0-9]*  " "$dir/terminal.log" 2>/dev/null && break
+      sleep 0.1
+    done
+    printf q >&7
+    exec 7>&-
+    wait $terminal || { echo "the terminal view did not end on q" >&2; exit 1; }
     grep -aq "tick [1-9][0-9]*  " "$dir/terminal.log" || { echo "the terminal view drew no tick" >&2; exit 1; }
     echo "terminal view: played to $(grep -ao 'tick [0-9]*  ' "$dir/terminal.log" | tail -1) and quit on q"
     ;;

@@ -22,6 +22,12 @@ core::Yard load_yard_file(const std::string& path);
 /// Same, from text; `source_name` stands for the file name in messages.
 core::Yard load_yard_text(const std::string& text, const std::string& source_name);
 
+/// What `yard` was built from: name, description, map and stations.
+core::YardSpec yard_spec(const core::Yard& yard);
+
+/// A yard file's text (YAML, docs/yard-format.md) for `spec`; loading it gives `spec` back.
+std::string yard_text(const core::YardSpec& spec);
+
 /// Resolves a yard argument: an existing file path, or a preset name (small, medium, large)
 /// looked up in the preset directories (YARD_PRESET_DIR, the source tree, the install).
 std::string resolve_yard_path(const std::string& name_or_path);
