@@ -270,6 +270,10 @@ nlohmann::ordered_json grid_json(const std::vector<ExperimentCell>& cells,
   for (auto policy : options.policies) grid["policies"].push_back(core::to_string(policy));
   grid["seeds"] = options.seeds;
   grid["policy_hash"] = core::parameters_hash(options.parameters);
+  if (options.task_times != TaskTimeChoices{}) {
+    grid["charge_max_minutes"] = options.task_times.charge_max_minutes;
+    grid["parking_dwell_minutes"] = options.task_times.parking_dwell_minutes;
+  }
   return grid;
 }
 
@@ -363,6 +367,7 @@ bool run_jobs(const std::vector<Job>& jobs, const std::vector<std::size_t>& sele
       run.world.policy = job.policy;
       run.world.seed = job.seed;
       run.orchestrated = options.parameters;
+      run.world.task_times = options.task_times;
       try {
         results[i] = run_in_process(*yards[job.yard], run);
       } catch (...) {

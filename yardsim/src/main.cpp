@@ -54,6 +54,16 @@ void print_yard(const yard::core::Yard& y) {
             << y.exit().y << "], mean circuit travel " << y.expected_circuit_travel_ticks() << " ticks\n";
 }
 
+/// The world's task time choices (docs/model.md, "Sensitivity"), for run and experiment.
+void add_task_time_options(CLI::App& command, yard::sim::TaskTimeChoices& t) {
+  command.add_option("--charge-max", t.charge_max_minutes, "charge needs truncated to [0, MIN] minutes")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 10'000.0));
+  command.add_option("--parking-dwell", t.parking_dwell_minutes, "mean parking dwell, minutes")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10'000.0));
+}
+
 /// `yardsim run`: one scenario, its summary on stdout.
 struct RunArgs {
   std::string yard;
@@ -75,6 +85,7 @@ struct RunArgs {
   double pace = 0.0;
   double stop_after_s = 5.0;
   yard::transport::FaultPlan faults;
+  yard::sim::TaskTimeChoices task_times;
   CLI::App* command = nullptr;
 };
 
@@ -94,6 +105,7 @@ void add_run_command(CLI::App& app, RunArgs& a) {
       ->envname("YARD_POLICY_FILE");
   run->add_flag("--json", a.json, "print the summary as one JSON object");
   run->add_flag("--no-drain", a.no_drain, "stop at the end of the window instead of draining the yard");
+  add_task_time_options(*run, a.task_times);
   run->add_option("--transport", a.transport,
                   "bus backend: inproc, or cyclonedds / fastdds (all participants in this process, over DDS)")
       ->envname("YARD_TRANSPORT");
@@ -134,6 +146,7 @@ yard::sim::RunOptions run_options(RunArgs& a) {
   options.world.policy = parse_policy(a.policy);
   options.world.seed = a.seed;
   options.world.drain = !a.no_drain;
+  options.world.task_times = a.task_times;
   if (!a.policy_file.empty()) {
     options.orchestrated = yard::config::load_policy_file(a.policy_file);
     yard::config::check_parameters_apply(options.world.policy, options.orchestrated, a.policy_file);
@@ -213,6 +226,7 @@ struct ExperimentArgs {
   std::string shard;
   bool merge = false;
   std::vector<std::string> merge_dirs;
+  yard::sim::TaskTimeChoices task_times;
 };
 
 void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
@@ -236,6 +250,7 @@ void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   experiment->add_option("--policy-file", a.policy_file, "policy parameters of every run (YAML, docs/policy-file.md)")
       ->envname("YARD_POLICY_FILE");
   experiment->add_flag("--no-plots", a.no_plots, "write the CSV files only");
+  add_task_time_options(*experiment, a.task_times);
   experiment->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
 
@@ -309,6 +324,7 @@ int experiment_command(const ExperimentArgs& a) {
   options.plots = !a.no_plots;
   options.quiet = a.quiet;
   options.interrupted = &g_interrupted;
+  options.task_times = a.task_times;
   if (!a.shard.empty()) options.shard = parse_shard(a.shard);
   if (!a.policy_file.empty()) options.parameters = yard::config::load_policy_file(a.policy_file);
   if (!a.policies.empty()) {

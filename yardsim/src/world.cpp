@@ -11,12 +11,25 @@
 
 namespace yard::sim {
 
-ServiceTime service_time(core::StationKind kind) {
-  const double mean = core::mean_service_minutes(kind);
+void check_task_times(const TaskTimeChoices& c) {
+  if (!(c.charge_max_minutes >= 1.0)) {
+    throw std::invalid_argument("[yard::sim::check_task_times] charge maximum " + std::to_string(c.charge_max_minutes) +
+                                " min: needs at least 1 minute");
+  }
+  if (!(c.parking_dwell_minutes >= 0.0)) {
+    throw std::invalid_argument("[yard::sim::check_task_times] parking dwell " +
+                                std::to_string(c.parking_dwell_minutes) + " min: must not be negative");
+  }
+}
+
+ServiceTime service_time(core::StationKind kind, const TaskTimeChoices& choices) {
+  const double mean =
+      kind == core::StationKind::parking ? choices.parking_dwell_minutes : core::mean_service_minutes(kind);
   return {mean, kind == core::StationKind::charging ? 30.0 : 2.0};
 }
 
 std::vector<core::Arrival> arrival_schedule(const WorldConfig& config) {
+  check_task_times(config.task_times);
   std::vector<core::Arrival> schedule;
   if (config.demand == 0) return schedule;
   Random arrivals(config.seed, Stream::arrivals);
@@ -31,7 +44,7 @@ std::vector<core::Arrival> arrival_schedule(const WorldConfig& config) {
     a.tick = std::min<core::Tick>(static_cast<core::Tick>(t * 1000.0 / static_cast<double>(core::kTickMilliseconds)),
                                   config.window_ticks - 1);
     Random attributes(config.seed, Stream::vehicle_attributes, a.vehicle);
-    const double charge_minutes = attributes.truncated_normal(60.0, 30.0, 0.0, 120.0);
+    const double charge_minutes = attributes.truncated_normal(60.0, 30.0, 0.0, config.task_times.charge_max_minutes);
     a.charge_need = core::ticks_from_seconds(charge_minutes * 60.0);
     a.trust_micro = static_cast<std::int32_t>(attributes.uniform_int(0, 10'000'000));
     schedule.push_back(a);
@@ -195,7 +208,7 @@ void World::start_task(core::Tick k, const core::VehicleState& state, Vehicle& r
   if (station.kind == core::StationKind::charging) {
     duration = schedule_[state.vehicle].charge_need;
   } else {
-    const ServiceTime st = service_time(station.kind);
+    const ServiceTime st = service_time(station.kind, config_.task_times);
     const std::uint64_t visit = station.kind == core::StationKind::parking ? record.parking_visits++ : 0;
     Random draw(config_.seed, Stream::service, state.vehicle,
                 static_cast<std::uint64_t>(station.kind) * 1'000'003ULL + visit);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "yard/sim/run.hpp"
+#include "yard/sim/world.hpp"
 
 namespace yard::sim {
 
@@ -40,6 +41,7 @@ struct ExperimentOptions {
                                          core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
   std::uint32_t seeds = 30;             ///< seeds 1..seeds
   core::OrchestratedConfig parameters;  ///< policy parameters of every run (--policy-file)
+  TaskTimeChoices task_times;           ///< the world's task time choices of every run
   unsigned jobs = 2;
   bool plots = true;
   bool quiet = false;

@@ -22,6 +22,20 @@ namespace yard::sim {
 class StationWatch;
 class WorldMetrics;
 
+/// The choices of the task time distributions the paper leaves open, for sensitivity runs.
+/// Only the world draws task times, so agents and stations need not know them.
+struct TaskTimeChoices {
+  /// Charge needs are Table I's normal (60 +- 30 min) truncated to [0, this], minutes.
+  double charge_max_minutes = 120.0;
+  /// Mean parking dwell (Table I: 2 min, standard deviation 2 min), minutes.
+  double parking_dwell_minutes = 2.0;
+  friend bool operator==(const TaskTimeChoices&, const TaskTimeChoices&) = default;
+};
+
+/// Throws std::invalid_argument naming the value: a charge maximum under 1 minute or a
+/// negative parking dwell.
+void check_task_times(const TaskTimeChoices& choices);
+
 struct WorldConfig {
   std::uint32_t demand = 60;  ///< expected arrivals in the window (rate demand / 5 h)
   core::PolicyKind policy = core::PolicyKind::orchestrated;
@@ -33,6 +47,7 @@ struct WorldConfig {
   /// the window or the last exit) ends as a gridlock.
   core::Tick drain_limit_ticks = 4 * core::kWindowTicks;
   double inspection_failure_rate = 0.005;
+  TaskTimeChoices task_times;
   /// Station and vehicle-agent hosts that must acknowledge every tick (ParticipantStatus).
   std::uint32_t participants = 2;
   /// Ticks open on the clock (yardsim run --pace), not when everyone has decided: a tick may
@@ -49,12 +64,13 @@ struct WorldConfig {
   std::uint64_t policy_hash = 0;
 };
 
-/// Table I service times, minutes (mean, standard deviation), by station kind.
+/// Table I service times, minutes (mean, standard deviation), by station kind; parking's
+/// mean is the dwell of `choices`.
 struct ServiceTime {
   double mean_minutes;
   double sd_minutes;
 };
-ServiceTime service_time(core::StationKind kind);
+ServiceTime service_time(core::StationKind kind, const TaskTimeChoices& choices = {});
 
 /// Arrival ticks of a run: a Poisson process of rate demand / window over the window.
 std::vector<core::Arrival> arrival_schedule(const WorldConfig& config);
