@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "../support/test_yards.hpp"
 #include "../support/trace_checker.hpp"
 #include "yard/sim/run.hpp"
+#include "yard/sim/world.hpp"
 
 using namespace yard;
 using Catch::Matchers::Contains;
@@ -96,4 +98,26 @@ TEST_CASE("policy names round-trip", "[sim][outcome]") {
     CHECK(core::policy_from_string(core::to_string(p)) == p);
   }
   CHECK_FALSE(core::policy_from_string("central"));
+}
+
+TEST_CASE("the task time choices change what the world draws, and bad ones are refused", "[sim][outcome]") {
+  sim::WorldConfig config;
+  config.demand = 200;
+  config.seed = 3;
+  const auto table_one = sim::arrival_schedule(config);
+  config.task_times.charge_max_minutes = 90.0;
+  const auto shorter = sim::arrival_schedule(config);
+  REQUIRE(shorter.size() == table_one.size());
+  core::Tick longest = 0;
+  for (const auto& a : shorter) longest = std::max(longest, a.charge_need);
+  CHECK(longest <= core::ticks_from_seconds(90.0 * 60.0));
+  core::Tick longest_table_one = 0;
+  for (const auto& a : table_one) longest_table_one = std::max(longest_table_one, a.charge_need);
+  CHECK(longest_table_one > core::ticks_from_seconds(90.0 * 60.0));
+  CHECK(sim::service_time(core::StationKind::parking, {120.0, 5.0}).mean_minutes == 5.0);
+  CHECK(sim::service_time(core::StationKind::parking).mean_minutes == 2.0);
+  config.task_times.charge_max_minutes = 0.5;
+  CHECK_THROWS_WITH(sim::arrival_schedule(config), Contains("charge maximum"));
+  config.task_times = {120.0, -1.0};
+  CHECK_THROWS_WITH(sim::arrival_schedule(config), Contains("parking dwell"));
 }
