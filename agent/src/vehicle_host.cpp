@@ -170,6 +170,7 @@ bool VehicleHost::step(core::Tick k) {
     if (!config_.share_plans) ++plan_evaluations_;
     bus_.publish(decided.back());
   }
+  bus_.flush();
   sent_.record(std::move(decided));
   for (const auto& [id, agent] : agents_) {
     if (!agent.exited()) continue;

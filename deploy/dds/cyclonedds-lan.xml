@@ -14,5 +14,10 @@
            otherwise delays the whole run's start by half a minute. -->
       <SPDPInterval>2s</SPDPInterval>
     </Discovery>
+    <Internal>
+      <!-- A host's VehicleStates of one tick leave in as few datagrams as fit (the backend
+           flushes them once per tick; other topics leave at once). -->
+      <WriteBatch>true</WriteBatch>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -23,6 +23,9 @@
       <HeartbeatInterval min="5ms" minsched="10ms" max="100ms">20ms</HeartbeatInterval>
       <NackDelay>5ms</NackDelay>
       <AutoReschedNackDelay>50ms</AutoReschedNackDelay>
+      <!-- A host's VehicleStates of one tick leave in as few datagrams as fit (the backend
+           flushes them once per tick; other topics leave at once). -->
+      <WriteBatch>true</WriteBatch>
     </Internal>
   </Domain>
 </CycloneDDS>

@@ -21,5 +21,10 @@
         <Peer address="${YARD_DDS_PEER_6:-127.0.0.1}"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- A host's VehicleStates of one tick leave in as few datagrams as fit (the backend
+           flushes them once per tick; other topics leave at once). -->
+      <WriteBatch>true</WriteBatch>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -50,6 +50,7 @@ class FaultBus final : public Bus {
   void publish(const core::StationStatus& s) override { inner_->publish(s); }
   void publish(const core::ParticipantStatus& s) override { inner_->publish(s); }
   void retire_vehicle(core::VehicleId vehicle) override { inner_->retire_vehicle(vehicle); }
+  void flush() override { inner_->flush(); }
 
   void receive(std::vector<Received<core::RunConfig>>& out) override { take_with_faults(out, std::get<0>(held_)); }
   void receive(std::vector<Received<core::TickMessage>>& out) override { take_with_faults(out, std::get<1>(held_)); }

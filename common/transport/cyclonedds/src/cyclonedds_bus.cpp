@@ -109,6 +109,7 @@ struct Endpoint {
   dds_entity_t condition = 0;
   // Publication handle -> sending participant; looked up once per matched writer.
   std::map<dds_instance_handle_t, SenderId> senders;
+  bool written = false;  ///< VehicleState written since the last flush
 };
 
 class CycloneBus final : public Bus {
@@ -149,6 +150,7 @@ class CycloneBus final : public Bus {
   }
 
   ~CycloneBus() override {
+    flush_writes();
     dds_delete(participant_);  // deletes every topic, reader, writer and the waitset with it
     Domains::instance().release(domain_);
   }
@@ -214,9 +216,14 @@ class CycloneBus final : public Bus {
     const auto c = cyclonedds::to_c(key, cells_);
     // An instance this writer never wrote has nothing to retire; that is not an error.
     (void)dds_unregister_instance(vehicle_.writer, &c);
+    flush_now(vehicle_);
   }
 
+  void flush() override { flush_writes(); }
+
   bool wait(std::chrono::milliseconds timeout) override {
+    // A participant sends what it holds back before it waits for anyone's answer.
+    flush_writes();
     const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
     if (n < 0) fail("waitset", n);
     return n > 0;
@@ -277,13 +284,29 @@ class CycloneBus final : public Bus {
     if (rc < 0) fail("cannot attach a read condition", rc);
   }
 
-  void write(const Endpoint& e, const void* sample) {
+  /// Under Internal/WriteBatch a write waits in its writer until flushed. VehicleState waits
+  /// for the host's flush() (one tick's states pack into few datagrams); every other topic
+  /// leaves at once, so a single Tick or status is never held back.
+  void flush_writes() {
+    if (vehicle_.written) flush_now(vehicle_);
+  }
+  static void flush_now(Endpoint& e) {
+    dds_write_flush(e.writer);
+    e.written = false;
+  }
+
+  void write(Endpoint& e, const void* sample) {
     if (e.writer == 0) {
       throw TransportError("[cyclonedds] a " + std::string(role_name(role_)) + " participant does not publish " +
                            e.name);
     }
     const dds_return_t rc = dds_write(e.writer, sample);
     if (rc < 0) fail(std::string("cannot write ") + e.name, rc);
+    if (&e == &vehicle_) {
+      e.written = true;
+    } else {
+      flush_now(e);
+    }
   }
 
   // The participant GUID of a matched writer; 0 if Cyclone no longer knows it.

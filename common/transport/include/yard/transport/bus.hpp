@@ -64,6 +64,11 @@ class Bus {
   /// blocks. (Fast DDS computes GAPs over every hole in a writer's history at each
   /// heartbeat: with exited vehicles kept for good, a medium-yard run slowed to seconds a tick.)
   virtual void retire_vehicle(core::VehicleId vehicle) = 0;
+  /// Sends the VehicleState samples publish() held back to pack one tick's states into few
+  /// datagrams (Cyclone DDS under Internal/WriteBatch, which the project's Cyclone profiles
+  /// turn on). Publishers of states call it once they have published a tick's states; wait()
+  /// and the destructor flush as well. Samples of other topics are never held back.
+  virtual void flush() {}
 
   /// Appends every sample of the topic received since the last call, with its sender, in
   /// the order this participant received them (which callers must never let decide an
