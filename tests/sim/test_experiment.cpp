@@ -1,3 +1,4 @@
+#include <unistd.h>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -65,5 +66,30 @@ TEST_CASE("shards of a grid merge into exactly the files of the whole grid", "[s
       sim::merge_experiment((dir / "bad").string(), {shards[0], (dir / "other").string(), shards[2]}, false),
       Catch::Contains("another grid"));
   CHECK_THROWS_AS(sim::run_experiment(small_grid(dir / "x", 3, 3)), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("summaries of experiments of other policies combine into one table", "[sim][experiment]") {
+  const fs::path dir = fs::temp_directory_path() / ("yard-combine-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  auto both = small_grid(dir / "both", 0, 1);
+  REQUIRE(sim::run_experiment(both));
+  auto isolated = small_grid(dir / "isolated", 0, 1);
+  isolated.policies = {core::PolicyKind::isolated};
+  REQUIRE(sim::run_experiment(isolated));
+  auto orchestrated = small_grid(dir / "orchestrated", 0, 1);
+  orchestrated.policies = {core::PolicyKind::orchestrated};
+  REQUIRE(sim::run_experiment(orchestrated));
+  // Either order of the files gives the table the whole grid wrote.
+  sim::combine_summaries((dir / "joined").string(),
+                         {(dir / "orchestrated/summary.csv").string(), (dir / "isolated/summary.csv").string()}, false);
+  CHECK(contents(dir / "joined/summary.csv") == contents(dir / "both/summary.csv"));
+  CHECK_THROWS_WITH(
+      sim::combine_summaries((dir / "twice").string(),
+                             {(dir / "both/summary.csv").string(), (dir / "isolated/summary.csv").string()}, false),
+      Catch::Matchers::Contains("small 40 isolated is in"));
+  std::ofstream((dir / "bad.csv").string()) << "yard,demand\nsmall,40\n";
+  CHECK_THROWS_WITH(sim::combine_summaries((dir / "bad").string(), {(dir / "bad.csv").string()}, false),
+                    Catch::Matchers::Contains("bad.csv:1: not a summary.csv"));
   fs::remove_all(dir);
 }

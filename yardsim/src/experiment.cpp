@@ -10,9 +10,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "yard/config/yard_file.hpp"
 #include "yard/config/yard_generator.hpp"
@@ -447,6 +449,74 @@ nlohmann::json read_shard(const fs::path& dir) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The rows of one summary.csv, as summary_csv wrote them.
+std::vector<ConfigurationSummary> read_summary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  std::getline(in, line);
+  const std::string header = summary_csv({});
+  if (line + "\n" != header) throw std::runtime_error(path + ":1: not a summary.csv of yardsim experiment");
+  std::vector<ConfigurationSummary> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    const auto policy = f.size() == 13 ? core::policy_from_string(f[2]) : std::nullopt;
+    if (!policy) throw std::runtime_error(path + ":" + std::to_string(number) + ": not a summary row");
+    ConfigurationSummary r;
+    try {
+      r.yard = f[0];
+      r.demand = static_cast<std::uint32_t>(std::stoul(f[1]));
+      r.policy = *policy;
+      r.runs = static_cast<std::uint32_t>(std::stoul(f[3]));
+      r.failures = static_cast<std::uint32_t>(std::stoul(f[4]));
+      r.gridlocks = static_cast<std::uint32_t>(std::stoul(f[5]));
+      r.throughput_window_mean = std::stod(f[6]);
+      r.throughput_window_ci95 = std::stod(f[7]);
+      r.throughput_drain_mean = std::stod(f[8]);
+      r.throughput_drain_ci95 = std::stod(f[9]);
+      r.time_in_yard_s = std::stod(f[10]);
+      r.distance_m = std::stod(f[11]);
+      r.collisions = std::stoull(f[12]);
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not a summary row");
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+void combine_summaries(const std::string& out_dir, const std::vector<std::string>& summary_files, bool plots) {
+  std::vector<std::pair<std::string, std::uint32_t>> cells;
+  std::map<std::tuple<std::string, std::uint32_t, core::PolicyKind>, std::pair<ConfigurationSummary, std::string>> rows;
+  for (const auto& path : summary_files) {
+    for (const auto& r : read_summary(path)) {
+      const auto cell = std::make_pair(r.yard, r.demand);
+      if (std::find(cells.begin(), cells.end(), cell) == cells.end()) cells.push_back(cell);
+      const auto [at, fresh] = rows.try_emplace({r.yard, r.demand, r.policy}, r, path);
+      if (!fresh) {
+        throw std::runtime_error(path + ": " + r.yard + " " + std::to_string(r.demand) + " " +
+                                 core::to_string(r.policy) + " is in " + at->second.second + " too");
+      }
+    }
+  }
+  std::vector<ConfigurationSummary> ordered;
+  for (const auto& [yard, demand] : cells) {
+    for (const auto& [key, row] : rows) {
+      if (std::get<0>(key) == yard && std::get<1>(key) == demand) ordered.push_back(row.first);
+    }
+  }
+  const fs::path dir(out_dir);
+  fs::create_directories(dir);
+  write_atomically(dir / "summary.csv", summary_csv(ordered));
+  if (plots) draw_plots(dir, ordered);
+}
 
 void merge_experiment(const std::string& out_dir, const std::vector<std::string>& shard_dirs, bool plots) {
   if (shard_dirs.empty()) throw std::runtime_error("no shard folders to merge");

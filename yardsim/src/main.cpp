@@ -226,6 +226,8 @@ struct ExperimentArgs {
   std::string shard;
   bool merge = false;
   std::vector<std::string> merge_dirs;
+  bool combine = false;
+  std::vector<std::string> combine_files;
   yard::sim::TaskTimeChoices task_times;
 };
 
@@ -240,6 +242,12 @@ void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   merge->add_option("shards", a.merge_dirs, "the shards' --out folders")->required();
   merge->add_flag("--no-plots", a.no_plots, "write the CSV files only");
   merge->callback([&a] { a.merge = true; });
+  auto* combine = experiment->add_subcommand(
+      "combine", "join the summary.csv files of experiments of other policies or yards, with plots over them all");
+  combine->add_option("--out", a.out_dir, "output directory")->required();
+  combine->add_option("summaries", a.combine_files, "summary.csv files")->required();
+  combine->add_flag("--no-plots", a.no_plots, "write summary.csv only");
+  combine->callback([&a] { a.combine = true; });
   experiment->add_option("--seeds", a.seeds, "seeds 1..N per configuration")->check(CLI::Range(1U, 100000U));
   experiment->add_option("--jobs", a.jobs, "worker threads")->check(CLI::Range(1U, 256U));
   experiment->add_option("--yards", a.yards,
@@ -309,6 +317,12 @@ yard::sim::Shard parse_shard(const std::string& text) {
 }
 
 int experiment_command(const ExperimentArgs& a) {
+  if (a.combine) {
+    yard::sim::combine_summaries(a.out_dir, a.combine_files, !a.no_plots);
+    if (!a.quiet)
+      std::cerr << "yardsim: combined " << a.combine_files.size() << " summaries into " << a.out_dir << "\n";
+    return 0;
+  }
   if (a.merge) {
     yard::sim::merge_experiment(a.out_dir, a.merge_dirs, !a.no_plots);
     if (!a.quiet) std::cerr << "yardsim: merged " << a.merge_dirs.size() << " shards into " << a.out_dir << "\n";

@@ -75,4 +75,10 @@ bool run_experiment(const ExperimentOptions& options);
 /// the folder when a shard is missing, given twice, of another grid or incomplete.
 void merge_experiment(const std::string& out_dir, const std::vector<std::string>& shard_dirs, bool plots);
 
+/// Joins the summary.csv files of several experiments (other policies, seeds counted alike)
+/// into `out_dir`'s summary.csv, its rows grouped by yard and demand in the order first met
+/// and by policy within, and the plots over all of them. Throws std::runtime_error naming the
+/// file and line for a file that is not a summary.csv or a configuration given twice.
+void combine_summaries(const std::string& out_dir, const std::vector<std::string>& summary_files, bool plots);
+
 }  // namespace yard::sim
