@@ -208,6 +208,9 @@ struct Pool {
   double incoming = 0.0;             ///< on the way to a bay counted for them (hold_bay)
   std::vector<double> ends;          ///< tasks ending at each step
   std::vector<double> arrivals;      ///< vehicles reaching this kind at each step
+  std::vector<double> eligible;      ///< vehicles that may take a bay from this step on
+  double ready = 0.0;                ///< hold_bay: vehicles before this kind that may take a bay
+  double inflow_per_minute = 0.0;    ///< recent rate of vehicles reaching this kind
   std::optional<NeedQueue> by_need;  ///< the order of those who want a bay, for charging
   double occupied() const { return working + done + incoming; }
 };
@@ -228,6 +231,7 @@ class FluidYard {
       pools_[i].steps_in = route_.steps_in[i];
       pools_[i].ends.assign(steps + 1, 0.0);
       pools_[i].arrivals.assign(steps + 1, 0.0);
+      pools_[i].eligible.assign(steps + 1, 0.0);
     }
     if (request.policy != core::PolicyKind::isolated) order_charging_by_need(yard);
   }
@@ -236,9 +240,10 @@ class FluidYard {
   double step(std::size_t n) {
     if (n < window_steps_) {
       outside_ += rate_per_step_;
-      if (rules_ == Rules::hold_bay && pools_[0].by_need) pools_[0].by_need->join(n, rate_per_step_);
+      if (rules_ == Rules::hold_bay) schedule(pools_[0].eligible, n + queueing_delay_steps(pools_[0]), rate_per_step_);
     }
     finish_tasks(n);
+    measure_inflow(n);
     reach_pools(n);
     if (rules_ == Rules::hold_bay) {
       move_holding_bays(n);
@@ -292,8 +297,9 @@ class FluidYard {
         schedule(exits_, n + static_cast<std::size_t>(route_.steps_out), ended);
       } else {
         p.done += ended;
-        // Under hold_bay a vehicle done here already wants the next kind's bay.
-        if (rules_ == Rules::hold_bay && pools_[i + 1].by_need) pools_[i + 1].by_need->join(n, ended);
+        // Under hold_bay a vehicle done here wants the next kind's bay, and may take one once
+        // the wait random arrivals meet there is over.
+        if (rules_ == Rules::hold_bay) schedule(pools_[i + 1].eligible, n + queueing_delay_steps(pools_[i + 1]), ended);
       }
     }
   }
@@ -310,9 +316,53 @@ class FluidYard {
           start(p, n, reached);
         }
       } else {
-        p.waiting += reached;
-        if (p.by_need) p.by_need->join(n, reached);
+        schedule(p.eligible, n + queueing_delay_steps(p), reached);
       }
+    }
+    for (auto& p : pools_) {
+      const double ready = p.eligible[n];
+      if (ready <= 0.0) continue;
+      if (rules_ == Rules::hold_bay) {
+        p.ready += ready;
+      } else {
+        p.waiting += ready;
+      }
+      if (p.by_need) p.by_need->join(n, ready);
+    }
+  }
+
+  /// The wait for a bay that random arrivals meet below saturation, which a fluid does not
+  /// have: the pointwise stationary approximation, Allen and Cunneen's GI/G/c wait (Erlang C
+  /// times the mean of the squared coefficients of variation) at the recent inflow rate. Once
+  /// vehicles queue in the fluid, the fluid's own queue is the wait.
+  std::size_t queueing_delay_steps(const Pool& p) const {
+    // Under hold_bay the waiting vehicle holds the bay it is in, which the stationary formula
+    // does not know: the delay would block upstream bays the real yard keeps working.
+    if (rules_ == Rules::hold_bay || p.waiting > kNegligible) return 0;
+    const double service_rate = 1.0 / p.time.mean_minutes;  // per bay, per minute
+    const double offered = p.inflow_per_minute / service_rate;
+    const int c = p.capacity;
+    if (offered <= 0.0 || offered >= c) return 0;
+    double term = 1.0;  // offered^k / k!
+    double below = 0.0;
+    for (int k = 0; k < c; ++k) {
+      below += term;
+      term *= offered / (k + 1);
+    }
+    const double rho = offered / c;
+    const double waiting_share = term / (1.0 - rho) / (below + term / (1.0 - rho));
+    const double wait_minutes =
+        waiting_share / (c * service_rate - p.inflow_per_minute) * (1.0 + p.time.squared_cv) / 2.0;
+    // Near saturation the stationary wait grows without bound, which a queue that started
+    // empty never reaches within a task time; beyond it the fluid's queue takes over.
+    return static_cast<std::size_t>(std::lround(std::min(wait_minutes, p.time.mean_minutes) / kStepMinutes));
+  }
+
+  /// Follows each kind's inflow over about its mean task time.
+  void measure_inflow(std::size_t n) {
+    for (auto& p : pools_) {
+      const double alpha = std::min(1.0, kStepMinutes / std::max(p.time.mean_minutes, kStepMinutes));
+      p.inflow_per_minute += alpha * (p.arrivals[n] / kStepMinutes - p.inflow_per_minute);
     }
   }
 
@@ -374,7 +424,8 @@ class FluidYard {
       p.waiting -= from_parking;
       room -= from_parking;
       double& upstream = i == 0 ? outside_ : pools_[i - 1].done;
-      const double from_upstream = std::min(room, upstream);
+      const double from_upstream = std::min(room, p.ready);
+      p.ready -= from_upstream;
       upstream -= from_upstream;
       if (i == 0) admitted_ += from_upstream;
       const double moving = from_parking + from_upstream;
@@ -386,12 +437,14 @@ class FluidYard {
     // A done vehicle whose next kind is full gives its bay up for parking when someone waits.
     for (std::size_t i = 0; i + 1 < pools_.size(); ++i) {
       auto& p = pools_[i];
-      const double someone_waits = p.waiting + (i == 0 ? outside_ : pools_[i - 1].done);
-      if (p.done <= kNegligible || someone_waits <= kNegligible) continue;
+      auto& next = pools_[i + 1];
+      const double someone_waits = p.waiting + p.ready;
+      if (next.ready <= kNegligible || someone_waits <= kNegligible) continue;
       const double parking_room = std::max(0.0, parking_ - waiting_inside());
-      const double parked = std::min({p.done, parking_room, someone_waits});
+      const double parked = std::min({next.ready, parking_room, someone_waits});
       p.done -= parked;
-      pools_[i + 1].waiting += parked;
+      next.ready -= parked;
+      next.waiting += parked;
     }
   }
 
