@@ -305,4 +305,4 @@ set_tests_properties("sweep: sharded, a shard killed and resumed, merged equals 
 # The capacity planner from the command line, and its forecast against simulated runs.
 add_test(NAME "plan: forecasts, refusals and a cell against simulation"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/plan.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties("plan: forecasts, refusals and a cell against simulation" PROPERTIES TIMEOUT 300 LABELS "plan")
+set_tests_properties("plan: forecasts, refusals and a cell against simulation" PROPERTIES TIMEOUT 300 LABELS "plan;slow")
