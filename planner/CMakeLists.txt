@@ -1,6 +1,7 @@
 # yard::planner: the capacity planner, a fluid model of a yard that predicts throughput,
 # utilization and the risk of facility failure without simulating vehicles.
 add_library(yard_planner STATIC
+  src/fluid_parts.cpp
   src/plan.cpp
   src/size.cpp
 )
