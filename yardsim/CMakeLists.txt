@@ -2,6 +2,7 @@
 # the experiment runner; yardsim is its thin executable.
 add_library(yard_sim STATIC
   src/experiment.cpp
+  src/experiment_files.cpp
   src/random.cpp
   src/run.cpp
   src/run_peers.cpp
