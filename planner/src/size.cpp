@@ -35,10 +35,14 @@ std::optional<core::Cell> free_cell_beside(const core::YardSpec& spec, char symb
   return std::nullopt;
 }
 
-core::YardSpec with_added(const core::YardSpec& base, const std::array<int, core::kStationKindCount>& added) {
+/// `base` with `added` bays of each kind, or nullopt when the map has no room for them.
+std::optional<core::YardSpec> with_added(const core::YardSpec& base,
+                                         const std::array<int, core::kStationKindCount>& added) {
   core::YardSpec spec = base;
   for (StationKind kind : kKinds) {
-    for (int i = 0; i < added[static_cast<std::size_t>(kind)]; ++i) add_bay(spec, kind);
+    for (int i = 0; i < added[static_cast<std::size_t>(kind)]; ++i) {
+      if (!add_bay(spec, kind)) return std::nullopt;
+    }
   }
   return spec;
 }
@@ -47,13 +51,9 @@ core::YardSpec with_added(const core::YardSpec& base, const std::array<int, core
 std::optional<PlanForecast> forecast_with(const core::YardSpec& base,
                                           const std::array<int, core::kStationKindCount>& added,
                                           const PlanRequest& request) {
-  core::YardSpec spec = base;
-  for (StationKind kind : kKinds) {
-    for (int i = 0; i < added[static_cast<std::size_t>(kind)]; ++i) {
-      if (!add_bay(spec, kind)) return std::nullopt;
-    }
-  }
-  return plan(core::Yard::build(spec), request);
+  const auto spec = with_added(base, added);
+  if (!spec) return std::nullopt;
+  return plan(core::Yard::build(*spec), request);
 }
 
 int total(const std::array<int, core::kStationKindCount>& added) {
@@ -160,7 +160,7 @@ SizeResult size_yard(const core::YardSpec& base, const PlanRequest& request, con
   result.stalled = stalled;
   if (result.met) prune(base, request, target, added);
   result.added = added;
-  result.spec = with_added(base, added);
+  result.spec = *with_added(base, added);  // every count kept was placed during the search
   result.forecast = plan(core::Yard::build(result.spec), request);
   return result;
 }
