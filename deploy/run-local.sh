@@ -88,7 +88,8 @@ profile_of() {
 }
 
 # Fast DDS 2.9's secure discovery races when several participants authenticate at once (a
-# pair may never match); one process at a time, each given 0.5 s, sidesteps it.
+# pair may never match, and a participant left short joins the domain again after 10 s:
+# docs/vendor-issues.md); starting one process every 0.5 s makes that rarer.
 stagger() { if [ -n "${YARD_DDS_SECURITY:-}" ] && [ "$vendor" = fastdds ]; then sleep 0.5; fi; }
 v=$(vendor_of 0)
 "$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \

@@ -216,17 +216,13 @@ endif()
 # DDS Security (deploy/security/make-pki.sh): secured runs of processes per vendor, intruders,
 # a mixed secured yard refused, and secured under 10 % UDP loss (tests/transport/secure.sh).
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
-  foreach(secure_case IN ITEMS equal-cyclonedds equal-fastdds intruders-cyclonedds intruders-fastdds mixed lossy-cyclonedds)
+  foreach(secure_case IN ITEMS equal-cyclonedds equal-fastdds intruders-cyclonedds intruders-fastdds mixed lossy-cyclonedds
+                               rejoin-fastdds)
     add_test(NAME "secure: ${secure_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/secure.sh
                      ${secure_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties("secure: ${secure_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600
       LABELS "transport;processes;secure")
-  endforeach()
-  # A secured Fast DDS 2.9.1 yard fails to start about once in eight (docs/vendor-issues.md,
-  # "Secure discovery races"): its cases stay out of CI, in the full set.
-  foreach(secure_case IN ITEMS equal-fastdds intruders-fastdds)
-    set_tests_properties("secure: ${secure_case}" PROPERTIES LABELS "transport;processes;secure;full")
   endforeach()
 endif()
 

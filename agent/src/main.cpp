@@ -119,6 +119,7 @@ int serve(AgentArgs& a, spdlog::logger& log) {
                                          : "host " + a.share;
   participant.role = yard::transport::Role::vehicles;
   if (participant.identity.empty()) participant.identity = default_identity(a);
+  participant.warn = [&log](const std::string& text) { log.warn("{}", text); };
   auto bus = yard::process::open_participant(participant);
   log.info("{}", bus->describe());
   const auto joined = yard::process::join_run(*bus, participant, yard, policy, a.seed);
@@ -132,6 +133,7 @@ int serve(AgentArgs& a, spdlog::logger& log) {
   yard::agent::VehicleHost host(yard, *bus, config);
   host.join(joined);
   host.on_rejection([&log](const std::string& line) { log.warn("{}", line); });
+  host.on_rejoin([&log](const std::string& line) { log.warn("{}", line); });
   std::uint64_t stalls = 0;
   auto step = [&](yard::core::Tick k) {
     if (!host.step(k)) return false;

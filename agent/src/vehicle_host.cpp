@@ -103,13 +103,17 @@ core::VehicleState VehicleAgent::hold(const core::Yard& yard, const core::Snapsh
   return held;
 }
 
+void VehicleHost::report_discovery() {
+  if (presence_->report_discovery(inbox_.most_matched_readers()) && on_rejoin_) on_rejoin_(presence_->rejoin_note());
+}
+
 bool VehicleHost::step(core::Tick k) {
   if (start_ && k < *start_) return true;  // before this host joined
   inbox_.poll();
   if (!start_) {
     const auto first = inbox_.first_tick();
     if (!first) {
-      presence_->report_discovery();
+      report_discovery();
       return false;
     }
     // Tick 0 opens only once every host has joined. Seeing a later tick first means the run
@@ -127,7 +131,7 @@ bool VehicleHost::step(core::Tick k) {
       start_ = k + 1;
       return true;
     }
-    presence_->report_discovery();
+    report_discovery();
     return false;
   }
   if (inbox_.tick(k)->final_tick) {

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     }
     participant.label = "stations";
     for (const auto& name : names) participant.label += " " + name;
+    participant.warn = [&log](const std::string& text) { log->warn("{}", text); };
     auto bus = yard::process::open_participant(participant);
     log->info("{}", bus->describe());
     const auto joined = yard::process::join_run(*bus, participant, yard);
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     yard::station::StationHost host(yard, *bus, ids);
     host.join(joined);
     host.on_rejection([&log](const std::string& line) { log->warn("{}", line); });
+    host.on_rejoin([&log](const std::string& line) { log->warn("{}", line); });
     yard::transport::drive_ticks(
         *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
         yard::process::drive_options(

@@ -24,13 +24,17 @@ StationHost::StationHost(const core::Yard& yard, transport::Bus& bus, std::vecto
   presence_.emplace(bus_, std::move(status));
 }
 
+void StationHost::report_discovery() {
+  if (presence_->report_discovery(inbox_.most_matched_readers()) && on_rejoin_) on_rejoin_(presence_->rejoin_note());
+}
+
 bool StationHost::step(core::Tick k) {
   if (start_ && k < *start_) return true;  // before this host joined
   inbox_.poll();
   if (!start_) {
     const auto first = inbox_.first_tick();
     if (!first) {
-      presence_->report_discovery();
+      report_discovery();
       return false;
     }
     // As for a vehicle host (agent::VehicleHost::step): a later first tick means a restart,
@@ -50,7 +54,7 @@ bool StationHost::step(core::Tick k) {
       start_ = k + 1;
       return true;
     }
-    presence_->report_discovery();
+    report_discovery();
     return false;
   };
   if (!inbox_.ready_for(k, 0)) return not_yet();

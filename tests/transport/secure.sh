@@ -15,6 +15,9 @@
 #                       up with the reason
 #   lossy-cyclonedds    secured, with nftables dropping 10 % of UDP datagrams: the trace still
 #                       equals in-process
+#   rejoin-fastdds      host 0 starts alone and, matched by nobody for 10 s, joins the domain
+#                       again with its GUID (transport::DiscoveryWatch); the others start then,
+#                       and the run equals in-process
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -144,6 +147,23 @@ PY
     if wait $fast; then echo "the Fast DDS host joined a secured Cyclone DDS yard" >&2; exit 1; fi
     grep -q "same DDS vendor" "$dir/agent-1.log"
     echo "a Fast DDS host in a secured Cyclone DDS yard: yardsim and the host gave up within their timeouts, saying why"
+    ;;
+  rejoin-fastdds)
+    in_process
+    fast=(--transport fastdds --profile "$(profile_of fastdds)" --security "$dir/pki")
+    "$build/agent/yard-agent" --yard small --host 0/3 "${fast[@]}" >"$dir/agent-0.log" 2>&1 &
+    for _ in $(seq 300); do grep -q "joined the domain again" "$dir/agent-0.log" && break; sleep 0.1; done
+    grep "joined the domain again" "$dir/agent-0.log" || { echo "host 0 did not rejoin:" >&2; cat "$dir/agent-0.log" >&2; exit 1; }
+    "$build/station/yard-station" --yard small --all "${fast[@]}" >"$dir/stations.log" 2>&1 &
+    for i in 1 2; do
+      sleep 0.5
+      "$build/agent/yard-agent" --yard small --host "$i/3" "${fast[@]}" >"$dir/agent-$i.log" 2>&1 &
+    done
+    sleep 0.5
+    "$build/yardsim/yardsim" run "${scenario[@]}" "${fast[@]}" --external 4 --trace "$dir/dds.jsonl" \
+      >/dev/null 2>"$dir/yardsim.err" || { tail -n 5 "$dir"/*.log "$dir/yardsim.err"; exit 1; }
+    cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+    echo "host 0 joined the domain again, and the run over fastdds is identical"
     ;;
   lossy-cyclonedds)
     nft add table inet yard_chaos

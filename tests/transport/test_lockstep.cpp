@@ -1,5 +1,6 @@
 // LockstepInbox over the in-memory bus: what a participant deciding tick k reads, whatever
-// order and however many times its samples arrive.
+// order and however many times its samples arrive; and when a participant waiting to join
+// rejoins the domain (DiscoveryWatch).
 #include <catch2/catch.hpp>
 
 #include "../support/test_yards.hpp"
@@ -130,4 +131,105 @@ TEST_CASE("the run starts only once every vehicle id is claimed, and a later cla
   intruder->publish(claim("vehicles 0-9", 0, 9));  // joins the live run: every id is taken
   p.inbox.poll();
   CHECK(p.inbox.rejections()[transport::Rejection::conflicting_claim] == 1);
+}
+
+namespace {
+
+/// A participant whose matches the test sets, counting its rejoins; it sends and hears nothing.
+class LonelyBus final : public transport::Bus {
+ public:
+  std::size_t readers = 1;  ///< its own reader only
+  std::size_t writers = 0;
+  bool can_rejoin = true;
+  int rejoined = 0;
+
+  void publish(const core::RunConfig&) override {}
+  void publish(const core::TickMessage&) override {}
+  void publish(const core::Arrival&) override {}
+  void publish(const core::TaskCompletion&) override {}
+  void publish(const core::InspectionFailure&) override {}
+  void publish(const core::VehicleState&) override {}
+  void publish(const core::StationStatus&) override {}
+  void publish(const core::ParticipantStatus&) override {}
+  void retire_vehicle(core::VehicleId) override {}
+  void receive(std::vector<transport::Received<core::RunConfig>>&) override {}
+  void receive(std::vector<transport::Received<core::TickMessage>>&) override {}
+  void receive(std::vector<transport::Received<core::Arrival>>&) override {}
+  void receive(std::vector<transport::Received<core::TaskCompletion>>&) override {}
+  void receive(std::vector<transport::Received<core::InspectionFailure>>&) override {}
+  void receive(std::vector<transport::Received<core::VehicleState>>&) override {}
+  void receive(std::vector<transport::Received<core::StationStatus>>&) override {}
+  void receive(std::vector<transport::Received<core::ParticipantStatus>>&) override {}
+  [[nodiscard]] std::size_t matched_readers() const override { return readers; }
+  [[nodiscard]] std::size_t matched_writers() const override { return writers; }
+  bool wait(std::chrono::milliseconds) override { return false; }
+  [[nodiscard]] std::string transport() const override { return "lonely"; }
+  bool rejoin() override {
+    if (can_rejoin) ++rejoined;
+    return can_rejoin;
+  }
+};
+
+constexpr std::chrono::seconds kLonely{10};
+const auto t0 = transport::DiscoveryWatch::Clock::now();
+
+}  // namespace
+
+TEST_CASE("a participant nobody matched rejoins once it stayed alone that long, and again after as long",
+          "[transport][lockstep]") {
+  LonelyBus bus;
+  transport::DiscoveryWatch watch(kLonely);
+  CHECK_FALSE(watch.check(bus, 0, t0));  // alone from now on
+  CHECK_FALSE(watch.check(bus, 0, t0 + kLonely - std::chrono::milliseconds(1)));
+  CHECK(watch.check(bus, 0, t0 + kLonely));
+  CHECK_FALSE(watch.check(bus, 0, t0 + kLonely + std::chrono::seconds(1)));  // the new participant's own time
+  CHECK(watch.check(bus, 0, t0 + 2 * kLonely));
+  CHECK(bus.rejoined == 2);
+  CHECK(watch.rejoins() == 2);
+}
+
+TEST_CASE("a participant another one has matched, or whose backend never needs it, does not rejoin",
+          "[transport][lockstep]") {
+  LonelyBus heard;
+  heard.readers = 2;  // another participant's reader matched its writers
+  LonelyBus hearing;
+  hearing.writers = 1;  // another participant's writer matched every reader of it
+  LonelyBus plain;
+  plain.can_rejoin = false;
+  for (auto* bus : {&heard, &hearing, &plain}) {
+    transport::DiscoveryWatch watch(kLonely);
+    CHECK_FALSE(watch.check(*bus, 0, t0));
+    CHECK_FALSE(watch.check(*bus, 0, t0 + 3 * kLonely));
+    CHECK(watch.rejoins() == 0);
+  }
+  CHECK(heard.rejoined + hearing.rejoined == 0);
+}
+
+TEST_CASE("a participant matched for a while is alone again only from then on", "[transport][lockstep]") {
+  LonelyBus bus;
+  transport::DiscoveryWatch watch(kLonely);
+  CHECK_FALSE(watch.check(bus, 0, t0));
+  bus.readers = 2;
+  CHECK_FALSE(watch.check(bus, 0, t0 + kLonely / 2));
+  bus.readers = 1;  // the other one left: the wait starts over
+  CHECK_FALSE(watch.check(bus, 0, t0 + kLonely));
+  CHECK_FALSE(watch.check(bus, 0, t0 + 2 * kLonely - std::chrono::milliseconds(1)));
+  CHECK(watch.check(bus, 0, t0 + 2 * kLonely));
+  CHECK(bus.rejoined == 1);
+}
+
+TEST_CASE("a participant matched by fewer than another one reports rejoins; one as well matched does not",
+          "[transport][lockstep]") {
+  LonelyBus behind;
+  behind.readers = 4;  // and 5 participants are there: one never matched it
+  behind.writers = 1;
+  transport::DiscoveryWatch watch(kLonely);
+  CHECK_FALSE(watch.check(behind, 5, t0));
+  CHECK_FALSE(watch.check(behind, 5, t0 + kLonely - std::chrono::milliseconds(1)));
+  CHECK(watch.check(behind, 5, t0 + kLonely));
+  CHECK(watch.note().find("more readers") != std::string::npos);
+  behind.readers = 5;  // the new participant matched everyone
+  CHECK_FALSE(watch.check(behind, 5, t0 + 3 * kLonely));
+  CHECK_FALSE(watch.check(behind, 4, t0 + 5 * kLonely));  // a late reporter lagging behind it
+  CHECK(behind.rejoined == 1);
 }

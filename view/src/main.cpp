@@ -224,7 +224,8 @@ int live(ViewArgs& a, StopSignals& signals, spdlog::logger& log) {
   log.info("waiting for a run on {}", bus->describe());
   transport::Received<core::RunConfig> run;
   try {
-    run = transport::await_run_config(*bus, a.participant.join_timeout);
+    run = transport::await_run_config(*bus, a.participant.join_timeout,
+                                      [&log](const std::string& text) { log.warn("{}", text); });
   } catch (const std::runtime_error& e) {
     if (a.participant.security.empty()) throw;
     throw std::runtime_error(std::string(e.what()) + " (" + transport::kSecuredPeersHint + ")");

@@ -23,7 +23,12 @@ class ProcessPeers final : public RunPeers {
     const auto deadline = Clock::now() + options_.start_timeout;
     world.start();  // RunConfig is transient-local: processes joining later still get it
     auto announced_at = Clock::now();
+    transport::DiscoveryWatch watch;
     while (!world.all_joined()) {
+      if (watch.check(world_bus_, world.most_matched_readers())) {
+        announced_at = {};  // the new participant's history is empty: announce at once
+        if (options_.on_incident) options_.on_incident("the world: " + watch.note());
+      }
       if (Clock::now() - announced_at > kResendAfter) {  // in case a participant lost it
         announced_at = Clock::now();
         world_bus_.publish(world.run_config());

@@ -34,6 +34,12 @@ bool World::all_joined() {
   });
 }
 
+std::size_t World::most_matched_readers() const {
+  std::size_t most = 0;
+  for (const auto& [name, p] : inbox_.hosts()) most = std::max<std::size_t>(most, p.matched_readers);
+  return most;
+}
+
 std::string World::participants() const {
   const std::size_t everyone = std::size_t{config_.participants} + 1;
   auto matches = [everyone](std::size_t readers, std::size_t writers) {

@@ -103,7 +103,7 @@ transport::Received<core::RunConfig> join_run(transport::Bus& bus, const Partici
   const auto parameters = policy_parameters(options);
   transport::Received<core::RunConfig> run;
   try {
-    run = transport::await_run_config(bus, options.join_timeout);
+    run = transport::await_run_config(bus, options.join_timeout, options.warn);
   } catch (const std::runtime_error& e) {
     if (options.security.empty()) throw;
     throw std::runtime_error(std::string(e.what()) + " (" + transport::kSecuredPeersHint + ")");

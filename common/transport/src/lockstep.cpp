@@ -109,7 +109,11 @@ void LockstepInbox::poll() {
   // so that a host's first states find its claim in the same poll.
   std::vector<Received<core::ParticipantStatus>> presence;
   bus_.receive(presence);
-  for (const auto& p : presence) rejected(validator_.check(p));
+  for (const auto& p : presence) {
+    const Verdict verdict = validator_.check(p);
+    if (verdict == Verdict::accept) matched_readers_by_sender_[p.sender] = p.sample.matched_readers;
+    rejected(verdict);
+  }
   auto events = [this](auto& by_tick, auto& received) {
     bus_.receive(received);
     for (const auto& e : received) {
@@ -283,6 +287,12 @@ std::size_t LockstepInbox::station_count_for(core::Tick k) const {
   return stations_for(k).size();
 }
 
+std::size_t LockstepInbox::most_matched_readers() const {
+  std::size_t most = 0;
+  for (const auto& [sender, readers] : matched_readers_by_sender_) most = std::max(most, readers);
+  return most;
+}
+
 std::vector<core::VehicleState> LockstepInbox::vehicles_for(core::Tick k) const {
   const auto t = tick(k);
   if (!t || t->stale.empty()) return vehicle_states(k - 1);
@@ -410,8 +420,11 @@ bool Presence::refresh_matches() {
   return changed;
 }
 
-void Presence::report_discovery() {
-  if (status_.tick < 0 && refresh_matches()) bus_.publish(status_);
+bool Presence::report_discovery(std::size_t reported) {
+  if (status_.tick >= 0) return false;
+  const bool rejoined = watch_.check(bus_, reported);
+  if (refresh_matches() || rejoined) bus_.publish(status_);
+  return rejoined;
 }
 
 void Presence::decided(core::Tick k, std::uint64_t run_id) {
@@ -421,12 +434,41 @@ void Presence::decided(core::Tick k, std::uint64_t run_id) {
   bus_.publish(status_);
 }
 
-Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout) {
+bool DiscoveryWatch::check(Bus& bus, std::size_t reported, Clock::time_point now) {
+  const std::size_t readers = bus.matched_readers();
+  // A participant's writers always match its own readers, so 1 is alone; a monitor has no
+  // writers (0).
+  const bool alone = readers <= 1 && bus.matched_writers() == 0;
+  const bool behind = reported > readers;
+  if (!alone && !behind) {
+    short_since_.reset();
+    return false;
+  }
+  if (!short_since_) short_since_ = now;
+  if (now - *short_since_ < after_) return false;
+  short_since_ = now;
+  if (!bus.rejoin()) return false;
+  alone_ = alone;
+  ++rejoins_;
+  return true;
+}
+
+std::string DiscoveryWatch::note() const {
+  return std::string(alone_ ? "no other participant had matched this one"
+                            : "another participant had matched more readers than this one") +
+         " for " + std::to_string(after_.count() / 1000) + " s: joined the domain again (" + std::to_string(rejoins_) +
+         (rejoins_ == 1 ? " time)" : " times)");
+}
+
+Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout,
+                                           const std::function<void(const std::string&)>& on_rejoin) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::vector<Received<core::RunConfig>> configs;
+  DiscoveryWatch watch;
   while (true) {
     bus.receive(configs);
     if (!configs.empty()) return configs.back();
+    if (watch.check(bus, 0) && on_rejoin) on_rejoin(watch.note());
     if (std::chrono::steady_clock::now() >= deadline) {
       throw std::runtime_error("no RunConfig from yardsim on " + bus.transport() + " within " +
                                std::to_string(timeout.count() / 1000) + " s: is yardsim running on this domain?");

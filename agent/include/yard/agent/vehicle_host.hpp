@@ -63,6 +63,9 @@ class VehicleHost {
   void join(const transport::Received<core::RunConfig>& run) { inbox_.join(run); }
   /// Where each dropped sample is reported (rate-limited); see transport::LockstepInbox.
   void on_rejection(std::function<void(const std::string&)> report) { inbox_.on_rejection = std::move(report); }
+  /// Where a rejoin of the host's participant during the start is reported
+  /// (transport::DiscoveryWatch).
+  void on_rejoin(std::function<void(const std::string&)> report) { on_rejoin_ = std::move(report); }
   /// Received samples dropped by validation, by reason.
   [[nodiscard]] const transport::RejectionCounts& rejections() const { return inbox_.rejections(); }
   /// Decides and publishes tick k for every active agent if Tick k and its events are here.
@@ -90,6 +93,9 @@ class VehicleHost {
   [[nodiscard]] std::optional<core::VehicleState> state_of(core::VehicleId vehicle) const;
 
  private:
+  /// Before the first decided tick: the discovery report (transport::Presence).
+  void report_discovery();
+  std::function<void(const std::string&)> on_rejoin_;
   [[nodiscard]] bool serves(core::VehicleId id) const { return id >= config_.first && id <= config_.last; }
 
   const core::Yard& yard_;

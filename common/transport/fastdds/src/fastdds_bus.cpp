@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <random>
 #include <utility>
 
 #include "convert.hpp"
@@ -59,6 +60,20 @@ void secure(dds::DomainParticipantQos& qos, const SecurityFiles& files) {
       {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
   };
   for (const auto& [name, value] : settings) properties.emplace_back(name, value);
+}
+
+/// A random candidate GUID prefix with eProsima's vendor id first, as Fast DDS makes its own.
+/// DDS Security derives a secured participant's GUID from its candidate and its identity, so
+/// the same candidate gives a participant that rejoins the GUID it had (FastBus::rejoin).
+eprosima::fastrtps::rtps::GuidPrefix_t candidate_prefix() {
+  eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+  std::random_device random;
+  prefix.value[0] = 0x01;
+  prefix.value[1] = 0x0f;
+  for (std::size_t i = 2; i < eprosima::fastrtps::rtps::GuidPrefix_t::size; ++i) {
+    prefix.value[i] = static_cast<eprosima::fastrtps::rtps::octet>(random() & 0xffU);
+  }
+  return prefix;
 }
 
 template <typename Qos>
@@ -108,35 +123,32 @@ class FastBus final : public Bus {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     if (!profile_.empty()) load_profile(profile_);
     // Until load_profiles() runs, the default participant QoS is the built-in one whatever
-    // XML was loaded: the profile's transports were silently ignored (shared memory carried
-    // every sample) before this call was added.
+    // XML was loaded: the profile's transports would be ignored, and shared memory would carry
+    // every sample.
     if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) throw TransportError("[fastdds] cannot load profiles");
-    dds::DomainParticipantQos participant_qos;
-    factory->get_default_participant_qos(participant_qos);
-    secure(participant_qos, options.security);
-    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_), participant_qos);
-    if (participant_ == nullptr) {
-      throw TransportError("[fastdds] cannot create a participant on domain " + std::to_string(domain_) + secured_as());
-    }
-    try {
-      publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-      subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-      if (publisher_ == nullptr || subscriber_ == nullptr) throw TransportError("[fastdds] cannot create publisher");
-      open(run_config_, kTopic<core::RunConfig>);
-      open(tick_, kTopic<core::TickMessage>);
-      open(arrival_, kTopic<core::Arrival>);
-      open(completion_, kTopic<core::TaskCompletion>);
-      open(failure_, kTopic<core::InspectionFailure>);
-      open(vehicle_, kTopic<core::VehicleState>);
-      open(station_, kTopic<core::StationStatus>);
-      open(participant_status_, kTopic<core::ParticipantStatus>);
-    } catch (...) {
-      close();
-      throw;
-    }
+    factory->get_default_participant_qos(participant_qos_);
+    secure(participant_qos_, options.security);
+    if (!identity_.empty()) participant_qos_.wire_protocol().prefix = candidate_prefix();
+    join();
   }
 
   ~FastBus() override { close(); }
+
+  /// Only secure discovery leaves participants unmatched (docs/vendor-issues.md). The new
+  /// participant has the old one's candidate prefix, hence its GUID: it is the same sender to
+  /// everyone, whose claims stand. Deleting the old one announces its end, so that the others
+  /// forget it first.
+  bool rejoin() override {
+    if (identity_.empty()) return false;
+    const auto guid = participant_->guid();
+    close();
+    join();
+    if (participant_->guid() != guid) {
+      throw TransportError("[fastdds] the participant that joined again has another GUID" + secured_as() +
+                           ": the others would take it for an impostor");
+    }
+    return true;
+  }
 
   void publish(const core::RunConfig& s) override {
     check_bounds(s);
@@ -271,6 +283,31 @@ class FastBus final : public Bus {
     return writer->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
   }
 
+  /// Creates the participant and every endpoint of its role.
+  void join() {
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_), participant_qos_);
+    if (participant_ == nullptr) {
+      throw TransportError("[fastdds] cannot create a participant on domain " + std::to_string(domain_) + secured_as());
+    }
+    try {
+      publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+      subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+      if (publisher_ == nullptr || subscriber_ == nullptr) throw TransportError("[fastdds] cannot create publisher");
+      open(run_config_, kTopic<core::RunConfig>);
+      open(tick_, kTopic<core::TickMessage>);
+      open(arrival_, kTopic<core::Arrival>);
+      open(completion_, kTopic<core::TaskCompletion>);
+      open(failure_, kTopic<core::InspectionFailure>);
+      open(vehicle_, kTopic<core::VehicleState>);
+      open(station_, kTopic<core::StationStatus>);
+      open(participant_status_, kTopic<core::ParticipantStatus>);
+    } catch (...) {
+      close();
+      throw;
+    }
+  }
+
   template <typename PubSubType>
   void open(Endpoint<PubSubType>& e, const TopicSpec& spec) {
     const char* name = spec.name;
@@ -356,6 +393,20 @@ class FastBus final : public Bus {
     for (dds::Topic* t : topics_) participant_->delete_topic(t);
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
     participant_ = nullptr;
+    publisher_ = nullptr;
+    subscriber_ = nullptr;
+    readers_.clear();
+    writers_.clear();
+    topics_.clear();
+    auto forget = [](auto& e) { e = std::remove_reference_t<decltype(e)>{}; };
+    forget(run_config_);
+    forget(tick_);
+    forget(arrival_);
+    forget(completion_);
+    forget(failure_);
+    forget(vehicle_);
+    forget(station_);
+    forget(participant_status_);
   }
 
   /// ", secured as NAME" when the participant has a DDS Security identity.
@@ -367,6 +418,7 @@ class FastBus final : public Bus {
   std::string identity_;
   // Counted by the registered types' deserializers (DropsMalformed), on whichever thread takes.
   std::atomic<std::uint64_t> undecodable_{0};
+  dds::DomainParticipantQos participant_qos_;  ///< the profile's, with the identity's plugins
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

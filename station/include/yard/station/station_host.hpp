@@ -23,6 +23,9 @@ class StationHost {
   void join(const transport::Received<core::RunConfig>& run) { inbox_.join(run); }
   /// Where each dropped sample is reported (rate-limited); see transport::LockstepInbox.
   void on_rejection(std::function<void(const std::string&)> report) { inbox_.on_rejection = std::move(report); }
+  /// Where a rejoin of the host's participant during the start is reported
+  /// (transport::DiscoveryWatch).
+  void on_rejoin(std::function<void(const std::string&)> report) { on_rejoin_ = std::move(report); }
   /// Received samples dropped by validation, by reason.
   [[nodiscard]] const transport::RejectionCounts& rejections() const { return inbox_.rejections(); }
   /// Decides and publishes tick k if its Tick and events are here. Returns false if not yet.
@@ -40,6 +43,9 @@ class StationHost {
   [[nodiscard]] std::string waiting_for(core::Tick k) const;
 
  private:
+  /// Before the first decided tick: the discovery report (transport::Presence).
+  void report_discovery();
+  std::function<void(const std::string&)> on_rejoin_;
   const core::Yard& yard_;
   transport::Bus& bus_;
   transport::LockstepInbox inbox_;

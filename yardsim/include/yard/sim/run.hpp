@@ -41,7 +41,8 @@ struct RunOptions {
   /// Paced runs: a vehicle whose state of the oldest open tick is this late is declared
   /// stopped (World::stop_silent) instead of failing the run after tick_timeout.
   std::chrono::milliseconds stop_after{5'000};
-  /// Called with each incident (vehicles stopped or recovered) as it happens, if set.
+  /// Called with each incident (vehicles stopped or recovered, the world participant joining
+  /// the domain again) as it happens, if set.
   std::function<void(const std::string&)> on_incident;
   /// Called once with the world participant's description (profile, domain, QoS), if set.
   std::function<void(const std::string&)> on_transport;

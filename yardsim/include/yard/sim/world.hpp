@@ -118,6 +118,8 @@ class World {
   /// topic: before that a sample of tick 0 could be dropped by a reader that does not yet
   /// know its writer.
   bool all_joined();
+  /// The most readers matched that a joined host reports (DiscoveryWatch); 0 before any.
+  [[nodiscard]] std::size_t most_matched_readers() const;
   /// Publishes the final Tick k+1 and writes the end of the trace.
   void finish(core::Tick k);
   /// Publishes RunConfig, the events and the Tick last sent (by begin_tick or finish) again,

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -33,6 +34,8 @@ struct ParticipantOptions {
   std::string security;  ///< PKI folder (deploy/security/make-pki.sh); empty: a plain participant
   /// The identity in `security` to use; the executable sets its default before parsing.
   std::string identity;
+  /// Told what joining did on its own (joining the domain again); none: nobody is told.
+  std::function<void(const std::string&)> warn;
 };
 
 /// The policy parameters `options` names: its policy file, or the paper's without one.

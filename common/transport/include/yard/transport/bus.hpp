@@ -109,6 +109,14 @@ class Bus {
   /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
   virtual bool wait(std::chrono::milliseconds timeout) = 0;
 
+  /// Leaves the domain and joins it again as a new participant (a new GUID) with the same
+  /// role, topics, profile and identity; samples not yet taken and those written so far are
+  /// dropped. Meant for a participant that no other one has heard (see rejoin_if_alone):
+  /// Fast DDS 2.9's secure discovery can leave a participant authenticated with nobody, for
+  /// good (docs/vendor-issues.md). False, with nothing done, where the backend never needs it.
+  /// Not thread-safe: no other call may run on this bus meanwhile.
+  virtual bool rejoin() { return false; }
+
   /// Transport name as the registry knows it ("inproc", ...).
   [[nodiscard]] virtual std::string transport() const = 0;
   /// One line for the log: profile, domain and QoS this participant runs with.

@@ -47,6 +47,9 @@ class LockstepInbox {
   /// What of the roster no claim covers yet (MessageValidator::unclaimed); empty once every
   /// vehicle id, and if `stations` a stations host, is claimed.
   [[nodiscard]] std::string unclaimed(bool stations) const { return validator_.unclaimed(stations); }
+  /// The most readers matched that any participant's newest ParticipantStatus reports (its
+  /// own included); 0 before any (see DiscoveryWatch).
+  [[nodiscard]] std::size_t most_matched_readers() const;
   /// The first Tick received, for a host joining a run that is already under way.
   [[nodiscard]] std::optional<core::Tick> first_tick() const { return first_tick_; }
 
@@ -119,8 +122,39 @@ class LockstepInbox {
   std::map<core::StationId, core::StationStatus> agreed_stations_;
   std::map<core::StationId, core::StationStatus> stopped_stations_;  // sent by yardsim
   std::optional<core::Tick> first_tick_;
+  std::map<SenderId, std::size_t> matched_readers_by_sender_;
   [[nodiscard]] std::size_t fresh_state_count(core::Tick k) const;
   [[nodiscard]] std::size_t station_count_for(core::Tick k) const;
+};
+
+/// Watches a participant's discovery while it waits for the run to start, and rejoins its
+/// bus (Bus::rejoin, which keeps its GUID) each time discovery has left it short for `after`:
+/// - alone: no reader but its own matched to its writers, and no writer matched on some
+///   topic it reads;
+/// - behind: another participant reports (ParticipantStatus) more readers matched than this
+///   one has, so a participant that is there has not matched this one.
+/// Fast DDS 2.9's secure discovery can leave a participant either way for good
+/// (docs/vendor-issues.md); a participant still starting up is never short for as long.
+class DiscoveryWatch {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::milliseconds kAfter{10'000};
+
+  explicit DiscoveryWatch(std::chrono::milliseconds after = kAfter) : after_(after) {}
+  /// Call while waiting, with the most readers any other participant reports matched (0
+  /// for none heard, and for a participant with no writers); true when it rejoined `bus`
+  /// just now. `now` for tests.
+  bool check(Bus& bus, std::size_t reported, Clock::time_point now = Clock::now());
+  /// How many times it rejoined.
+  [[nodiscard]] int rejoins() const { return rejoins_; }
+  /// One line for the log on the last rejoin.
+  [[nodiscard]] std::string note() const;
+
+ private:
+  std::chrono::milliseconds after_;
+  std::optional<Clock::time_point> short_since_;
+  bool alone_ = false;  ///< how it was short when it last rejoined
+  int rejoins_ = 0;
 };
 
 /// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined
@@ -130,9 +164,13 @@ class Presence {
  public:
   /// Publishes `status` (its tick set to -1) at once.
   Presence(Bus& bus, core::ParticipantStatus status);
-  /// Before the first decided tick: publishes again if the matched counts changed. Cheap
+  /// Before the first decided tick: publishes again if the matched counts changed, and
+  /// rejoins the bus when discovery left it short (DiscoveryWatch; `reported` is what the
+  /// inbox heard, LockstepInbox::most_matched_readers). True when it rejoined just now. Cheap
   /// enough to call on every poll.
-  void report_discovery();
+  bool report_discovery(std::size_t reported);
+  /// One line for the log on the last rejoin.
+  [[nodiscard]] std::string rejoin_note() const { return watch_.note(); }
   /// Tick k is decided (for the run `run_id`).
   void decided(core::Tick k, std::uint64_t run_id);
   /// Publishes the current status again (after a stall).
@@ -143,6 +181,7 @@ class Presence {
   bool refresh_matches();
   Bus& bus_;
   core::ParticipantStatus status_;
+  DiscoveryWatch watch_;
 };
 
 /// What a host published for its last two decided ticks, to send again after a stall: a
@@ -220,8 +259,10 @@ void drive_ticks(Bus& bus, Step step, Finished finished, const DriveOptions& opt
 
 /// Blocks until the run's RunConfig (transient-local) arrives on `bus`; throws
 /// std::runtime_error after `timeout`, naming the domain's silence. The sender is yardsim's,
-/// for LockstepInbox::join.
-Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout);
+/// for LockstepInbox::join. A participant alone meanwhile rejoins (DiscoveryWatch), telling
+/// `on_rejoin` if given.
+Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout,
+                                           const std::function<void(const std::string&)>& on_rejoin = {});
 
 /// What differs between the published run and this process's own settings, empty if they
 /// match. `policy` and `seed` are checked only when given.
