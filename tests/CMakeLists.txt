@@ -224,8 +224,8 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
     set_tests_properties("secure: ${secure_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600
       LABELS "transport;processes;secure")
   endforeach()
-  # Beside secure: intruders-cyclonedds (ctest -j2), the Fast DDS intruders case failed once
-  # in 7 runs (it passed 6 of 6 alone): it stays in the full set until that is understood.
+  # Beside secure: intruders-cyclonedds (ctest -j2), the Fast DDS intruders case failed twice
+  # in 6 runs (it passed 6 of 6 alone; its monitor missed one host, docs/vendor-issues.md).
   set_tests_properties("secure: intruders-fastdds" PROPERTIES LABELS "transport;processes;secure;full")
 endif()
 
