@@ -7,7 +7,7 @@
 #                       [--vendor cyclonedds|fastdds|mixed] [--hosts 4] [--domain 0]
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
 #                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
-#                       [--policy-file FILE] [--security DIR]
+#                       [--policy-file FILE] [--security DIR] [--model yardmesh|paper]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --faults passes fault-injection options (yardsim run --help) to every process.
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
@@ -15,6 +15,8 @@
 # --window MIN makes the arrival window MIN minutes long (default 300, the paper's five hours);
 # --no-drain ends the run with the window instead of draining the yard.
 # --policy-file FILE gives every process the policy parameters of FILE (docs/policy-file.md).
+# --model paper runs the paper's model read literally (docs/model.md); the world states it in
+# RunConfig and every agent follows it.
 # --security DIR secures every participant with DDS Security: DIR is the yard's PKI
 # (deploy/security/make-pki.sh DIR --hosts K), yardsim is its identity world, yard-station
 # stations and agent host I host-I. A secured yard runs one vendor: Cyclone DDS 0.10 and Fast
@@ -28,7 +30,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
 yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
-logs="" trace="" json="" faults=() pace="" slow=() drain=() window=()
+logs="" trace="" json="" faults=() pace="" slow=() drain=() window=() model=()
 while (($#)); do
   case $1 in
     --yard) yard=$2; shift 2 ;;
@@ -46,6 +48,7 @@ while (($#)); do
     --slow) read -r share ms <<<"$2"; slow=(--slow-share "$share" --slow-ms "$ms"); shift 2 ;;
     --no-drain) drain=(--no-drain); shift ;;
     --window) window=(--window "$2"); shift 2 ;;
+    --model) model=(--model "$2"); shift 2 ;;
     --policy-file) [ -r "$2" ] || { echo "run-local: cannot read policy file $2" >&2; exit 2; }
       export YARD_POLICY_FILE; YARD_POLICY_FILE=$(realpath "$2"); shift 2 ;;
     --security) [ -d "$2" ] || { echo "run-local: no PKI folder $2 (make one with deploy/security/make-pki.sh)" >&2; exit 2; }
@@ -108,7 +111,7 @@ done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
       --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
-      --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}" "${window[@]}")
+      --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}" "${window[@]}" "${model[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 [ -n "$pace" ] && args+=(--pace "$pace" --stop-after "${YARD_STOP_AFTER:-5}")

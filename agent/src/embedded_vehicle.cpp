@@ -39,6 +39,7 @@ void EmbeddedVehicle::join(std::chrono::milliseconds timeout) {
   VehicleHostConfig config;
   config.first = config.last = impl_->options.vehicle;
   config.policy.policy = run.sample.policy;
+  config.policy.model = run.sample.model;
   impl_->host = std::make_unique<VehicleHost>(impl_->yard, *impl_->bus, config);
   impl_->host->join(run);
 }

@@ -126,10 +126,11 @@ int serve(AgentArgs& a, spdlog::logger& log) {
   const auto& run = joined.sample;
   yard::agent::VehicleHostConfig config;
   config.policy.policy = run.policy;
+  config.policy.model = run.model;
   config.policy.orchestrated = yard::process::policy_parameters(participant);
   std::tie(config.first, config.last) = served_ids(a, run);
-  log.info("run {} on yard {}, policy {}: serving vehicles {}-{}", run.run_id, run.yard_name,
-           yard::core::to_string(run.policy), config.first, config.last);
+  log.info("run {} on yard {}, policy {}, model {}: serving vehicles {}-{}", run.run_id, run.yard_name,
+           yard::core::to_string(run.policy), yard::core::to_string(run.model), config.first, config.last);
   yard::agent::VehicleHost host(yard, *bus, config);
   host.join(joined);
   host.on_rejection([&log](const std::string& line) { log.warn("{}", line); });

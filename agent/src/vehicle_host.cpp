@@ -15,6 +15,7 @@ bool plans_jointly(core::PolicyKind policy) {
 core::OrchestratedConfig planner_config(const PolicyOptions& options) {
   core::OrchestratedConfig config = options.orchestrated;
   config.meter_entrance = options.policy == core::PolicyKind::orchestrated_metered;
+  config.entrance_first = options.model == core::Model::paper;
   return config;
 }
 
@@ -48,7 +49,7 @@ core::VehicleState VehicleAgent::decide(const core::Yard& yard, const core::Snap
     next = *it;
   } else {
     std::optional<core::IsolatedView> own;
-    if (shared_view == nullptr) own.emplace(yard, snapshot);
+    if (shared_view == nullptr) own.emplace(yard, snapshot, options.model);
     next = (shared_view != nullptr ? *shared_view : *own).decide(id_);
   }
   state_ = next;
@@ -160,7 +161,7 @@ bool VehicleHost::step(core::Tick k) {
       plan = joint_plan(yard_, config_.policy, snapshot);
       if (plan->replanned) ++replans_;
     } else {
-      view.emplace(yard_, snapshot);
+      view.emplace(yard_, snapshot, config_.policy.model);
     }
     ++plan_evaluations_;
   }

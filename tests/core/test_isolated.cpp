@@ -60,3 +60,29 @@ TEST_CASE("isolated: nobody enters an occupied cell", "[core][isolated]") {
     CHECK(IsolatedView(yard, s).decide(1).cell == yard.entrance());
   }
 }
+
+TEST_CASE("isolated: at the entrance, model yardmesh gives way to circulating traffic and model paper takes it",
+          "[core][isolated]") {
+  // Small preset: the entrance (0,5) merges east into the northbound column at (1,5), which
+  // a circulating vehicle on (1,6) wants as well.
+  const Yard yard = yard::test::preset("small");
+  REQUIRE(yard.entrance() == Cell{0, 5});
+  const VehicleState arriving = yard::test::driving(1, yard.entrance(), 9);
+  const VehicleState circulating = yard::test::driving(2, Cell{1, 6}, 9);
+  const Snapshot s = snapshot_at(yard, 10, {arriving, circulating});
+  SECTION("yardmesh") {
+    const IsolatedView view(yard, s, Model::yardmesh);
+    CHECK(view.decide(1).cell == yard.entrance());
+    CHECK(view.decide(2).cell == Cell{1, 5});
+  }
+  SECTION("paper") {
+    const IsolatedView view(yard, s, Model::paper);
+    CHECK(view.decide(1).cell == Cell{1, 5});
+    CHECK(view.decide(2).cell == Cell{1, 6});
+  }
+  SECTION("with nobody at the entrance, both models let the column flow") {
+    const Snapshot alone = snapshot_at(yard, 10, {circulating});
+    CHECK(IsolatedView(yard, alone, Model::paper).decide(2).cell == Cell{1, 5});
+    CHECK(IsolatedView(yard, alone, Model::yardmesh).decide(2).cell == Cell{1, 5});
+  }
+}

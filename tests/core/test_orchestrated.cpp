@@ -124,3 +124,28 @@ TEST_CASE("planned vehicles never share a cell", "[core][orchestrated]") {
     s = snapshot_at(yard, k + 1, plan.next, next_arrivals);
   }
 }
+
+TEST_CASE("entrance_first reserves the arrival's path before circulating traffic of higher priority",
+          "[core][orchestrated]") {
+  // Small preset: the entrance (0,5) merges east into the northbound column at (1,5).
+  const Yard yard = yard::test::preset("small");
+  VehicleState arriving = yard::test::driving(1, yard.entrance(), 9);
+  VehicleState circulating = yard::test::driving(2, Cell{1, 6}, 9);
+  arriving.plan_blocked = circulating.plan_blocked = true;  // both are re-planned at 10
+  arriving.trust_micro = 0;
+  circulating.trust_micro = 10'000'000;  // the higher priority
+  circulating.completed = 2;
+  const Snapshot s = snapshot_at(yard, 10, {arriving, circulating});
+  OrchestratedConfig config;
+  const TickPlan by_priority = plan_tick(yard, config, s);
+  CHECK(state_of(by_priority, 2).priority_micro > state_of(by_priority, 1).priority_micro);
+  CHECK(state_of(by_priority, 2).cell == Cell{1, 5});
+  CHECK(state_of(by_priority, 1).cell == yard.entrance());
+  config.entrance_first = true;
+  const TickPlan arrivals_first = plan_tick(yard, config, s);
+  CHECK(state_of(arrivals_first, 1).cell == Cell{1, 5});
+  CHECK(state_of(arrivals_first, 2).cell == Cell{1, 6});
+  // Stations are still assigned in priority order: the same targets either way.
+  CHECK(state_of(arrivals_first, 1).assignment == state_of(by_priority, 1).assignment);
+  CHECK(state_of(arrivals_first, 2).assignment == state_of(by_priority, 2).assignment);
+}

@@ -38,6 +38,7 @@ core::RunConfig sample_run_config() {
   c.vehicle_capacity = 260;
   c.paced = true;
   c.policy_hash = 0x5a5a0f0f3c3cc3c3ULL;
+  c.model = core::Model::paper;
   return c;
 }
 

@@ -3,6 +3,8 @@
 # inside the caller's network namespace.
 #   equal-<vendor>  the trace of a run in processes equals the in-process trace, both paper
 #                   policies (mixed: orchestrated and adaptive)
+#   equal-paper     under --model paper, both paper policies over Cyclone DDS: the trace in
+#                   processes equals the in-process trace, and differs from model yardmesh's
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
@@ -33,6 +35,32 @@ stalls() { grep -o '"stalled_ticks":[0-9]*' "$dir/summary.json" | cut -d: -f2; }
 # The paced cases: the small yard at 60 in five hours, 11,754 ticks with the drain (53 s at 500x).
 paced=(--yard small --demand 60 --policy orchestrated --seed 8)
 case $case_name in
+  equal-paper)
+    # Loaded enough (the small yard at 100 in five hours) that arrivals meet circulating
+    # traffic at the entrance, where the two models differ.
+    scenario=(--yard small --demand 50 --window 150 --seed 5)
+    for wrong in "--model paper --policy adaptive" "--model papers"; do
+      # shellcheck disable=SC2086  # two options each
+      if "$build/yardsim/yardsim" run "${scenario[@]}" $wrong >/dev/null 2>"$dir/err"; then
+        echo "yardsim run $wrong was accepted" >&2
+        exit 1
+      fi
+      grep -q -- "--model" "$dir/err"
+    done
+    for policy in isolated orchestrated; do
+      "$build/yardsim/yardsim" run "${scenario[@]}" --policy $policy --trace "$dir/yardmesh.jsonl" >/dev/null
+      "$build/yardsim/yardsim" run "${scenario[@]}" --policy $policy --model paper --trace "$dir/in.jsonl" >/dev/null
+      "$src/deploy/run-local.sh" "${scenario[@]}" --policy $policy --model paper --hosts 3 --vendor cyclonedds \
+        --trace "$dir/dds.jsonl" --json --logs "$dir/logs" >"$dir/summary.json"
+      cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+      grep -q '"model":"paper"' "$dir/summary.json"
+      if cmp -s <(tail -n +2 "$dir/yardmesh.jsonl") <(tail -n +2 "$dir/in.jsonl"); then
+        echo "$policy: model paper gave the trace of model yardmesh; the scenario does not tell them apart" >&2
+        exit 1
+      fi
+      echo "$policy, model paper, over cyclonedds in 5 processes: identical ($(wc -l <"$dir/dds.jsonl") lines)"
+    done
+    ;;
   equal-*)
     # The arrival rate of the small yard at 60 over a 150-minute window, then the drain: the
     # same load as the five-hour run in about two thirds of its ticks (7,534 against 11,575).

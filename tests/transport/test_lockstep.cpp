@@ -233,3 +233,19 @@ TEST_CASE("a participant matched by fewer than another one reports rejoins; one 
   CHECK_FALSE(watch.check(behind, 4, t0 + 5 * kLonely));  // a late reporter lagging behind it
   CHECK(behind.rejoined == 1);
 }
+
+TEST_CASE("a process refuses a run whose model or policy it does not define, or that differs from its own",
+          "[transport][lockstep]") {
+  const core::Yard yard = test::corridor_yard();
+  core::RunConfig run = run_of(yard, 7);
+  run.policy = core::PolicyKind::isolated;
+  run.model = core::Model::paper;
+  CHECK(transport::run_mismatch(run, yard, core::PolicyKind::isolated, std::nullopt).empty());
+  CHECK_THAT(transport::run_mismatch(run, yard, core::PolicyKind::orchestrated, std::nullopt),
+             Catch::Contains("policy: the run uses [isolated]"));
+  run.policy = core::PolicyKind::adaptive;  // not one of the paper's policies
+  CHECK_THAT(transport::run_mismatch(run, yard, std::nullopt, std::nullopt), Catch::Contains("does not define"));
+  run.policy = core::PolicyKind::orchestrated;
+  run.model = static_cast<core::Model>(9);  // from a newer build, or a forged sample
+  CHECK_THAT(transport::run_mismatch(run, yard, std::nullopt, std::nullopt), Catch::Contains("model 9"));
+}

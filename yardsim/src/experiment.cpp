@@ -153,6 +153,7 @@ nlohmann::ordered_json grid_json(const std::vector<ExperimentCell>& cells,
   for (auto policy : options.policies) grid["policies"].push_back(core::to_string(policy));
   grid["seeds"] = options.seeds;
   grid["policy_hash"] = core::parameters_hash(options.parameters);
+  if (options.model != core::Model::yardmesh) grid["model"] = core::to_string(options.model);
   if (options.task_times != TaskTimeChoices{}) {
     grid["charge_max_minutes"] = options.task_times.charge_max_minutes;
     grid["parking_dwell_minutes"] = options.task_times.parking_dwell_minutes;
@@ -248,6 +249,7 @@ bool run_jobs(const std::vector<Job>& jobs, const std::vector<std::size_t>& sele
       RunOptions run;
       run.world.demand = job.demand;
       run.world.policy = job.policy;
+      run.world.model = options.model;
       run.world.seed = job.seed;
       run.orchestrated = options.parameters;
       run.world.task_times = options.task_times;

@@ -27,6 +27,7 @@ extern "C" void on_signal(int) {
   g_interrupted = true;
 }  // only sets a flag
 
+using yard::cli::parse_model;
 using yard::cli::parse_policy;
 
 void print_yard(const yard::core::Yard& y) {
@@ -65,6 +66,7 @@ struct RunArgs {
   std::uint32_t demand = 60;
   double window_minutes = yard::core::seconds_from_ticks(yard::core::kWindowTicks) / 60.0;
   std::string policy = "orchestrated";
+  std::string model = "yardmesh";
   std::uint64_t seed = 1;
   std::string trace_path;
   std::string policy_file;
@@ -94,6 +96,10 @@ void add_run_command(CLI::App& app, RunArgs& a) {
                   "demand / window")
       ->check(CLI::Range(1.0, 6000.0));
   run->add_option("--policy", a.policy, "isolated, orchestrated, orchestrated-metered or adaptive");
+  run->add_option("--model", a.model,
+                  "yardmesh (default), or paper: the paper read literally where yardmesh chose (docs/model.md); "
+                  "paper defines isolated and orchestrated only")
+      ->capture_default_str();
   run->add_option("--seed", a.seed, "seed of every random draw of the run");
   run->add_option("--trace", a.trace_path, "write the JSON-lines trace to this file");
   run->add_option("--policy-file", a.policy_file, "policy parameters (YAML, docs/policy-file.md)")
@@ -139,6 +145,7 @@ yard::sim::RunOptions run_options(RunArgs& a) {
   yard::sim::RunOptions options;
   options.world.demand = a.demand;
   options.world.policy = parse_policy(a.policy);
+  options.world.model = parse_model(a.model, {options.world.policy});
   options.world.seed = a.seed;
   options.world.drain = !a.no_drain;
   options.world.task_times = a.task_times;
@@ -214,6 +221,7 @@ struct ExperimentArgs {
   unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
   std::vector<std::string> yards;
   std::vector<std::string> policies;
+  std::string model = "yardmesh";
   std::vector<std::uint32_t> demands;
   std::string policy_file;
   bool no_plots = false;
@@ -248,7 +256,10 @@ void add_experiment_command(CLI::App& app, ExperimentArgs& a) {
   experiment->add_option("--yards", a.yards,
                          "presets, yard files or generated:N (N generated yards; default: small medium large)");
   experiment->add_option("--policies", a.policies,
-                         "policies (default: isolated orchestrated orchestrated-metered adaptive)");
+                         "policies (default: isolated orchestrated orchestrated-metered adaptive; under "
+                         "--model paper: isolated orchestrated)");
+  experiment->add_option("--model", a.model, "yardmesh (default) or paper (docs/model.md), for every run")
+      ->capture_default_str();
   experiment->add_option("--demands", a.demands, "demand levels for yards that are not presets, or to override");
   experiment->add_option("--policy-file", a.policy_file, "policy parameters of every run (YAML, docs/policy-file.md)")
       ->envname("YARD_POLICY_FILE");
@@ -339,7 +350,10 @@ int experiment_command(const ExperimentArgs& a) {
   if (!a.policies.empty()) {
     options.policies.clear();
     for (const auto& p : a.policies) options.policies.push_back(parse_policy(p));
+  } else if (a.model == yard::core::to_string(yard::core::Model::paper)) {
+    options.policies = {yard::core::PolicyKind::isolated, yard::core::PolicyKind::orchestrated};
   }
+  options.model = parse_model(a.model, options.policies);
   for (const auto policy : options.policies) {
     yard::config::check_parameters_apply(policy, options.parameters, a.policy_file);
   }

@@ -73,6 +73,7 @@ agent::VehicleHostConfig host_config(const RunOptions& options) {
   agent::VehicleHostConfig host;
   host.policy.policy = options.world.policy;
   host.policy.orchestrated = options.orchestrated;
+  host.policy.model = options.world.model;
   host.share_plans = options.share_plans;
   return host;
 }

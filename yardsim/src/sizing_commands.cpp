@@ -143,6 +143,18 @@ core::PolicyKind parse_policy(const std::string& name) {
       "--policy", "unknown policy [" + name + "] (known: isolated, orchestrated, orchestrated-metered, adaptive)");
 }
 
+core::Model parse_model(const std::string& name, const std::vector<core::PolicyKind>& policies) {
+  const auto model = core::model_from_string(name);
+  if (!model) throw CLI::ValidationError("--model", "unknown model [" + name + "] (known: yardmesh, paper)");
+  for (const auto policy : policies) {
+    if (!core::model_defines(*model, policy)) {
+      throw CLI::ValidationError("--model", std::string("model [") + name + "] defines only the paper's policies " +
+                                                "isolated and orchestrated, not [" + core::to_string(policy) + "]");
+    }
+  }
+  return *model;
+}
+
 void add_plan_command(CLI::App& app, PlanArgs& a) {
   a.command =
       app.add_subcommand("plan", "predict a scenario's throughput, bottleneck and failure risk without simulating");

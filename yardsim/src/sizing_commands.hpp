@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "yard/core/messages.hpp"
 #include "yard/core/units.hpp"
@@ -16,6 +17,9 @@ namespace yard::cli {
 
 /// The policy named on the command line; CLI::ValidationError listing the known ones.
 core::PolicyKind parse_policy(const std::string& name);
+/// The model named by `name` (--model); throws CLI::ValidationError for an unknown name or
+/// a policy the model does not define.
+core::Model parse_model(const std::string& name, const std::vector<core::PolicyKind>& policies);
 
 // `yardsim plan`: the capacity planner's forecast of one scenario.
 struct PlanArgs {

@@ -21,6 +21,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["yard"] = s.yard;
   j["demand"] = s.demand;
   j["policy"] = core::to_string(s.policy);
+  j["model"] = core::to_string(s.model);
   j["seed"] = s.seed;
   j["policy_hash"] = s.policy_hash;
   j["result"] = to_string(s.result);
@@ -77,8 +78,9 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
 
 void print_text(std::ostream& out, const RunSummary& s) {
   out << std::fixed << std::setprecision(2);
-  out << "yard " << s.yard << ", demand " << s.demand << ", policy " << core::to_string(s.policy) << ", seed " << s.seed
-      << "\n";
+  out << "yard " << s.yard << ", demand " << s.demand << ", policy " << core::to_string(s.policy);
+  if (s.model != core::Model::yardmesh) out << " (model " << core::to_string(s.model) << ")";
+  out << ", seed " << s.seed << "\n";
   out << "  result              " << to_string(s.result);
   if (s.failure_tick >= 0) {
     out << " at tick " << s.failure_tick << " (" << core::seconds_from_ticks(s.failure_tick) / 3600.0

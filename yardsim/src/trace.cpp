@@ -54,11 +54,13 @@ std::string drain_gridlock_cause(core::Tick ticks) {
          " min after the window";
 }
 
-void TraceWriter::header(const core::Yard& yard, std::uint64_t seed, core::PolicyKind policy, std::uint32_t demand) {
+void TraceWriter::header(const core::Yard& yard, std::uint64_t seed, core::PolicyKind policy, core::Model model,
+                         std::uint32_t demand) {
   nlohmann::ordered_json j;
   j["type"] = "header";
   j["seed"] = seed;
   j["policy"] = core::to_string(policy);
+  j["model"] = core::to_string(model);
   j["demand"] = demand;
   j["tick_seconds"] = core::kTickSeconds;
   j["yard"] = yard_json(yard);

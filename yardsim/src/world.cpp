@@ -63,6 +63,7 @@ World::World(const core::Yard& yard, transport::Bus& bus, WorldConfig config, Tr
   summary_.yard = yard.name();
   summary_.demand = config.demand;
   summary_.policy = config.policy;
+  summary_.model = config.model;
   summary_.seed = config.seed;
   summary_.policy_hash = config.policy_hash;
   summary_.bottleneck = core::bottleneck_kind(yard);
@@ -76,7 +77,7 @@ World::~World() = default;
 core::RunConfig World::run_config() const {
   core::RunConfig c;
   c.run_id = config_.seed ^ (yard_.hash() * 31) ^ (static_cast<std::uint64_t>(config_.demand) << 48) ^
-             static_cast<std::uint64_t>(config_.policy);
+             static_cast<std::uint64_t>(config_.policy) ^ (static_cast<std::uint64_t>(config_.model) << 40);
   c.yard_name = yard_.name();
   c.yard_hash = yard_.hash();
   c.seed = config_.seed;
@@ -86,12 +87,13 @@ core::RunConfig World::run_config() const {
   c.vehicle_capacity = vehicle_capacity();
   c.paced = config_.paced;
   c.policy_hash = config_.policy_hash;
+  c.model = config_.model;
   return c;
 }
 
 void World::start() {
   bus_.publish(run_config());
-  if (trace_ != nullptr) trace_->header(yard_, config_.seed, config_.policy, config_.demand);
+  if (trace_ != nullptr) trace_->header(yard_, config_.seed, config_.policy, config_.model, config_.demand);
 }
 
 void World::begin_tick(core::Tick k) {

@@ -32,9 +32,10 @@ std::uint64_t station_bit(StationId s) {
 
 }  // namespace
 
-IsolatedView::IsolatedView(const Yard& yard, const Snapshot& snapshot)
+IsolatedView::IsolatedView(const Yard& yard, const Snapshot& snapshot, Model model)
     : yard_(yard),
       snapshot_(snapshot),
+      model_(model),
       vehicles_(vehicles_at_tick(yard, snapshot)),
       occupied_(static_cast<std::size_t>(yard.cell_count()), kNobody) {
   for (const auto& v : snapshot.vehicles) {
@@ -48,15 +49,21 @@ IsolatedView::IsolatedView(const Yard& yard, const Snapshot& snapshot)
   }
 }
 
+int IsolatedView::rank_from(int cell, int from_cell) const {
+  // Off the road (bay, outside): yields to every road vehicle.
+  if (from_cell < 0) return 5;
+  if (model_ == Model::paper && from_cell == yard_.index(yard_.entrance())) return -1;
+  const Cell target = yard_.cell(cell);
+  for (Direction d : kDirections) {
+    if (yard_.contains(step(target, d)) && yard_.index(step(target, d)) == from_cell) return right_of_way_rank(d);
+  }
+  return 5;
+}
+
 bool IsolatedView::may_enter(int cell, int from_cell, VehicleId self) const {
   if (on_cell(cell) != kNobody) return false;
   const Cell target = yard_.cell(cell);
-  int my_rank = 5;  // off the road (bay, outside): yields to every road vehicle
-  if (from_cell >= 0) {
-    for (Direction d : kDirections) {
-      if (yard_.contains(step(target, d)) && yard_.index(step(target, d)) == from_cell) my_rank = right_of_way_rank(d);
-    }
-  }
+  const int my_rank = rank_from(cell, from_cell);
   for (Direction d : kDirections) {
     const Cell side = step(target, d);
     if (!yard_.contains(side)) continue;
@@ -64,7 +71,7 @@ bool IsolatedView::may_enter(int cell, int from_cell, VehicleId self) const {
     const VehicleId other = on_cell(side_index);
     if (other == kNobody || other == self) continue;
     if (yard_.move(side_index, opposite(d)) != cell) continue;  // it cannot drive in here
-    if (right_of_way_rank(d) < my_rank) return false;
+    if (rank_from(cell, side_index) < my_rank) return false;
   }
   return true;
 }

@@ -262,7 +262,7 @@ class OrchestratedPlanner {
     enum class Progress : std::uint8_t { waiting, planning, done };
     std::vector<Progress> progress(order_.size(), Progress::waiting);
     std::vector<std::size_t> stack;
-    for (std::size_t root = 0; root < order_.size(); ++root) {
+    for (std::size_t root : planning_roots()) {
       if (progress[root] != Progress::waiting) continue;
       stack.push_back(root);
       while (!stack.empty()) {
@@ -282,6 +282,20 @@ class OrchestratedPlanner {
         stack.pop_back();
       }
     }
+  }
+
+  /// Positions in order_ in the order their paths are reserved: priority order, with the
+  /// arrivals (on the entrance cell, or heading the queue outside) first under entrance_first.
+  [[nodiscard]] std::vector<std::size_t> planning_roots() const {
+    std::vector<std::size_t> roots(order_.size());
+    for (std::size_t j = 0; j < roots.size(); ++j) roots[j] = j;
+    if (!config_.entrance_first) return roots;
+    const Cell entrance = yard_.entrance();
+    std::stable_partition(roots.begin(), roots.end(), [&](std::size_t j) {
+      const auto& v = vehicles_[order_[j].index];
+      return &v == head_ || (is_on_road(v) && v.cell == entrance);
+    });
+    return roots;
   }
 
   /// Every vehicle not planned: it stays where it is, its own agent deciding a stale one.

@@ -44,10 +44,32 @@ const char* to_string(PolicyKind policy) {
 }
 
 std::optional<PolicyKind> policy_from_string(const std::string& name) {
-  for (auto p : {PolicyKind::isolated, PolicyKind::orchestrated, PolicyKind::orchestrated_metered, PolicyKind::adaptive}) {
+  for (auto p :
+       {PolicyKind::isolated, PolicyKind::orchestrated, PolicyKind::orchestrated_metered, PolicyKind::adaptive}) {
     if (name == to_string(p)) return p;
   }
   return std::nullopt;
+}
+
+const char* to_string(Model model) {
+  switch (model) {
+    case Model::yardmesh:
+      return "yardmesh";
+    case Model::paper:
+      return "paper";
+  }
+  return "?";
+}
+
+std::optional<Model> model_from_string(const std::string& name) {
+  for (auto m : {Model::yardmesh, Model::paper}) {
+    if (name == to_string(m)) return m;
+  }
+  return std::nullopt;
+}
+
+bool model_defines(Model model, PolicyKind policy) {
+  return model == Model::yardmesh || policy == PolicyKind::isolated || policy == PolicyKind::orchestrated;
 }
 
 void canonicalize(Snapshot& s, const Yard& yard) {

@@ -485,6 +485,11 @@ std::string run_mismatch(const core::RunConfig& run, const core::Yard& yard, std
     add("yard: the run uses [" + run.yard_name + "] (hash " + std::to_string(run.yard_hash) + "), this process [" +
         yard.name() + "] (hash " + std::to_string(yard.hash()) + ")");
   }
+  if (!core::model_defines(run.model, run.policy) || core::to_string(run.model) == std::string("?") ||
+      core::to_string(run.policy) == std::string("?")) {
+    add("model and policy: the run uses model " + std::to_string(static_cast<int>(run.model)) + " with policy " +
+        std::to_string(static_cast<int>(run.policy)) + ", which this build does not define");
+  }
   if (policy && *policy != run.policy) {
     add(std::string("policy: the run uses [") + core::to_string(run.policy) + "], this process [" +
         core::to_string(*policy) + "]");

@@ -20,6 +20,7 @@ namespace yard::agent {
 struct PolicyOptions {
   core::PolicyKind policy = core::PolicyKind::orchestrated;
   core::OrchestratedConfig orchestrated;
+  core::Model model = core::Model::yardmesh;  ///< the run's (RunConfig::model)
 };
 
 class VehicleAgent {

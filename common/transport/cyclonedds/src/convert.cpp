@@ -43,6 +43,7 @@ yard_RunConfig to_c(const core::RunConfig& in) {
   out.vehicle_capacity = in.vehicle_capacity;
   out.paced = in.paced;
   out.policy_hash = in.policy_hash;
+  out.model = static_cast<std::uint8_t>(in.model);
   return out;
 }
 
@@ -58,6 +59,7 @@ core::RunConfig from_c(const yard_RunConfig& in) {
   out.vehicle_capacity = in.vehicle_capacity;
   out.paced = in.paced;
   out.policy_hash = in.policy_hash;
+  out.model = static_cast<core::Model>(in.model);
   return out;
 }
 

@@ -46,6 +46,7 @@ std::vector<core::Occupant> occupants(const std::vector<::yard::Occupant>& in) {
   out.vehicle_capacity(in.vehicle_capacity);
   out.paced(in.paced);
   out.policy_hash(in.policy_hash);
+  out.model(static_cast<std::uint8_t>(in.model));
   return out;
 }
 
@@ -61,6 +62,7 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.vehicle_capacity = in.vehicle_capacity();
   out.paced = in.paced();
   out.policy_hash = in.policy_hash();
+  out.model = static_cast<core::Model>(in.model());
   return out;
 }
 

@@ -39,9 +39,10 @@ struct ExperimentOptions {
   std::vector<ExperimentCell> yards;  ///< default: the paper's three presets and demands
   std::vector<core::PolicyKind> policies{core::PolicyKind::isolated, core::PolicyKind::orchestrated,
                                          core::PolicyKind::orchestrated_metered, core::PolicyKind::adaptive};
-  std::uint32_t seeds = 30;             ///< seeds 1..seeds
-  core::OrchestratedConfig parameters;  ///< policy parameters of every run (--policy-file)
-  TaskTimeChoices task_times;           ///< the world's task time choices of every run
+  core::Model model = core::Model::yardmesh;  ///< of every run
+  std::uint32_t seeds = 30;                   ///< seeds 1..seeds
+  core::OrchestratedConfig parameters;        ///< policy parameters of every run (--policy-file)
+  TaskTimeChoices task_times;                 ///< the world's task time choices of every run
   unsigned jobs = 2;
   bool plots = true;
   bool quiet = false;

@@ -21,6 +21,7 @@ struct RunSummary {
   std::string yard;
   std::uint32_t demand = 0;
   core::PolicyKind policy = core::PolicyKind::orchestrated;
+  core::Model model = core::Model::yardmesh;
   std::uint64_t seed = 0;
   std::uint64_t policy_hash = 0;  ///< digest of the policy parameters (RunConfig::policy_hash)
   RunResult result = RunResult::completed;

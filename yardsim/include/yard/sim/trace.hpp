@@ -25,7 +25,8 @@ std::string drain_gridlock_cause(core::Tick ticks);
 class TraceWriter {
  public:
   explicit TraceWriter(std::ostream& out) : out_(out) {}
-  void header(const core::Yard& yard, std::uint64_t seed, core::PolicyKind policy, std::uint32_t demand);
+  void header(const core::Yard& yard, std::uint64_t seed, core::PolicyKind policy, core::Model model,
+              std::uint32_t demand);
   void vehicle(const core::Yard& yard, core::Tick t, const core::VehicleState& state);
   void task(const core::Yard& yard, core::Tick t, core::VehicleId vehicle, core::StationId station, bool start);
   void end(const RunSummary& summary);

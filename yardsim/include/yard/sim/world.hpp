@@ -39,6 +39,7 @@ void check_task_times(const TaskTimeChoices& choices);
 struct WorldConfig {
   std::uint32_t demand = 60;  ///< expected arrivals in the window (rate demand / 5 h)
   core::PolicyKind policy = core::PolicyKind::orchestrated;
+  core::Model model = core::Model::yardmesh;  ///< stated in RunConfig; every participant follows it
   std::uint64_t seed = 1;
   bool drain = true;  ///< after the window, run until every vehicle has left
   core::Tick window_ticks = core::kWindowTicks;

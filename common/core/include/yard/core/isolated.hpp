@@ -4,7 +4,8 @@
 /// on this lap, asks at the gate, and enters or drives on; when every needed station was
 /// full it heads for parking and retries after the dwell. It senses only the cells next to
 /// it: it moves into a cell only if that cell was empty and no vehicle with right of way
-/// could enter it too.
+/// could enter it too. Right of way goes by the side a vehicle comes from; under
+/// Model::paper a vehicle leaving the entrance cell has it before everyone.
 
 #include <vector>
 
@@ -16,7 +17,7 @@ namespace yard::core {
 /// vehicle decided from that snapshot. Immutable after construction.
 class IsolatedView {
  public:
-  IsolatedView(const Yard& yard, const Snapshot& snapshot);
+  IsolatedView(const Yard& yard, const Snapshot& snapshot, Model model = Model::yardmesh);
   /// State of `vehicle` at snapshot.tick. Throws std::out_of_range if it is not present.
   [[nodiscard]] VehicleState decide(VehicleId vehicle) const;
   [[nodiscard]] const std::vector<VehicleState>& vehicles() const { return vehicles_; }
@@ -24,6 +25,7 @@ class IsolatedView {
  private:
   [[nodiscard]] VehicleId on_cell(int index) const { return occupied_[static_cast<std::size_t>(index)]; }
   [[nodiscard]] bool may_enter(int cell, int from_cell, VehicleId self) const;
+  [[nodiscard]] int rank_from(int cell, int from_cell) const;
   [[nodiscard]] StationId choose_target(const VehicleState& v, int from_cell) const;
   [[nodiscard]] int next_hop(int from_cell, StationId target) const;
   [[nodiscard]] VehicleState drive(VehicleState v) const;
@@ -31,6 +33,7 @@ class IsolatedView {
 
   const Yard& yard_;
   const Snapshot& snapshot_;
+  const Model model_;
   std::vector<VehicleState> vehicles_;
   std::vector<VehicleId> occupied_;  // road cell -> vehicle there at tick-1
 };

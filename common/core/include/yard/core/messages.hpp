@@ -46,6 +46,21 @@ enum class PolicyKind : std::uint8_t {
 const char* to_string(PolicyKind policy);
 std::optional<PolicyKind> policy_from_string(const std::string& name);
 
+/// How the yard itself behaves where the paper leaves a choice (docs/model.md, "The two
+/// models"). Every participant of a run follows the model its RunConfig names.
+enum class Model : std::uint8_t {
+  /// The default: vehicles entering from outside yield to circulating traffic.
+  yardmesh = 0,
+  /// The paper read literally: arrivals enter at their arrival tick whenever the entrance
+  /// cell is free, and circulating traffic yields to them. Defined for the paper's two
+  /// policies, isolated and orchestrated.
+  paper = 1,
+};
+const char* to_string(Model model);
+std::optional<Model> model_from_string(const std::string& name);
+/// True if `policy` is defined under `model` (paper: isolated and orchestrated only).
+bool model_defines(Model model, PolicyKind policy);
+
 /// Published by yardsim: vehicle `vehicle` arrives outside the entrance at `tick`.
 /// The world draws every random attribute so that agents never draw anything themselves.
 struct Arrival {
@@ -181,6 +196,7 @@ struct RunConfig {
   /// Digest of the policy parameters every planner of the run uses (core::parameters_hash):
   /// a process started with other parameters refuses to join.
   std::uint64_t policy_hash = 0;
+  Model model = Model::yardmesh;
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 
