@@ -15,7 +15,7 @@ bool plans_jointly(core::PolicyKind policy) {
 core::OrchestratedConfig planner_config(const PolicyOptions& options) {
   core::OrchestratedConfig config = options.orchestrated;
   config.meter_entrance = options.policy == core::PolicyKind::orchestrated_metered;
-  config.entrance_first = options.model == core::Model::paper;
+  config.model = options.model;
   return config;
 }
 

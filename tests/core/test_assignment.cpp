@@ -94,6 +94,31 @@ TEST_CASE("assignment steps 1-4", "[core][assignment]") {
     CHECK(out[0].target == park);
     CHECK(out[1].target == inspect);
   }
+  SECTION("read literally, a newcomer with a higher score takes the place of a vehicle driving there") {
+    used[inspect] = 1;
+    auto newcomer = on_road(yard, 1, Cell{3, 2}, task_bit(StationKind::inspection));
+    auto holder = on_road(yard, 2, Cell{9, 4}, task_bit(StationKind::inspection));
+    holder.previous = inspect;
+    auto out = assign_stations_literally(yard, {newcomer, holder}, used);
+    CHECK(out[0].target == inspect);
+    CHECK(out[1].target == park);
+    CHECK(used[inspect] == 2);
+    CHECK(used[park] == 1);
+  }
+  SECTION("read literally, a vehicle at its gate keeps its station, and one keeps a previous station with room") {
+    used[inspect] = 2;  // the committed one among them
+    auto at_gate = on_road(yard, 3, Cell{4, 2}, task_bit(StationKind::inspection));
+    at_gate.previous = inspect;
+    at_gate.committed = true;
+    auto keeper = on_road(yard, 4, Cell{6, 2}, kAllTasks);
+    keeper.previous = charge1;
+    auto newcomer = on_road(yard, 5, Cell{3, 2}, task_bit(StationKind::inspection));
+    auto out = assign_stations_literally(yard, {at_gate, keeper, newcomer}, used);
+    CHECK(out[0].target == inspect);
+    CHECK(out[1].target == charge1);
+    CHECK(out[2].target == park);
+    CHECK(used[inspect] == 2);
+  }
   SECTION("a vehicle parked with nowhere to go stays parked without taking a second place") {
     used[park] = 2;
     used[inspect] = 2;

@@ -125,7 +125,7 @@ TEST_CASE("planned vehicles never share a cell", "[core][orchestrated]") {
   }
 }
 
-TEST_CASE("entrance_first reserves the arrival's path before circulating traffic of higher priority",
+TEST_CASE("model paper reserves the arrival's path before circulating traffic of higher priority",
           "[core][orchestrated]") {
   // Small preset: the entrance (0,5) merges east into the northbound column at (1,5).
   const Yard yard = yard::test::preset("small");
@@ -141,7 +141,7 @@ TEST_CASE("entrance_first reserves the arrival's path before circulating traffic
   CHECK(state_of(by_priority, 2).priority_micro > state_of(by_priority, 1).priority_micro);
   CHECK(state_of(by_priority, 2).cell == Cell{1, 5});
   CHECK(state_of(by_priority, 1).cell == yard.entrance());
-  config.entrance_first = true;
+  config.model = Model::paper;
   const TickPlan arrivals_first = plan_tick(yard, config, s);
   CHECK(state_of(arrivals_first, 1).cell == Cell{1, 5});
   CHECK(state_of(arrivals_first, 2).cell == Cell{1, 6});

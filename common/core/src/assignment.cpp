@@ -115,4 +115,40 @@ std::vector<Assignment> assign_stations(const Yard& yard, const std::vector<Assi
   return out;
 }
 
+std::vector<Assignment> assign_stations_literally(const Yard& yard,
+                                                  const std::vector<AssignmentRequest>& in_priority_order,
+                                                  std::vector<int>& used) {
+  std::vector<Assignment> out(in_priority_order.size());
+  for (std::size_t i = 0; i < in_priority_order.size(); ++i) {
+    const auto& r = in_priority_order[i];
+    out[i].vehicle = r.vehicle;
+    if (r.committed) {
+      out[i].target = r.previous;  // already counted
+      continue;
+    }
+    if (r.remaining == 0 && !r.failed_inspection) {
+      out[i].target = kToExit;
+      continue;
+    }
+    if (!r.failed_inspection) {
+      const auto kinds = eligible_kinds(r.remaining);
+      StationId s = kNoStation;
+      if (r.previous < yard.stations().size() &&
+          std::find(kinds.begin(), kinds.end(), yard.station(r.previous).kind) != kinds.end() &&
+          has_room(yard, used, r.previous)) {
+        s = r.previous;  // step 1
+      } else {
+        s = nearest_with_room(yard, r, kinds, used);  // steps 2-3
+      }
+      if (s != kNoStation) {
+        out[i].target = s;
+        ++used[s];
+        continue;
+      }
+    }
+    out[i].target = park(yard, r, used);  // step 4
+  }
+  return out;
+}
+
 }  // namespace yard::core

@@ -50,7 +50,8 @@ class OrchestratedPlanner {
       return std::move(result_);
     }
     order_by_priority();
-    assignments_ = assign_stations(yard_, requests(), used_);
+    assignments_ = config_.model == Model::paper ? assign_stations_literally(yard_, requests(), used_)
+                                                 : assign_stations(yard_, requests(), used_);
     count_gate_room();
     scratch_.prepare(yard_, config_.horizon);
     reserve_the_road();
@@ -285,11 +286,11 @@ class OrchestratedPlanner {
   }
 
   /// Positions in order_ in the order their paths are reserved: priority order, with the
-  /// arrivals (on the entrance cell, or heading the queue outside) first under entrance_first.
+  /// arrivals (on the entrance cell, or heading the queue outside) first under Model::paper.
   [[nodiscard]] std::vector<std::size_t> planning_roots() const {
     std::vector<std::size_t> roots(order_.size());
     for (std::size_t j = 0; j < roots.size(); ++j) roots[j] = j;
-    if (!config_.entrance_first) return roots;
+    if (config_.model != Model::paper) return roots;
     const Cell entrance = yard_.entrance();
     std::stable_partition(roots.begin(), roots.end(), [&](std::size_t j) {
       const auto& v = vehicles_[order_[j].index];

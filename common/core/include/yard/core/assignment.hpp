@@ -39,4 +39,13 @@ StationId nearest_station_with_room(const Yard& yard, int from_cell, const std::
 std::vector<Assignment> assign_stations(const Yard& yard, const std::vector<AssignmentRequest>& in_priority_order,
                                         std::vector<int>& used);
 
+/// Steps 1-4 read literally (Model::paper): each vehicle in turn, highest priority first,
+/// keeps its previous task station if it still has room after the vehicles before it, else
+/// takes the nearest eligible station with room, else parking. So a newcomer with a higher
+/// score may take the place of a vehicle already driving there. Vehicles admitted or asking
+/// at a gate (`committed`) keep their station. `used` as for assign_stations.
+std::vector<Assignment> assign_stations_literally(const Yard& yard,
+                                                  const std::vector<AssignmentRequest>& in_priority_order,
+                                                  std::vector<int>& used);
+
 }  // namespace yard::core

@@ -31,15 +31,16 @@ struct OrchestratedConfig {
   /// for every vehicle in the yard that has tasks left and is not parked; else it waits
   /// outside. So a vehicle finishing a task can always fall back on parking.
   bool meter_entrance = false;
-  /// Model paper (core::Model): paths are reserved first for the vehicle on the entrance
-  /// cell and the head of the queue outside, so that circulating traffic yields to arrivals;
-  /// stations are still assigned in priority order.
-  bool entrance_first = false;
+  /// The run's model (RunConfig::model). Under Model::paper, stations are assigned by steps
+  /// 1-4 read literally (assign_stations_literally), and paths are reserved first for the
+  /// vehicle on the entrance cell and the head of the queue outside, so that circulating
+  /// traffic yields to arrivals.
+  Model model = Model::yardmesh;
   AdmissionLimits admission;  ///< policy adaptive only
 };
 
 /// Digest of the parameters a policy file sets (weights, horizon, wait slack, admission
-/// limits that are on; not meter_entrance or entrance_first, which the policy and the model decide): every planner of a
+/// limits that are on; not meter_entrance or model, which the policy and RunConfig decide): every planner of a
 /// run must use the same. Limits that are off leave the digest as it was before they existed.
 std::uint64_t parameters_hash(const OrchestratedConfig& config);
 
