@@ -224,8 +224,8 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
     set_tests_properties("secure: ${secure_case}" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600
       LABELS "transport;processes;secure")
   endforeach()
-  # Beside secure: intruders-cyclonedds (ctest -j2), the Fast DDS intruders case failed twice
-  # in 6 runs (it passed 6 of 6 alone; its monitor missed one host, docs/vendor-issues.md).
+  # Four secured yards and their intruders on 2 cores at once; in the full set to keep CI short
+  # (secure: equal-fastdds and rejoin-fastdds start secured Fast DDS yards in CI).
   set_tests_properties("secure: intruders-fastdds" PROPERTIES LABELS "transport;processes;secure;full")
 endif()
 

@@ -32,12 +32,15 @@ void Rogue::listen() {
     if (!joined_ || sender != world_ || t.run_id != run_.run_id) continue;
     newest_ = std::max(newest_, t.tick);
     over_ = over_ || t.final_tick;
+    expected_states_[t.tick] = t.vehicles_expected - std::min<std::size_t>(t.stale.size(), t.vehicles_expected);
   }
   std::vector<transport::Received<core::VehicleState>> states;
   bus_.receive(states);
   for (auto& [s, sender] : states) {
     if (s.plan_hash == kForged) self_ = sender;
-    if (s.run_id != run_.run_id || s.tick > newest_ || s.plan_hash == kForged) continue;
+    if (s.run_id != run_.run_id || s.plan_hash == kForged) continue;
+    states_heard_[s.tick].insert(s.vehicle);
+    if (s.tick > newest_) continue;
     auto& latest = latest_[s.vehicle];
     if (s.tick >= latest.tick) latest = std::move(s);
   }
@@ -58,6 +61,9 @@ void Rogue::listen() {
       ++heard_[transport::kTopic<std::decay_t<decltype(r.sample)>>.name];
     }
   };
+  // Only the last few ticks are ever compared.
+  expected_states_.erase(expected_states_.begin(), expected_states_.lower_bound(newest_ - 8));
+  states_heard_.erase(states_heard_.begin(), states_heard_.lower_bound(newest_ - 8));
   heard(configs);
   heard(ticks);
   heard(states);
@@ -67,6 +73,13 @@ void Rogue::listen() {
   heard(st);
   heard(p);
   senders_.erase(self_);
+}
+
+bool Rogue::hears_less_than_run() const {
+  const auto expected = expected_states_.find(newest_);
+  if (expected == expected_states_.end() || newest_ < 1) return false;
+  const auto heard = states_heard_.find(newest_ - 1);
+  return (heard == states_heard_.end() ? 0 : heard->second.size()) < expected->second;
 }
 
 void Rogue::attack_blind(core::Tick k, transport::Role role) {

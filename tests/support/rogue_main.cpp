@@ -13,6 +13,7 @@
 #include "rogue.hpp"
 #include "yard/config/yard_file.hpp"
 #include "yard/process/participant.hpp"
+#include "yard/transport/lockstep.hpp"
 
 namespace {
 
@@ -85,9 +86,12 @@ int main(int argc, char** argv) {
     auto last_progress = Clock::now();
     yard::core::Tick attacked = -1;
     std::uint64_t rounds = 0;
+    yard::transport::DiscoveryWatch watch;
     while (!rogue.run_over()) {
       const auto before = rogue.newest_tick();
       rogue.listen();
+      // As yard-view does: a listener some participant never matched joins again.
+      if (listen_only && watch.check_heard(*bus, rogue.hears_less_than_run())) log->warn("{}", watch.note());
       const auto now = Clock::now();
       if (rogue.newest_tick() != before) last_progress = now;
       if (rogue.newest_tick() < 0 && now > joined_by) throw std::runtime_error("no run seen on the bus");

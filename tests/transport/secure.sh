@@ -8,7 +8,8 @@
 #                       certified by another CA forge samples for 20 s and hear nobody; one with
 #                       an expired certificate and a certified vehicle host that opens the
 #                       world's writers are refused; the monitor identity reads the run to its
-#                       end from every participant and is refused writers. The trace equals in-process and no participant
+#                       end from every participant (joining again if some participant never
+#                       matched it) and is refused writers. The trace equals in-process and no participant
 #                       dropped a single sample (none of the forgeries arrived).
 #   mixed               a secured yard over both vendors is refused at start, saying why; a
 #                       Fast DDS host started by hand beside a Cyclone DDS world makes both give
@@ -115,6 +116,7 @@ case $case_name in
     refused host-as-world "cannot create the writer of RunConfig" $host_as_world
     refused monitor-writes "cannot create the writer of RunConfig" $monitor_writes
     wait $monitor || { cat "$dir/monitor.err"; exit 1; }
+    grep -h "joined the domain again" "$dir/monitor.err" || true
     python3 - "$dir/monitor.json" "$dir/in.jsonl" <<'PY'
 import json, sys
 seen = json.load(open(sys.argv[1]))

@@ -234,6 +234,21 @@ TEST_CASE("a participant matched by fewer than another one reports rejoins; one 
   CHECK(behind.rejoined == 1);
 }
 
+TEST_CASE("a reader that keeps hearing less of the run than it announces rejoins; a moment short does not",
+          "[transport][lockstep]") {
+  LonelyBus monitor;  // reads only: no writers of its own, and matched by the run
+  monitor.readers = 0;
+  monitor.writers = 3;
+  transport::DiscoveryWatch watch(kLonely);
+  CHECK_FALSE(watch.check_heard(monitor, true, t0));
+  CHECK_FALSE(watch.check_heard(monitor, false, t0 + kLonely / 2));  // the states came in after all
+  CHECK_FALSE(watch.check_heard(monitor, true, t0 + kLonely));
+  CHECK_FALSE(watch.check_heard(monitor, true, t0 + 2 * kLonely - std::chrono::milliseconds(1)));
+  CHECK(watch.check_heard(monitor, true, t0 + 2 * kLonely));
+  CHECK(watch.note().find("fell short of what the run announced") != std::string::npos);
+  CHECK(monitor.rejoined == 1);
+}
+
 TEST_CASE("a process refuses a run whose model or policy it does not define, or that differs from its own",
           "[transport][lockstep]") {
   const core::Yard yard = test::corridor_yard();

@@ -25,7 +25,8 @@ RunInfo run_info(const core::RunConfig& run) {
 }  // namespace
 
 LiveFeed::LiveFeed(transport::Bus& bus, const transport::Received<core::RunConfig>& run, core::Yard yard)
-    : run_(run.sample),
+    : bus_(bus),
+      run_(run.sample),
       timeline_(std::make_unique<Timeline>(std::move(yard), run_info(run.sample))),
       inbox_(bus, timeline_->yard()) {
   inbox_.join(run);
@@ -110,13 +111,15 @@ bool LiveFeed::poll() {
   while (next_ < newest_tick_ && complete(next_)) {
     // Only the newest tick's paths are shown: those of the ticks before it in this batch
     // would be replaced at once.
-    if (!has_every_state(next_)) ++incomplete_ticks_;
+    last_recorded_incomplete_ = !has_every_state(next_);
+    if (last_recorded_incomplete_) ++incomplete_ticks_;
     record(next_, next_ + 1 == newest_tick_ || !complete(next_ + 1));
     inbox_.forget_before(next_);
     opened_.erase(next_);
     ++next_;
   }
   if (final_tick_ && next_ >= *final_tick_) finish(*final_tick_ - 1);
+  if (!over_ && watch_.check_heard(bus_, last_recorded_incomplete_) && on_rejoin) on_rejoin(watch_.note());
   return over_;
 }
 

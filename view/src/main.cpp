@@ -236,6 +236,7 @@ int live(ViewArgs& a, StopSignals& signals, spdlog::logger& log) {
   }
   view::LiveFeed feed(*bus, run, std::move(yard));
   feed.on_rejection = [&log](const std::string& line) { log.warn("{}", line); };
+  feed.on_rejoin = [&log](const std::string& line) { log.warn("{}", line); };
   std::atomic<bool> done{false};
   std::thread reader([&] { follow(feed, a, done, log); });
   int status = 1;

@@ -440,7 +440,20 @@ bool DiscoveryWatch::check(Bus& bus, std::size_t reported, Clock::time_point now
   // writers (0).
   const bool alone = readers <= 1 && bus.matched_writers() == 0;
   const bool behind = reported > readers;
-  if (!alone && !behind) {
+  std::optional<Shortfall> shortfall;
+  if (alone)
+    shortfall = Shortfall::alone;
+  else if (behind)
+    shortfall = Shortfall::behind;
+  return rejoin_if_short_for_long(bus, shortfall, now);
+}
+
+bool DiscoveryWatch::check_heard(Bus& bus, bool short_of_run, Clock::time_point now) {
+  return rejoin_if_short_for_long(bus, short_of_run ? std::optional(Shortfall::unheard) : std::nullopt, now);
+}
+
+bool DiscoveryWatch::rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall> shortfall, Clock::time_point now) {
+  if (!shortfall) {
     short_since_.reset();
     return false;
   }
@@ -448,16 +461,17 @@ bool DiscoveryWatch::check(Bus& bus, std::size_t reported, Clock::time_point now
   if (now - *short_since_ < after_) return false;
   short_since_ = now;
   if (!bus.rejoin()) return false;
-  alone_ = alone;
+  last_ = *shortfall;
   ++rejoins_;
   return true;
 }
 
 std::string DiscoveryWatch::note() const {
-  return std::string(alone_ ? "no other participant had matched this one"
-                            : "another participant had matched more readers than this one") +
-         " for " + std::to_string(after_.count() / 1000) + " s: joined the domain again (" + std::to_string(rejoins_) +
-         (rejoins_ == 1 ? " time)" : " times)");
+  const char* why = last_ == Shortfall::alone    ? "no other participant had matched this one"
+                    : last_ == Shortfall::behind ? "another participant had matched more readers than this one"
+                                                 : "what this participant heard fell short of what the run announced";
+  return std::string(why) + " for " + std::to_string(after_.count() / 1000) + " s: joined the domain again (" +
+         std::to_string(rejoins_) + (rejoins_ == 1 ? " time)" : " times)");
 }
 
 Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout,

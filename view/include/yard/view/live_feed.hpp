@@ -29,6 +29,10 @@ class LiveFeed {
   static constexpr std::chrono::milliseconds kPollInterval{50};
   /// Samples dropped by validation, for the log.
   std::function<void(const std::string&)> on_rejection;
+  /// Where a rejoin of the bus is reported: when the ticks it records keep lacking states
+  /// (some participant has not matched the view), it joins the domain again
+  /// (transport::DiscoveryWatch::check_heard).
+  std::function<void(const std::string&)> on_rejoin;
 
   /// A tick counts as complete once the next Tick is here with the states it expects, or this
   /// long after the next Tick reached the view (a straggler's state is then no longer waited for).
@@ -44,6 +48,9 @@ class LiveFeed {
   void record(core::Tick k, bool keep_paths);
   void finish(core::Tick end);
 
+  transport::Bus& bus_;
+  transport::DiscoveryWatch watch_;
+  bool last_recorded_incomplete_ = false;
   core::RunConfig run_;
   std::unique_ptr<Timeline> timeline_;
   transport::LockstepInbox inbox_;  // checks against timeline_'s yard, so comes after it

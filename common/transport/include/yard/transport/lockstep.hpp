@@ -132,7 +132,10 @@ class LockstepInbox {
 /// - alone: no reader but its own matched to its writers, and no writer matched on some
 ///   topic it reads;
 /// - behind: another participant reports (ParticipantStatus) more readers matched than this
-///   one has, so a participant that is there has not matched this one.
+///   one has, so a participant that is there has not matched this one;
+/// - unheard (check_heard, for a participant that only reads, such as a monitor, during the
+///   run): what it hears of the run falls short of what the run announces, e.g. ticks whose
+///   vehicle states never all arrive because some host has not matched it.
 /// Fast DDS 2.9's secure discovery can leave a participant either way for good
 /// (docs/vendor-issues.md); a participant still starting up is never short for as long.
 class DiscoveryWatch {
@@ -145,15 +148,21 @@ class DiscoveryWatch {
   /// for none heard, and for a participant with no writers); true when it rejoined `bus`
   /// just now. `now` for tests.
   bool check(Bus& bus, std::size_t reported, Clock::time_point now = Clock::now());
+  /// Call while reading a run, with whether what this participant heard falls short of what
+  /// the run announced; true when it rejoined `bus` just now.
+  bool check_heard(Bus& bus, bool short_of_run, Clock::time_point now = Clock::now());
   /// How many times it rejoined.
   [[nodiscard]] int rejoins() const { return rejoins_; }
   /// One line for the log on the last rejoin.
   [[nodiscard]] std::string note() const;
 
  private:
+  enum class Shortfall : std::uint8_t { alone, behind, unheard };
+  bool rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall> shortfall, Clock::time_point now);
+
   std::chrono::milliseconds after_;
   std::optional<Clock::time_point> short_since_;
-  bool alone_ = false;  ///< how it was short when it last rejoined
+  Shortfall last_ = Shortfall::alone;  ///< how it was short when it last rejoined
   int rejoins_ = 0;
 };
 
