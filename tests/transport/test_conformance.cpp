@@ -79,6 +79,24 @@ TEST_CASE("every topic and every field arrive intact, both ways", "[transport]")
   exchange_every_topic(*b, *a, 200);
 }
 
+TEST_CASE("what a participant wrote before it settled reaches a reader after it left", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  REQUIRE(test::match_event_topics(*a, *b));
+  constexpr core::Tick kTicks = 40;  // within the event topics' history (64): b reads only at the end
+  for (core::Tick t = 0; t < kTicks; ++t) a->publish(test::sample_tick(t));
+  CHECK(a->settle(std::chrono::seconds(10)));
+  a.reset();  // the writer's participant is gone; the reader must not need it any more
+  std::vector<core::TickMessage> ticks;
+  std::set<core::Tick> seen;
+  CHECK(receive_until<core::TickMessage>(*b, ticks, [&](const auto& xs) {
+    for (const auto& t : xs) seen.insert(t.tick);
+    return seen.size() == static_cast<std::size_t>(kTicks);
+  }));
+  CHECK(seen.size() == static_cast<std::size_t>(kTicks));
+}
+
 TEST_CASE("keyed instances: hundreds of vehicles, none dropped", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);

@@ -120,6 +120,8 @@ class RunLoop {
       }
       peers_.wait(std::chrono::milliseconds(1));
     }
+    // Monitors do not answer: give them the final Tick before this participant goes.
+    (void)world_.settle(std::chrono::seconds(2));
   }
 
   /// Every peer should see the end, or it would wait for a tick that never comes; a lost

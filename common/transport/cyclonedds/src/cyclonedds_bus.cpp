@@ -221,6 +221,18 @@ class CycloneBus final : public Bus {
 
   void flush() override { flush_writes(); }
 
+  bool settle(std::chrono::milliseconds timeout) override {
+    flush_writes();
+    const dds_time_t deadline = dds_time() + DDS_MSECS(timeout.count());
+    bool all = true;
+    for (const Endpoint* e :
+         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+      if (e->writer <= 0) continue;
+      all = dds_wait_for_acks(e->writer, std::max<dds_duration_t>(0, deadline - dds_time())) == DDS_RETCODE_OK && all;
+    }
+    return all;
+  }
+
   bool wait(std::chrono::milliseconds timeout) override {
     // A participant sends what it holds back before it waits for anyone's answer.
     flush_writes();

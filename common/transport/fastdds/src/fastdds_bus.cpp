@@ -150,6 +150,19 @@ class FastBus final : public Bus {
     return true;
   }
 
+  bool settle(std::chrono::milliseconds timeout) override {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    bool all = true;
+    for (dds::DataWriter* w : writers_) {
+      const auto left = std::max(std::chrono::nanoseconds(0), deadline - std::chrono::steady_clock::now());
+      const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(left);
+      const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(seconds.count()),
+                                                static_cast<std::uint32_t>((left - seconds).count()));
+      all = w->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK && all;
+    }
+    return all;
+  }
+
   void publish(const core::RunConfig& s) override {
     check_bounds(s);
     write(run_config_, fastdds::to_dds(s));

@@ -126,6 +126,10 @@ class World {
   /// Publishes RunConfig, the events and the Tick last sent (by begin_tick or finish) again,
   /// for a participant that lost one; copies are idempotent.
   void resend();
+  /// Waits up to `timeout` for every reader to acknowledge the world's samples (Bus::settle),
+  /// so that a reader nobody waits for, such as yard-view, gets the final Tick before the
+  /// world leaves; false if some reader had not by then.
+  bool settle(std::chrono::milliseconds timeout) { return bus_.settle(timeout); }
   /// True once every host has acknowledged the last Tick sent (after finish: the end).
   bool all_finished();
   [[nodiscard]] const RunSummary& summary() const { return summary_; }

@@ -109,13 +109,24 @@ class Bus {
   /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
   virtual bool wait(std::chrono::milliseconds timeout) = 0;
 
-  /// Leaves the domain and joins it again as a new participant (a new GUID) with the same
-  /// role, topics, profile and identity; samples not yet taken and those written so far are
-  /// dropped. Meant for a participant that no other one has heard (see rejoin_if_alone):
-  /// Fast DDS 2.9's secure discovery can leave a participant authenticated with nobody, for
-  /// good (docs/vendor-issues.md). False, with nothing done, where the backend never needs it.
-  /// Not thread-safe: no other call may run on this bus meanwhile.
+  /// Leaves the domain and joins it again as a new participant with the same role, topics,
+  /// profile and identity (and, where the backend does it, the same GUID); samples not yet
+  /// taken and those written so far are dropped. Meant for a participant that discovery left
+  /// short (DiscoveryWatch): Fast DDS 2.9's secure discovery can leave a participant
+  /// unauthenticated with some or all others for good (docs/vendor-issues.md). False, with
+  /// nothing done, where the backend never needs it. Not thread-safe: no other call may run
+  /// on this bus meanwhile.
   virtual bool rejoin() { return false; }
+
+  /// Waits up to `timeout` for every reader matched to this participant's writers to
+  /// acknowledge what it wrote; false if some had not by then. For a participant about to
+  /// leave whose last samples matter to readers nobody waits for (a monitor reading the final
+  /// Tick): a backend may drop what is unacknowledged when its participant is deleted. True at
+  /// once where nothing is ever lost so (inproc).
+  virtual bool settle(std::chrono::milliseconds timeout) {
+    (void)timeout;
+    return true;
+  }
 
   /// Transport name as the registry knows it ("inproc", ...).
   [[nodiscard]] virtual std::string transport() const = 0;
