@@ -46,7 +46,8 @@ std::string stranded_cause(const core::Yard& yard, const core::VehicleState& sta
 }
 
 std::string road_gridlock_cause(core::Tick ticks) {
-  return "no vehicle on the road moved for " + std::to_string(core::seconds_from_ticks(ticks) / 60.0) + " min";
+  return "no vehicle on the road moved for " + std::to_string(std::lround(core::seconds_from_ticks(ticks) / 60.0)) +
+         " min";
 }
 
 std::string drain_gridlock_cause(core::Tick ticks) {
