@@ -3,6 +3,7 @@ add_library(yard_transport STATIC
   src/bounds.cpp
   src/fault_bus.cpp
   src/inproc_bus.cpp
+  src/joining.cpp
   src/lockstep.cpp
   src/registry.cpp
   src/security.cpp

@@ -1,0 +1,89 @@
+// Joining a run: DiscoveryWatch (rejoining a participant that discovery left short),
+// waiting for RunConfig, and what differs between a run and this process.
+#include <string>
+
+#include "yard/transport/lockstep.hpp"
+
+namespace yard::transport {
+
+bool DiscoveryWatch::check(Bus& bus, std::size_t reported, Clock::time_point now) {
+  const std::size_t readers = bus.matched_readers();
+  // A participant's writers always match its own readers, so 1 is alone; a monitor has no
+  // writers (0).
+  const bool alone = readers <= 1 && bus.matched_writers() == 0;
+  const bool behind = reported > readers;
+  std::optional<Shortfall> shortfall;
+  if (alone)
+    shortfall = Shortfall::alone;
+  else if (behind)
+    shortfall = Shortfall::behind;
+  return rejoin_if_short_for_long(bus, shortfall, now);
+}
+
+bool DiscoveryWatch::check_heard(Bus& bus, bool short_of_run, Clock::time_point now) {
+  return rejoin_if_short_for_long(bus, short_of_run ? std::optional(Shortfall::unheard) : std::nullopt, now);
+}
+
+bool DiscoveryWatch::rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall> shortfall, Clock::time_point now) {
+  if (!shortfall) {
+    short_since_.reset();
+    return false;
+  }
+  if (!short_since_) short_since_ = now;
+  if (now - *short_since_ < after_) return false;
+  short_since_ = now;
+  if (!bus.rejoin()) return false;
+  last_ = *shortfall;
+  ++rejoins_;
+  return true;
+}
+
+std::string DiscoveryWatch::note() const {
+  const char* why = last_ == Shortfall::alone    ? "no other participant had matched this one"
+                    : last_ == Shortfall::behind ? "another participant had matched more readers than this one"
+                                                 : "what this participant heard fell short of what the run announced";
+  return std::string(why) + " for " + std::to_string(after_.count() / 1000) + " s: joined the domain again (" +
+         std::to_string(rejoins_) + (rejoins_ == 1 ? " time)" : " times)");
+}
+
+Received<core::RunConfig> await_run_config(Bus& bus, std::chrono::milliseconds timeout,
+                                           const std::function<void(const std::string&)>& on_rejoin) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::vector<Received<core::RunConfig>> configs;
+  DiscoveryWatch watch;
+  while (true) {
+    bus.receive(configs);
+    if (!configs.empty()) return configs.back();
+    if (watch.check(bus, 0) && on_rejoin) on_rejoin(watch.note());
+    if (std::chrono::steady_clock::now() >= deadline) {
+      throw std::runtime_error("no RunConfig from yardsim on " + bus.transport() + " within " +
+                               std::to_string(timeout.count() / 1000) + " s: is yardsim running on this domain?");
+    }
+    bus.wait(std::chrono::milliseconds(50));
+  }
+}
+
+std::string run_mismatch(const core::RunConfig& run, const core::Yard& yard, std::optional<core::PolicyKind> policy,
+                         std::optional<std::uint64_t> seed) {
+  std::string diff;
+  auto add = [&](const std::string& what) { diff += (diff.empty() ? "" : "; ") + what; };
+  if (run.yard_hash != yard.hash() || run.yard_name != yard.name()) {
+    add("yard: the run uses [" + run.yard_name + "] (hash " + std::to_string(run.yard_hash) + "), this process [" +
+        yard.name() + "] (hash " + std::to_string(yard.hash()) + ")");
+  }
+  if (!core::model_defines(run.model, run.policy) || core::to_string(run.model) == std::string("?") ||
+      core::to_string(run.policy) == std::string("?")) {
+    add("model and policy: the run uses model " + std::to_string(static_cast<int>(run.model)) + " with policy " +
+        std::to_string(static_cast<int>(run.policy)) + ", which this build does not define");
+  }
+  if (policy && *policy != run.policy) {
+    add(std::string("policy: the run uses [") + core::to_string(run.policy) + "], this process [" +
+        core::to_string(*policy) + "]");
+  }
+  if (seed && *seed != run.seed) {
+    add("seed: the run uses " + std::to_string(run.seed) + ", this process " + std::to_string(*seed));
+  }
+  return diff;
+}
+
+}  // namespace yard::transport
