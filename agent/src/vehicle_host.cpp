@@ -104,8 +104,10 @@ core::VehicleState VehicleAgent::hold(const core::Yard& yard, const core::Snapsh
   return held;
 }
 
-void VehicleHost::report_discovery() {
-  if (presence_->report_discovery(inbox_.most_matched_readers()) && on_rejoin_) on_rejoin_(presence_->rejoin_note());
+void VehicleHost::report_discovery(core::Tick waiting_for) {
+  const bool left_behind = inbox_.left_behind(waiting_for);
+  if (presence_->report_discovery(inbox_.most_matched_readers(), left_behind) && on_rejoin_)
+    on_rejoin_(presence_->rejoin_note());
 }
 
 bool VehicleHost::step(core::Tick k) {
@@ -114,7 +116,7 @@ bool VehicleHost::step(core::Tick k) {
   if (!start_) {
     const auto first = inbox_.first_tick();
     if (!first) {
-      report_discovery();
+      report_discovery(k);
       return false;
     }
     // Tick 0 opens only once every host has joined. Seeing a later tick first means the run
@@ -132,7 +134,7 @@ bool VehicleHost::step(core::Tick k) {
       start_ = k + 1;
       return true;
     }
-    report_discovery();
+    report_discovery(k);
     return false;
   }
   if (inbox_.tick(k)->final_tick) {

@@ -97,6 +97,29 @@ TEST_CASE("what a participant wrote before it settled reaches a reader after it 
   CHECK(seen.size() == static_cast<std::size_t>(kTicks));
 }
 
+TEST_CASE("readers opened again get what is written after, and the transient-local state again", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  const auto config = test::sample_run_config();
+  a->publish(config);
+  std::vector<core::RunConfig> configs;
+  REQUIRE(receive_until<core::RunConfig>(*b, configs, [&](const auto& xs) { return contains(xs, config); }));
+  if (backend.name == "inproc") {
+    CHECK_FALSE(b->renew_readers());  // nothing ever stalls in memory
+    return;
+  }
+  REQUIRE(b->renew_readers());
+  configs.clear();
+  CHECK(receive_until<core::RunConfig>(*b, configs, [&](const auto& xs) { return contains(xs, config); }));
+  REQUIRE(test::match_event_topics(*a, *b));
+  const auto tick = test::sample_tick(7);
+  a->publish(tick);
+  std::vector<core::TickMessage> ticks;
+  CHECK(receive_until<core::TickMessage>(*b, ticks, [&](const auto& xs) { return contains(xs, tick); }));
+  exchange_every_topic(*b, *a, 300);  // its writers stayed
+}
+
 TEST_CASE("keyed instances: hundreds of vehicles, none dropped", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);

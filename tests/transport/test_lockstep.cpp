@@ -142,6 +142,7 @@ class LonelyBus final : public transport::Bus {
   std::size_t writers = 0;
   bool can_rejoin = true;
   int rejoined = 0;
+  int renewed = 0;
 
   void publish(const core::RunConfig&) override {}
   void publish(const core::TickMessage&) override {}
@@ -167,6 +168,10 @@ class LonelyBus final : public transport::Bus {
   bool rejoin() override {
     if (can_rejoin) ++rejoined;
     return can_rejoin;
+  }
+  bool renew_readers() override {
+    ++renewed;
+    return true;
   }
 };
 
@@ -263,4 +268,41 @@ TEST_CASE("a process refuses a run whose model or policy it does not define, or 
   run.policy = core::PolicyKind::orchestrated;
   run.model = static_cast<core::Model>(9);  // from a newer build, or a forged sample
   CHECK_THAT(transport::run_mismatch(run, yard, std::nullopt, std::nullopt), Catch::Contains("model 9"));
+}
+
+TEST_CASE("a host is left behind once a peer decided a tick after the one it waits for, until that Tick comes",
+          "[transport][lockstep]") {
+  Participants p;
+  std::unique_ptr<transport::Bus> peer = p.network->join();
+  auto run = run_of(p.yard, 5);
+  run.paced = true;  // only a paced run lets a peer get ahead
+  p.world->publish(run);
+  p.world->publish(tick_with(40, 0, 5));
+  auto decided = claim("vehicles 0-4", 0, 4);
+  decided.run_id = 5;
+  decided.tick = 39;
+  peer->publish(decided);
+  p.inbox.poll();
+  CHECK_FALSE(p.inbox.left_behind(40));  // the peer decided only what this host has seen opened
+  decided.tick = 42;
+  peer->publish(decided);
+  p.inbox.poll();
+  CHECK(p.inbox.left_behind(40));  // Tick 41 was sent: the peer decided 41 and 42
+  CHECK(p.inbox.left_behind(41));
+  CHECK_FALSE(p.inbox.left_behind(42));
+  p.world->publish(tick_with(41, 0, 5));
+  p.inbox.poll();
+  CHECK_FALSE(p.inbox.left_behind(40));
+
+  LonelyBus host;  // matched as well as anyone
+  host.readers = 5;
+  host.writers = 1;
+  transport::DiscoveryWatch watch(kLonely);
+  CHECK_FALSE(watch.check(host, 5, true, t0));
+  CHECK_FALSE(watch.check(host, 5, false, t0 + kLonely / 2));  // Tick k+1 came after all
+  CHECK_FALSE(watch.check(host, 5, true, t0 + kLonely));
+  CHECK(watch.check(host, 5, true, t0 + 2 * kLonely));
+  CHECK(watch.note().find("whose Tick never reached this one for 10 s: opened its readers again") != std::string::npos);
+  CHECK(host.renewed == 1);
+  CHECK(host.rejoined == 0);
 }

@@ -120,8 +120,6 @@ class RunLoop {
       }
       peers_.wait(std::chrono::milliseconds(1));
     }
-    // Monitors do not answer: give them the final Tick before this participant goes.
-    (void)world_.settle(std::chrono::seconds(2));
   }
 
   /// Every peer should see the end, or it would wait for a tick that never comes; a lost
@@ -136,6 +134,8 @@ class RunLoop {
       }
       peers_.wait(std::chrono::milliseconds(1));
     }
+    // Monitors do not answer: give them the final Tick before this participant goes.
+    (void)world_.settle(std::chrono::seconds(2));
   }
 
   void report_incidents() {

@@ -69,6 +69,7 @@ class FaultBus final : public Bus {
   [[nodiscard]] std::size_t matched_writers() const override { return inner_->matched_writers(); }
   [[nodiscard]] std::uint64_t undecodable_samples() const override { return inner_->undecodable_samples(); }
   bool rejoin() override { return inner_->rejoin(); }
+  bool renew_readers() override { return inner_->renew_readers(); }
   bool settle(std::chrono::milliseconds timeout) override { return inner_->settle(timeout); }
 
   bool wait(std::chrono::milliseconds timeout) override {

@@ -6,7 +6,7 @@
 
 namespace yard::transport {
 
-bool DiscoveryWatch::check(Bus& bus, std::size_t reported, Clock::time_point now) {
+bool DiscoveryWatch::check(Bus& bus, std::size_t reported, bool left_behind, Clock::time_point now) {
   const std::size_t readers = bus.matched_readers();
   // A participant's writers always match its own readers, so 1 is alone; a monitor has no
   // writers (0).
@@ -17,6 +17,8 @@ bool DiscoveryWatch::check(Bus& bus, std::size_t reported, Clock::time_point now
     shortfall = Shortfall::alone;
   else if (behind)
     shortfall = Shortfall::behind;
+  else if (left_behind)
+    shortfall = Shortfall::left_behind;
   return rejoin_if_short_for_long(bus, shortfall, now);
 }
 
@@ -32,7 +34,9 @@ bool DiscoveryWatch::rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall>
   if (!short_since_) short_since_ = now;
   if (now - *short_since_ < after_) return false;
   short_since_ = now;
-  if (!bus.rejoin()) return false;
+  // Left behind, the participant is matched well; only what its readers get has stalled.
+  const bool renewed = *shortfall == Shortfall::left_behind ? bus.renew_readers() : bus.rejoin();
+  if (!renewed) return false;
   last_ = *shortfall;
   ++rejoins_;
   return true;
@@ -41,8 +45,11 @@ bool DiscoveryWatch::rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall>
 std::string DiscoveryWatch::note() const {
   const char* why = last_ == Shortfall::alone    ? "no other participant had matched this one"
                     : last_ == Shortfall::behind ? "another participant had matched more readers than this one"
-                                                 : "what this participant heard fell short of what the run announced";
-  return std::string(why) + " for " + std::to_string(after_.count() / 1000) + " s: joined the domain again (" +
+                    : last_ == Shortfall::left_behind
+                        ? "other participants decided ticks whose Tick never reached this one"
+                        : "what this participant heard fell short of what the run announced";
+  const char* what = last_ == Shortfall::left_behind ? "opened its readers again" : "joined the domain again";
+  return std::string(why) + " for " + std::to_string(after_.count() / 1000) + " s: " + what + " (" +
          std::to_string(rejoins_) + (rejoins_ == 1 ? " time)" : " times)");
 }
 

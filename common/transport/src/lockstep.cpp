@@ -111,7 +111,10 @@ void LockstepInbox::poll() {
   bus_.receive(presence);
   for (const auto& p : presence) {
     const Verdict verdict = validator_.check(p);
-    if (verdict == Verdict::accept) matched_readers_by_sender_[p.sender] = p.sample.matched_readers;
+    if (verdict == Verdict::accept) {
+      matched_readers_by_sender_[p.sender] = p.sample.matched_readers;
+      newest_peer_tick_ = std::max(newest_peer_tick_, p.sample.tick);
+    }
     rejected(verdict);
   }
   auto events = [this](auto& by_tick, auto& received) {
@@ -420,9 +423,9 @@ bool Presence::refresh_matches() {
   return changed;
 }
 
-bool Presence::report_discovery(std::size_t reported) {
+bool Presence::report_discovery(std::size_t reported, bool left_behind) {
   if (status_.tick >= 0) return false;
-  const bool rejoined = watch_.check(bus_, reported);
+  const bool rejoined = watch_.check(bus_, reported, left_behind);
   if (refresh_matches() || rejoined) bus_.publish(status_);
   return rejoined;
 }

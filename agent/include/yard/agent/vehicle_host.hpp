@@ -95,7 +95,7 @@ class VehicleHost {
 
  private:
   /// Before the first decided tick: the discovery report (transport::Presence).
-  void report_discovery();
+  void report_discovery(core::Tick waiting_for);
   std::function<void(const std::string&)> on_rejoin_;
   [[nodiscard]] bool serves(core::VehicleId id) const { return id >= config_.first && id <= config_.last; }
 

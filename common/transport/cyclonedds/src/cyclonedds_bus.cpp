@@ -107,6 +107,7 @@ struct Endpoint {
   dds_entity_t writer = 0;
   dds_entity_t reader = 0;
   dds_entity_t condition = 0;
+  TopicQos reader_qos;
   // Publication handle -> sending participant; looked up once per matched writer.
   std::map<dds_instance_handle_t, SenderId> senders;
   bool written = false;  ///< VehicleState written since the last flush
@@ -221,6 +222,17 @@ class CycloneBus final : public Bus {
 
   void flush() override { flush_writes(); }
 
+  bool renew_readers() override {
+    for (Endpoint* e :
+         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+      (void)dds_waitset_detach(waitset_, e->condition);
+      dds_delete(e->reader);  // and its read condition
+      e->senders.clear();
+      open_reader(*e);
+    }
+    return true;
+  }
+
   bool settle(std::chrono::milliseconds timeout) override {
     flush_writes();
     const dds_time_t deadline = dds_time() + DDS_MSECS(timeout.count());
@@ -284,13 +296,18 @@ class CycloneBus final : public Bus {
     dds_qos_t* qos = make_qos(q);
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
     if (e.topic >= 0 && spec.written_by(role_)) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
-    dds_qos_t* reader_qos = make_qos(q.for_reader());
-    if (e.topic >= 0 && e.writer >= 0) e.reader = dds_create_reader(participant_, e.topic, reader_qos, nullptr);
-    dds_delete_qos(reader_qos);
+    e.reader_qos = q.for_reader();
     dds_delete_qos(qos);
     check(e.topic, std::string("cannot create topic ") + name + secured_as());
     check(e.writer, std::string("cannot create the writer of ") + name + secured_as());
-    check(e.reader, std::string("cannot create the reader of ") + name + secured_as());
+    open_reader(e);
+  }
+
+  void open_reader(Endpoint& e) {
+    dds_qos_t* qos = make_qos(e.reader_qos);
+    e.reader = dds_create_reader(participant_, e.topic, qos, nullptr);
+    dds_delete_qos(qos);
+    check(e.reader, std::string("cannot create the reader of ") + e.name + secured_as());
     e.condition = check(dds_create_readcondition(e.reader, DDS_ANY_STATE), "cannot create a read condition");
     const dds_return_t rc = dds_waitset_attach(waitset_, e.condition, 0);
     if (rc < 0) fail("cannot attach a read condition", rc);

@@ -108,6 +108,7 @@ struct Endpoint {
   dds::DataWriter* writer = nullptr;
   dds::DataReader* reader = nullptr;
   dds::DataWriterQos writer_qos;
+  dds::DataReaderQos reader_qos;
   dds::DataWriter* previous = nullptr;
   dds::DataWriter* next = nullptr;
   core::Tick serving_since = 0;  ///< first tick `writer` wrote
@@ -147,6 +148,19 @@ class FastBus final : public Bus {
       throw TransportError("[fastdds] the participant that joined again has another GUID" + secured_as() +
                            ": the others would take it for an impostor");
     }
+    return true;
+  }
+
+  bool renew_readers() override {
+    readers_.clear();
+    reopen_reader(run_config_);
+    reopen_reader(tick_);
+    reopen_reader(arrival_);
+    reopen_reader(completion_);
+    reopen_reader(failure_);
+    reopen_reader(vehicle_);
+    reopen_reader(station_);
+    reopen_reader(participant_status_);
     return true;
   }
 
@@ -353,16 +367,28 @@ class FastBus final : public Bus {
       }
       writers_.push_back(e.writer);
     }
-    dds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
-    apply(reader_qos, q.for_reader());
-    e.reader = subscriber_->create_datareader(e.topic, reader_qos);
+    e.reader_qos = subscriber_->get_default_datareader_qos();
+    apply(e.reader_qos, q.for_reader());
+    topics_.push_back(e.topic);
+    open_reader(e);
+  }
+
+  template <typename PubSubType>
+  void open_reader(Endpoint<PubSubType>& e) {
+    e.reader = subscriber_->create_datareader(e.topic, e.reader_qos);
     if (e.reader == nullptr) {
-      throw TransportError(std::string("[fastdds] cannot create the reader of ") + name + secured_as());
+      throw TransportError(std::string("[fastdds] cannot create the reader of ") + e.name + secured_as());
     }
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
     waitset_.attach_condition(e.reader->get_statuscondition());
     readers_.push_back(e.reader);
-    topics_.push_back(e.topic);
+  }
+
+  template <typename PubSubType>
+  void reopen_reader(Endpoint<PubSubType>& e) {
+    waitset_.detach_condition(e.reader->get_statuscondition());
+    subscriber_->delete_datareader(e.reader);
+    open_reader(e);
   }
 
   template <typename Sample, typename PubSubType>

@@ -44,7 +44,7 @@ class StationHost {
 
  private:
   /// Before the first decided tick: the discovery report (transport::Presence).
-  void report_discovery();
+  void report_discovery(core::Tick waiting_for);
   std::function<void(const std::string&)> on_rejoin_;
   const core::Yard& yard_;
   transport::Bus& bus_;

@@ -118,6 +118,14 @@ class Bus {
   /// on this bus meanwhile.
   virtual bool rejoin() { return false; }
 
+  /// Deletes this participant's readers and creates them again, so that each matches every
+  /// writer afresh; samples not yet taken are dropped, and transient-local history comes
+  /// again. The participant, its GUID and its writers stay. Meant for a host whose stream of
+  /// the world's samples stalled while it joined a run under way (DiscoveryWatch). False,
+  /// with nothing done, where the backend never needs it (inproc). Not thread-safe: no other
+  /// call may run on this bus meanwhile.
+  virtual bool renew_readers() { return false; }
+
   /// Waits up to `timeout` for every reader matched to this participant's writers to
   /// acknowledge what it wrote; false if some had not by then. For a participant about to
   /// leave whose last samples matter to readers nobody waits for (a monitor reading the final

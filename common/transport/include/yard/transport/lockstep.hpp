@@ -50,6 +50,11 @@ class LockstepInbox {
   /// The most readers matched that any participant's newest ParticipantStatus reports (its
   /// own included); 0 before any (see DiscoveryWatch).
   [[nodiscard]] std::size_t most_matched_readers() const;
+  /// True when some participant reports (ParticipantStatus) having decided a tick after k
+  /// while Tick k+1 has not come here: the world sent it, and this participant's stream of
+  /// the world's samples has stalled (see DiscoveryWatch). Only a paced run lets peers get
+  /// ahead of a host, and only a host that has not decided a tick yet asks.
+  [[nodiscard]] bool left_behind(core::Tick k) const { return newest_peer_tick_ > k && !tick(k + 1); }
   /// The first Tick received, for a host joining a run that is already under way.
   [[nodiscard]] std::optional<core::Tick> first_tick() const { return first_tick_; }
 
@@ -123,19 +128,23 @@ class LockstepInbox {
   std::map<core::StationId, core::StationStatus> stopped_stations_;  // sent by yardsim
   std::optional<core::Tick> first_tick_;
   std::map<SenderId, std::size_t> matched_readers_by_sender_;
+  core::Tick newest_peer_tick_ = -1;  // the newest tick any ParticipantStatus says was decided
   [[nodiscard]] std::size_t fresh_state_count(core::Tick k) const;
   [[nodiscard]] std::size_t station_count_for(core::Tick k) const;
 };
 
 /// Watches a participant's discovery while it waits for the run to start, and rejoins its
-/// bus (Bus::rejoin, which keeps its GUID) each time discovery has left it short for `after`:
+/// bus (Bus::rejoin, which keeps its GUID) each time discovery has left it short for `after`
+/// (left behind: Bus::renew_readers instead):
 /// - alone: no reader but its own matched to its writers, and no writer matched on some
 ///   topic it reads;
 /// - behind: another participant reports (ParticipantStatus) more readers matched than this
 ///   one has, so a participant that is there has not matched this one;
 /// - unheard (check_heard, for a participant that only reads, such as a monitor, during the
 ///   run): what it hears of the run falls short of what the run announces, e.g. ticks whose
-///   vehicle states never all arrive because some host has not matched it.
+///   vehicle states never all arrive because some host has not matched it;
+/// - left behind (a host joining a paced run under way): its peers decide ticks whose Tick
+///   never reaches it (LockstepInbox::left_behind).
 /// Fast DDS 2.9's secure discovery can leave a participant either way for good
 /// (docs/vendor-issues.md); a participant still starting up is never short for as long.
 class DiscoveryWatch {
@@ -147,7 +156,11 @@ class DiscoveryWatch {
   /// Call while waiting, with the most readers any other participant reports matched (0
   /// for none heard, and for a participant with no writers); true when it rejoined `bus`
   /// just now. `now` for tests.
-  bool check(Bus& bus, std::size_t reported, Clock::time_point now = Clock::now());
+  bool check(Bus& bus, std::size_t reported, Clock::time_point now = Clock::now()) {
+    return check(bus, reported, false, now);
+  }
+  /// The same, with whether this host is left behind (LockstepInbox::left_behind).
+  bool check(Bus& bus, std::size_t reported, bool left_behind, Clock::time_point now = Clock::now());
   /// Call while reading a run, with whether what this participant heard falls short of what
   /// the run announced; true when it rejoined `bus` just now.
   bool check_heard(Bus& bus, bool short_of_run, Clock::time_point now = Clock::now());
@@ -157,7 +170,7 @@ class DiscoveryWatch {
   [[nodiscard]] std::string note() const;
 
  private:
-  enum class Shortfall : std::uint8_t { alone, behind, unheard };
+  enum class Shortfall : std::uint8_t { alone, behind, unheard, left_behind };
   bool rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall> shortfall, Clock::time_point now);
 
   std::chrono::milliseconds after_;
@@ -176,8 +189,9 @@ class Presence {
   /// Before the first decided tick: publishes again if the matched counts changed, and
   /// rejoins the bus when discovery left it short (DiscoveryWatch; `reported` is what the
   /// inbox heard, LockstepInbox::most_matched_readers). True when it rejoined just now. Cheap
-  /// enough to call on every poll.
-  bool report_discovery(std::size_t reported);
+  /// enough to call on every poll. `left_behind`: LockstepInbox::left_behind of the tick it
+  /// waits for.
+  bool report_discovery(std::size_t reported, bool left_behind);
   /// One line for the log on the last rejoin.
   [[nodiscard]] std::string rejoin_note() const { return watch_.note(); }
   /// Tick k is decided (for the run `run_id`).
