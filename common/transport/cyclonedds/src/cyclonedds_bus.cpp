@@ -3,6 +3,7 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <fstream>
 #include <map>
@@ -223,8 +224,7 @@ class CycloneBus final : public Bus {
   void flush() override { flush_writes(); }
 
   bool renew_readers() override {
-    for (Endpoint* e :
-         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+    for (Endpoint* e : endpoints()) {
       (void)dds_waitset_detach(waitset_, e->condition);
       dds_delete(e->reader);  // and its read condition
       e->senders.clear();
@@ -237,8 +237,7 @@ class CycloneBus final : public Bus {
     flush_writes();
     const dds_time_t deadline = dds_time() + DDS_MSECS(timeout.count());
     bool all = true;
-    for (const Endpoint* e :
-         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+    for (const Endpoint* e : endpoints()) {
       if (e->writer <= 0) continue;
       all = dds_wait_for_acks(e->writer, std::max<dds_duration_t>(0, deadline - dds_time())) == DDS_RETCODE_OK && all;
     }
@@ -275,13 +274,19 @@ class CycloneBus final : public Bus {
   }
 
  private:
+  [[nodiscard]] std::array<Endpoint*, 8> endpoints() {
+    return {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_};
+  }
+  [[nodiscard]] std::array<const Endpoint*, 8> endpoints() const {
+    return {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_};
+  }
+
   /// The least over topics of `count(endpoint)`, skipping topics it counts as INT64_MAX; 0
   /// when a query fails (-1) or every topic is skipped.
   template <typename Count>
   [[nodiscard]] std::size_t least_over_topics(Count count) const {
     std::size_t least = SIZE_MAX;
-    for (const Endpoint* e :
-         {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_}) {
+    for (const Endpoint* e : endpoints()) {
       const std::int64_t n = count(*e);
       if (n < 0) return 0;
       if (n != INT64_MAX) least = std::min(least, static_cast<std::size_t>(n));
