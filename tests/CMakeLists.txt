@@ -14,6 +14,7 @@ add_executable(yard_tests
   config/test_yard_file.cpp
   config/test_yard_generator.cpp
   core/test_adaptive.cpp
+  core/test_adaptive_plan.cpp
   core/test_assignment.cpp
   core/test_isolated.cpp
   core/test_motion.cpp

@@ -40,6 +40,7 @@ void EmbeddedVehicle::join(std::chrono::milliseconds timeout) {
   config.first = config.last = impl_->options.vehicle;
   config.policy.policy = run.sample.policy;
   config.policy.model = run.sample.model;
+  config.policy.window_ticks = run.sample.window_ticks;
   impl_->host = std::make_unique<VehicleHost>(impl_->yard, *impl_->bus, config);
   impl_->host->join(run);
 }

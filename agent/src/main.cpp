@@ -127,6 +127,7 @@ int serve(AgentArgs& a, spdlog::logger& log) {
   yard::agent::VehicleHostConfig config;
   config.policy.policy = run.policy;
   config.policy.model = run.model;
+  config.policy.window_ticks = run.window_ticks;
   config.policy.orchestrated = yard::process::policy_parameters(participant);
   std::tie(config.first, config.last) = served_ids(a, run);
   log.info("run {} on yard {}, policy {}, model {}: serving vehicles {}-{}", run.run_id, run.yard_name,

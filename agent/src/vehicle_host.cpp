@@ -16,6 +16,7 @@ core::OrchestratedConfig planner_config(const PolicyOptions& options) {
   core::OrchestratedConfig config = options.orchestrated;
   config.meter_entrance = options.policy == core::PolicyKind::orchestrated_metered;
   config.model = options.model;
+  config.peak_end = options.window_ticks;
   return config;
 }
 

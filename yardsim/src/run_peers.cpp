@@ -74,6 +74,7 @@ agent::VehicleHostConfig host_config(const RunOptions& options) {
   host.policy.policy = options.world.policy;
   host.policy.orchestrated = options.orchestrated;
   host.policy.model = options.world.model;
+  host.policy.window_ticks = options.world.window_ticks;
   host.share_plans = options.share_plans;
   return host;
 }

@@ -53,7 +53,11 @@ class AdaptivePlanner {
         k_(s.tick),
         vehicles_(vehicles_at_tick(yard, s)),
         order_(adaptive_task_order(yard)),
+        bottleneck_(order_[2]),
+        before_bottleneck_(static_cast<TaskMask>(task_bit(order_[0]) | task_bit(order_[1]))),
         roles_(vehicles_.size(), Role::follow),
+        claim_(vehicles_.size(), kNoStation),
+        early_(vehicles_.size(), false),
         used_(yard.stations().size(), 0),
         wanted_(kStationKindCount, 0),
         priority_(vehicles_.size(), 0),
@@ -75,7 +79,9 @@ class AdaptivePlanner {
     count_places();
     reserve_the_road();
     for (std::size_t i : by_priority(Role::road)) plan_on_road(i);
-    for (std::size_t i : by_priority(Role::mover)) plan_move(i);
+    const std::vector<std::size_t> movers = by_priority(Role::mover);
+    claim_places(movers);
+    for (std::size_t i : movers) plan_move(i);
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
       if (roles_[i] == Role::follow || roles_[i] == Role::stale) result_.next[i] = decide_unplanned(i);
     }
@@ -136,7 +142,39 @@ class AdaptivePlanner {
       if (is_inside(v) && v.station < stations) ++used_[v.station];
       const bool heading = is_on_road(v) || (roles_[i] == Role::follow && !v.path.empty());
       if (heading && v.assignment < stations) ++used_[v.assignment];
+      if (holds_fallback(v, heading)) ++fallbacks_;
     }
+  }
+
+  /// A vehicle in (or heading for) a bottleneck bay with an earlier kind still to do took the
+  /// bottleneck early: a parking place stays kept for it until it is out of that bay, so
+  /// that it never waits there for an earlier kind.
+  [[nodiscard]] bool holds_fallback(const VehicleState& v, bool heading) const {
+    if ((v.remaining & before_bottleneck_) == 0) return false;
+    StationId at = kNoStation;
+    if (is_inside(v)) at = v.station;
+    if (heading) at = v.assignment;
+    return at < yard_.stations().size() && yard_.station(at).kind == bottleneck_;
+  }
+
+  /// Parking bays neither occupied nor counted for anyone (kept fallbacks not subtracted).
+  [[nodiscard]] std::uint32_t free_parking() const {
+    std::uint32_t free = 0;
+    for (std::size_t i = 0; i < used_.size(); ++i) {
+      const Station& station = yard_.stations()[i];
+      if (station.kind == StationKind::parking && station.capacity > used_[i]) {
+        free += static_cast<std::uint32_t>(station.capacity - used_[i]);
+      }
+    }
+    return free;
+  }
+
+  /// The nearest parking place for `v`, or kNoStation: kept fallbacks are left to their
+  /// holders, so `v` may use one only when it holds one itself.
+  StationId parking_place(const VehicleState& v, int from) {
+    const std::uint32_t kept = fallbacks_ - (holds_fallback(v, false) ? 1U : 0U);
+    if (free_parking() <= kept) return kNoStation;
+    return nearest_station_with_room(yard_, from, {StationKind::parking}, used_);
   }
 
   /// Every committed path, stale vehicle and vehicle still to be planned on the road goes
@@ -200,15 +238,104 @@ class AdaptivePlanner {
     if (!kind) return kToExit;
     if (v.status == VehicleStatus::waiting_outside && !gate_open()) return kNoStation;
     const int from = start_cell_of(v);
-    StationId place = nearest_station_with_room(yard_, from, {*kind}, used_);
+    StationId place =
+        *kind == StationKind::parking ? parking_place(v, from) : nearest_station_with_room(yard_, from, {*kind}, used_);
     // A done vehicle whose next kind is full makes way for whoever waits for its bay.
     const bool in_task_station = is_inside(v) && yard_.station(v.station).kind != StationKind::parking;
     if (place == kNoStation && in_task_station &&
         wanted_[static_cast<std::size_t>(yard_.station(v.station).kind)] > 0) {
-      place = nearest_station_with_room(yard_, from, {StationKind::parking}, used_);
+      place = parking_place(v, from);
     }
-    if (place < used_.size()) ++used_[place];
+    count_claim(v, place);
     return place;
+  }
+
+  /// Counts `place` for `v`; a holder of a fallback that takes a parking place uses it up.
+  void count_claim(const VehicleState& v, StationId place) {
+    if (place >= used_.size()) return;
+    ++used_[place];
+    if (yard_.station(place).kind == StationKind::parking && holds_fallback(v, false)) --fallbacks_;
+  }
+
+  /// Gives back what count_claim (or an early bottleneck claim) counted.
+  void release_claim(std::size_t i, StationId place) {
+    if (place >= used_.size()) return;
+    --used_[place];
+    const bool parking = yard_.station(place).kind == StationKind::parking;
+    if (early_[i] || (parking && holds_fallback(vehicles_[i], false))) {
+      early_[i] ? --fallbacks_ : ++fallbacks_;
+    }
+  }
+
+  /// Decides every mover's place before any path is planned. The bottleneck's free bays go
+  /// first to the vehicles that want it next, then to vehicles that may take it early (with a
+  /// parking fallback kept for them); everyone else chooses by priority.
+  void claim_places(const std::vector<std::size_t>& movers) {
+    std::vector<std::size_t> in_order, early, rest;
+    for (std::size_t i : movers) {
+      const auto& v = vehicles_[i];
+      const auto kind = next_kind(v);
+      if (kind == bottleneck_) {
+        in_order.push_back(i);
+      } else if (may_take_bottleneck_early(v)) {
+        early.push_back(i);
+      } else {
+        rest.push_back(i);
+      }
+    }
+    serve_bottleneck_order(in_order);
+    for (std::size_t i : in_order) claim_[i] = choose_place(vehicles_[i]);
+    serve_bottleneck_order(early);
+    for (std::size_t i : early) {
+      if (!claim_early(i)) rest.push_back(i);
+    }
+    // The movers that chose by priority keep the priority order among themselves.
+    std::sort(rest.begin(), rest.end(), [&](std::size_t a, std::size_t b) {
+      return higher_priority(priority_[a], vehicles_[a].vehicle, priority_[b], vehicles_[b].vehicle);
+    });
+    for (std::size_t i : rest) claim_[i] = choose_place(vehicles_[i]);
+  }
+
+  [[nodiscard]] bool may_take_bottleneck_early(const VehicleState& v) const {
+    return !v.failed_inspection && (v.remaining & task_bit(bottleneck_)) != 0 &&
+           (v.remaining & before_bottleneck_) != 0;
+  }
+
+  /// A bottleneck bay for mover i ahead of its order, with a parking place kept for it.
+  bool claim_early(std::size_t i) {
+    const auto& v = vehicles_[i];
+    if (v.status == VehicleStatus::waiting_outside && !gate_open()) return false;
+    if (free_parking() <= fallbacks_) return false;
+    const StationId place = nearest_station_with_room(yard_, start_cell_of(v), {bottleneck_}, used_);
+    if (place == kNoStation) return false;
+    ++used_[place];
+    ++fallbacks_;
+    claim_[i] = place;
+    early_[i] = true;
+    return true;
+  }
+
+  /// The order in which vehicles get the bottleneck's bays. Only charging's task time is
+  /// known ahead (the charge a vehicle needs); there the vehicles that can still leave before
+  /// the arrival window ends go first, shortest charge first, so that the most vans leave in
+  /// the peak, and then the rest longest charge first, so that the last charges end
+  /// together and the yard empties soonest. Other bottlenecks keep the priority order.
+  void serve_bottleneck_order(std::vector<std::size_t>& ids) const {
+    if (bottleneck_ != StationKind::charging) return;
+    auto key = [&](std::size_t i) {
+      const auto& v = vehicles_[i];
+      Tick after = 0;
+      for (StationKind kind : order_) {
+        if (kind != bottleneck_ && (v.remaining & task_bit(kind)) != 0) after += mean_task_ticks(kind);
+      }
+      const bool leaves_in_peak = k_ + v.charge_remaining + after <= config_.peak_end;
+      return std::pair{leaves_in_peak ? 0 : 1, leaves_in_peak ? v.charge_remaining : -v.charge_remaining};
+    };
+    std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  }
+
+  [[nodiscard]] static Tick mean_task_ticks(StationKind kind) {
+    return ticks_from_seconds(mean_service_minutes(kind) * 60.0);
   }
 
   /// The policy file's admission limits, for the head of the queue outside (at most one
@@ -217,14 +344,8 @@ class AdaptivePlanner {
     const AdmissionLimits& limits = config_.admission;
     if (limits.max_in_yard > 0 && in_yard_ >= limits.max_in_yard) return false;
     if (limits.parking_reserve == 0) return true;
-    std::uint32_t free_parking = 0;
-    for (std::size_t i = 0; i < used_.size(); ++i) {
-      const Station& station = yard_.stations()[i];
-      if (station.kind == StationKind::parking && station.capacity > used_[i]) {
-        free_parking += static_cast<std::uint32_t>(station.capacity - used_[i]);
-      }
-    }
-    return free_parking >= limits.parking_reserve;
+    const std::uint32_t free = free_parking();
+    return free >= fallbacks_ && free - fallbacks_ >= limits.parking_reserve;
   }
 
   [[nodiscard]] PathQuery query_for(const VehicleState& v, StationId target) const {
@@ -289,7 +410,7 @@ class AdaptivePlanner {
     VehicleState w = v;
     w.path.clear();
     w.plan_blocked = false;
-    w.assignment = choose_place(v);
+    w.assignment = claim_[i];
     if (w.assignment != kNoStation) {
       const PathQuery q = query_for(v, w.assignment);
       const PathPlan plan = scratch_.astar->plan(yard_, q, *scratch_.table);
@@ -299,7 +420,7 @@ class AdaptivePlanner {
         result_.next[i] = take_plan(i, w, plan);
         return;
       }
-      if (w.assignment < used_.size()) --used_[w.assignment];
+      release_claim(i, w.assignment);
     }
     w.assignment = kNoStation;
     result_.next[i] = advance_vehicle(yard_, s_, w, kOffRoad);
@@ -321,11 +442,16 @@ class AdaptivePlanner {
   const Tick k_;
   const std::vector<VehicleState> vehicles_;
   const std::array<StationKind, 4> order_;
+  const StationKind bottleneck_;      ///< the tightest kind before loading (order_[2])
+  const TaskMask before_bottleneck_;  ///< the kinds the order puts before it
   std::vector<Role> roles_;
+  std::vector<StationId> claim_;        ///< the place counted for each mover, or kNoStation
+  std::vector<bool> early_;             ///< movers that claimed the bottleneck ahead of their order
   std::vector<int> used_;               ///< places taken or counted, by station
   std::vector<int> wanted_;             ///< movers wanting each kind next, by kind
   std::vector<std::int64_t> priority_;  ///< equation (1) of the vehicles planned, by index
   std::uint32_t in_yard_ = 0;           ///< vehicles on the road or in a station
+  std::uint32_t fallbacks_ = 0;         ///< parking places kept for early bottleneck vehicles
   PlannerScratch& scratch_;
   TickPlan result_;
 };

@@ -20,7 +20,8 @@ namespace yard::agent {
 struct PolicyOptions {
   core::PolicyKind policy = core::PolicyKind::orchestrated;
   core::OrchestratedConfig orchestrated;
-  core::Model model = core::Model::yardmesh;  ///< the run's (RunConfig::model)
+  core::Model model = core::Model::yardmesh;     ///< the run's (RunConfig::model)
+  core::Tick window_ticks = core::kWindowTicks;  ///< the run's arrival window (RunConfig::window_ticks)
 };
 
 class VehicleAgent {

@@ -1,10 +1,14 @@
 #pragma once
 /// The adaptive policy: the orchestrated framework's shared plan (priorities, Space-Time A*)
-/// with three rules that keep a yard running at any demand (docs/design.md, "The adaptive
-/// policy", gives the argument):
-///  - tasks in one fixed order per yard (charging, inspection and cleaning loosest bound
-///    first, loading last), so that vehicles holding bays can never wait on each other in a
-///    circle;
+/// with rules that keep a yard running at any demand and its bottleneck busy (docs/design.md,
+/// "The adaptive policy", gives the argument):
+///  - tasks in one order per yard (charging, inspection and cleaning loosest bound first,
+///    loading last), so that vehicles holding bays can never wait on each other in a circle;
+///  - the one step against the order: a free bay of the tightest kind (the order's third) may
+///    be taken early while a parking place is kept for the vehicle to step back to, so that
+///    the bottleneck starts with the first arrivals; when that kind is charging its bays go to
+///    the vehicles that can still leave in the arrival window, shortest charge first, then
+///    longest first, so that the last charges end together;
 ///  - a vehicle leaves its place (bay, parking, the queue outside) only with a place of its
 ///    next kind counted for it and a complete conflict-free path there, and otherwise stays
 ///    where it is, holding its bay; a vehicle on the road therefore always has somewhere to go;

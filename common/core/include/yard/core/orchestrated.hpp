@@ -37,6 +37,10 @@ struct OrchestratedConfig {
   /// traffic yields to arrivals.
   Model model = Model::yardmesh;
   AdmissionLimits admission;  ///< policy adaptive only
+  /// Tick at which the run's arrival window ends (RunConfig::window_ticks), policy adaptive
+  /// only: until then its bottleneck serves first the vehicles that can still leave within
+  /// the window. Comes with the run, so it is not a policy parameter.
+  Tick peak_end = kWindowTicks;
 };
 
 /// Digest of the parameters a policy file sets (weights, horizon, wait slack, admission

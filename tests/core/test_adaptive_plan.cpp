@@ -1,0 +1,136 @@
+// One tick of the adaptive plan on hand-made snapshots of the small preset, whose task order
+// is inspection, cleaning, charging, loading (charging is its tightest kind).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <vector>
+
+#include "../support/test_yards.hpp"
+#include "../support/vehicle_states.hpp"
+#include "yard/core/adaptive.hpp"
+
+using namespace yard;
+using core::StationKind;
+
+namespace {
+
+constexpr core::Tick kTick = 1000;
+
+const core::VehicleState& state_of(const core::TickPlan& plan, core::VehicleId id) {
+  const auto it =
+      std::find_if(plan.next.begin(), plan.next.end(), [&](const core::VehicleState& v) { return v.vehicle == id; });
+  REQUIRE(it != plan.next.end());
+  return *it;
+}
+
+StationKind kind_of(const core::Yard& yard, core::StationId station) {
+  REQUIRE(station < yard.stations().size());
+  return yard.station(station).kind;
+}
+
+/// Fills the bays of every station of `kind`, up to `count` vehicles, with vehicles still at
+/// work there; ids from `next_id` on.
+void fill(const core::Yard& yard, StationKind kind, int count, core::VehicleId& next_id,
+          std::vector<core::VehicleState>& out) {
+  for (core::StationId s = 0; s < yard.stations().size() && count > 0; ++s) {
+    if (yard.station(s).kind != kind) continue;
+    for (int bay = 0; bay < yard.station(s).capacity && count > 0; ++bay, --count) {
+      auto v = test::inside(yard, next_id++, s, static_cast<std::int16_t>(bay), kTick - 1);
+      v.remaining = core::task_bit(StationKind::loading);
+      out.push_back(v);
+    }
+  }
+}
+
+/// A vehicle done in bay `bay` of `station`, with `remaining` tasks left.
+core::VehicleState done_in(const core::Yard& yard, core::VehicleId id, const char* station, int bay,
+                           core::TaskMask remaining, core::Tick charge) {
+  auto v = test::inside(yard, id, yard.station_id(station), static_cast<std::int16_t>(bay), kTick - 1);
+  v.task_done = true;
+  v.remaining = remaining;
+  v.charge_remaining = charge;
+  return v;
+}
+
+constexpr core::TaskMask kChargeAndLoad =
+    static_cast<core::TaskMask>(core::task_bit(StationKind::charging) | core::task_bit(StationKind::loading));
+
+}  // namespace
+
+TEST_CASE("adaptive: an arrival takes a free bay of the tightest kind ahead of its order, with a parking place kept",
+          "[core][adaptive]") {
+  const core::Yard yard = test::preset("small");
+  std::vector<core::VehicleState> vehicles;
+  core::VehicleId next_id = 100;
+
+  SECTION("parking has room: the arrival goes to charging first") {
+    const auto plan =
+        core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
+    CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::charging);
+  }
+  SECTION("no parking place could be kept for it: the arrival keeps to its order") {
+    fill(yard, StationKind::parking, 30, next_id, vehicles);
+    const auto plan =
+        core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
+    CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::inspection);
+  }
+  SECTION("the last free parking place is kept for a vehicle that took charging early") {
+    fill(yard, StationKind::parking, 29, next_id, vehicles);
+    auto early = test::inside(yard, 2, yard.station_id("charging-a"), 0, kTick - 1);
+    early.remaining = core::kAllTasks;  // charging ahead of inspection and cleaning
+    vehicles.push_back(early);
+    // A vehicle that failed inspection must not take that place either.
+    auto failed = done_in(yard, 3, "inspection", 0, core::kAllTasks, 0);
+    failed.failed_inspection = true;
+    vehicles.push_back(failed);
+    const auto plan =
+        core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
+    CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::inspection);
+    CHECK(state_of(plan, 3).assignment == core::kNoStation);
+    CHECK(state_of(plan, 3).station == yard.station_id("inspection"));
+  }
+  SECTION("a vehicle that took charging early, done while inspection is full, goes to its kept place") {
+    fill(yard, StationKind::parking, 29, next_id, vehicles);
+    fill(yard, StationKind::inspection, 10, next_id, vehicles);
+    const core::TaskMask left = static_cast<core::TaskMask>(core::kAllTasks & ~core::task_bit(StationKind::charging));
+    fill(yard, StationKind::charging, 13, next_id, vehicles);  // one bay of charging-b stays free
+    // Someone waits for a charging bay, which is what lets a done vehicle make way.
+    vehicles.push_back(done_in(yard, 3, "cleaning", 0, kChargeAndLoad, 400));
+    // The vehicle in bay 0 of charging-a took charging ahead of inspection and cleaning.
+    auto& early = *std::find_if(vehicles.begin(), vehicles.end(), [&](const core::VehicleState& v) {
+      return v.station == yard.station_id("charging-a") && v.bay == 0;
+    });
+    early = done_in(yard, 2, "charging-a", 0, left, 0);
+    const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
+    CHECK(kind_of(yard, state_of(plan, 2).assignment) == StationKind::parking);
+  }
+}
+
+TEST_CASE(
+    "adaptive: charging's bays go to the vehicle that can leave in the arrival window, shortest charge first, "
+    "and then longest first",
+    "[core][adaptive]") {
+  const core::Yard yard = test::preset("small");
+  std::vector<core::VehicleState> vehicles;
+  core::VehicleId next_id = 100;
+  fill(yard, StationKind::charging, 13, next_id, vehicles);  // one charging bay is free
+  const core::Tick hour = core::ticks_from_seconds(3600.0);
+  vehicles.push_back(done_in(yard, 1, "cleaning", 0, kChargeAndLoad, hour / 2));
+  vehicles.push_back(done_in(yard, 2, "cleaning", 1, kChargeAndLoad, hour));
+  const core::Snapshot s = test::snapshot_at(yard, kTick, vehicles);
+  core::OrchestratedConfig config;
+  auto charges = [&](core::VehicleId id) {
+    const auto plan = core::plan_adaptive_tick(yard, config, s);
+    return state_of(plan, id).assignment != core::kNoStation;
+  };
+  SECTION("both can leave before the window ends") {
+    config.peak_end = kTick + 2 * hour;
+    CHECK(charges(1));
+    CHECK_FALSE(charges(2));
+  }
+  SECTION("neither can: the longer charge first") {
+    config.peak_end = kTick;
+    CHECK(charges(2));
+    CHECK_FALSE(charges(1));
+  }
+}
