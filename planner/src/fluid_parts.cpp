@@ -2,10 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "yard/core/units.hpp"
 
 namespace yard::planner::fluid {
 
 using core::StationKind;
+
+/// At least one step, so that what is scheduled now is handled in a later step.
+namespace {
+
+int steps_from_ticks(int ticks) {
+  return std::max(1, static_cast<int>(std::lround(core::seconds_from_ticks(ticks) / 60.0 / kStepMinutes)));
+}
+
+/// Capacity-weighted mean over the stations of `from` of the drive to the nearest station
+/// of `to` (the exit when `to` is empty), plus the two moves through a gate and a bay.
+int mean_drive_ticks(const core::Yard& yard, const std::vector<int>& from_cells, const std::vector<int>& weights,
+                     std::optional<StationKind> to) {
+  double total = 0.0;
+  double weight = 0.0;
+  for (std::size_t i = 0; i < from_cells.size(); ++i) {
+    int best = core::kUnreachable;
+    if (to) {
+      for (core::StationId id : yard.stations_of(*to))
+        best = std::min(best, yard.distance_to_gate(id, from_cells[i]) + 2);
+    } else {
+      best = yard.distance_to_exit(from_cells[i]) + 1;
+    }
+    total += static_cast<double>(weights[i]) * best;
+    weight += weights[i];
+  }
+  return static_cast<int>(std::lround(total / weight));
+}
+
+}  // namespace
+
+Route route_of(const core::Yard& yard, const std::array<StationKind, 4>& order) {
+  Route r;
+  r.order = order;
+  std::vector<int> cells{yard.index(yard.entrance())};
+  std::vector<int> weights{1};
+  for (std::size_t i = 0; i < r.order.size(); ++i) {
+    r.steps_in[i] = steps_from_ticks(mean_drive_ticks(yard, cells, weights, r.order[i]));
+    cells.clear();
+    weights.clear();
+    for (core::StationId id : yard.stations_of(r.order[i])) {
+      cells.push_back(yard.index(yard.station(id).exit));
+      weights.push_back(yard.station(id).capacity);
+    }
+  }
+  r.steps_out = steps_from_ticks(mean_drive_ticks(yard, cells, weights, std::nullopt));
+  return r;
+}
 
 double normal_cdf(double z) {
   return 0.5 * std::erfc(-z / std::sqrt(2.0));

@@ -1,10 +1,13 @@
 #pragma once
 // Parts of the planner's fluid model: its step, the task time distributions as the world
-// draws them, and the charging queue in Eq. 1's order. Private to yard::planner.
+// draws them, the charging queue in Eq. 1's order or in the adaptive policy's, and the routes,
+// pools and streams the fluid is made of. Private to yard::planner.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "yard/core/yard.hpp"
@@ -20,6 +23,16 @@ constexpr double kDrained = 1e-4;
 
 double normal_cdf(double z);
 
+/// A circuit through the four kinds with its free-road driving: steps into each kind (from
+/// the entrance, then from the previous kind's stations), and from loading to the exit.
+struct Route {
+  std::array<core::StationKind, 4> order{};
+  std::array<int, 4> steps_in{};
+  int steps_out = 0;
+};
+
+Route route_of(const core::Yard& yard, const std::array<core::StationKind, 4>& order);
+
 /// A task time as the world draws it (Table I's normal, charging truncated to [0, 120] min,
 /// the others to non-negative times), binned by step: pmf[j] is the chance that a task
 /// started at step n ends at step n + 1 + j.
@@ -31,18 +44,35 @@ struct TaskTime {
 
 TaskTime task_time(core::StationKind kind);
 
+/// The adaptive policy's order at charging: a vehicle that can still leave before the
+/// arrival window ends (its charge and `after_steps` more done by `window_end_step`) goes
+/// first, shortest need first; then the others, longest need first.
+struct PeakOrder {
+  std::size_t window_end_step = 0;
+  std::size_t after_steps = 0;
+};
+
 /// Vehicles that want a charging bay, by charge need, served in the order of Eq. 1 under
 /// its default weights: a vehicle past the mean circuit time first, oldest first (the
 /// overtime term grows by the second and outweighs the rest within a minute), the others
-/// shortest need first (the battery term). Charge needs are known at arrival; the other
-/// task times are drawn when a task starts, so only charging is ordered by them.
+/// shortest need first (the battery term); or in a PeakOrder. Charge needs are known at
+/// arrival; the other task times are drawn when a task starts, so only charging is ordered
+/// by them.
 class NeedQueue {
  public:
   NeedQueue(std::vector<double> need_pmf, std::size_t old_after_steps)
       : pmf_(std::move(need_pmf)), old_after_(old_after_steps), taken_(pmf_.size(), 0.0) {}
+  NeedQueue(std::vector<double> need_pmf, PeakOrder peak)
+      : pmf_(std::move(need_pmf)), peak_(peak), taken_(pmf_.size(), 0.0) {}
 
   void join(std::size_t n, double vehicles) {
     if (vehicles <= 0.0) return;
+    // The peak order does not look at when a vehicle joined: one cohort holds everyone.
+    if (peak_ && !cohorts_.empty()) {
+      for (std::size_t j = 0; j < pmf_.size(); ++j) cohorts_.front().by_need[j] += vehicles * pmf_[j];
+      cohorts_.front().total += vehicles;
+      return;
+    }
     Cohort c{n, std::vector<double>(pmf_.size()), vehicles};
     for (std::size_t j = 0; j < pmf_.size(); ++j) c.by_need[j] = vehicles * pmf_[j];
     cohorts_.push_back(std::move(c));
@@ -51,6 +81,7 @@ class NeedQueue {
   /// Takes `vehicles` (no more than have joined) in priority order; returns them by need bin.
   const std::vector<double>& take(std::size_t n, double vehicles) {
     std::fill(taken_.begin(), taken_.end(), 0.0);
+    if (peak_) return take_in_peak_order(n, vehicles);
     double left = vehicles;
     std::size_t young = 0;
     for (; young < cohorts_.size() && cohorts_[young].joined + old_after_ <= n && left > kNegligible; ++young) {
@@ -81,6 +112,32 @@ class NeedQueue {
     double total = 0.0;
   };
 
+  const std::vector<double>& take_in_peak_order(std::size_t n, double vehicles) {
+    std::vector<std::size_t> bins;
+    for (std::size_t j = 0; j < pmf_.size(); ++j) {
+      if (n + j + 1 + peak_->after_steps <= peak_->window_end_step) bins.push_back(j);
+    }
+    for (std::size_t j = pmf_.size(); j-- > 0;) {
+      if (n + j + 1 + peak_->after_steps > peak_->window_end_step) bins.push_back(j);
+    }
+    double left = vehicles;
+    for (std::size_t j : bins) {
+      if (left <= kNegligible) break;
+      double mass = 0.0;
+      for (const Cohort& c : cohorts_) mass += c.by_need[j];
+      if (mass <= 0.0) continue;
+      const double share = std::min(1.0, left / mass);
+      for (Cohort& c : cohorts_) {
+        const double t = c.by_need[j] * share;
+        c.by_need[j] -= t;
+        c.total -= t;
+        taken_[j] += t;
+      }
+      left -= mass * share;
+    }
+    return taken_;
+  }
+
   double take_share(Cohort& c, double share) {
     double took = 0.0;
     for (std::size_t j = 0; j < pmf_.size(); ++j) {
@@ -94,9 +151,44 @@ class NeedQueue {
   }
 
   std::vector<double> pmf_;
-  std::size_t old_after_;
+  std::size_t old_after_ = 0;
+  std::optional<PeakOrder> peak_;
   std::deque<Cohort> cohorts_;
   std::vector<double> taken_;
 };
+
+/// One kind's pool of bays in the fluid: vehicles working, done but still in a bay, waiting
+/// inside for a bay, and scheduled events by step.
+struct Pool {
+  int capacity = 0;
+  TaskTime time;
+  int steps_in = 0;
+  double working = 0.0;
+  double done = 0.0;
+  double waiting = 0.0;
+  double incoming = 0.0;             ///< on the way to a bay counted for them (hold_bay)
+  std::vector<double> ends;          ///< tasks ending at each step
+  std::vector<double> arrivals;      ///< vehicles reaching this kind at each step
+  std::vector<double> eligible;      ///< vehicles that may take a bay from this step on
+  double ready = 0.0;                ///< hold_bay: vehicles before this kind that may take a bay
+  double inflow_per_minute = 0.0;    ///< recent rate of vehicles reaching this kind
+  std::optional<NeedQueue> by_need;  ///< the order of those who want a bay, for charging
+  double occupied() const { return working + done + incoming; }
+};
+
+/// Vehicles that go round one route, in one pool per kind. Streams of a yard share its bays.
+struct Stream {
+  Route route;
+  std::array<Pool, 4> pools{};
+  [[nodiscard]] std::size_t index_of(core::StationKind kind) const {
+    return static_cast<std::size_t>(std::find(route.order.begin(), route.order.end(), kind) - route.order.begin());
+  }
+};
+
+/// The adaptive policy's bottleneck taken early: its third kind first, then the other two,
+/// then loading.
+inline std::array<core::StationKind, 4> early_order(const std::array<core::StationKind, 4>& order) {
+  return {order[2], order[0], order[1], order[3]};
+}
 
 }  // namespace yard::planner::fluid

@@ -15,64 +15,18 @@ namespace yard::planner {
 namespace {
 
 using core::StationKind;
+using fluid::early_order;
 using fluid::kDrained;
 using fluid::kNegligible;
 using fluid::kStepMinutes;
 using fluid::NeedQueue;
 using fluid::normal_cdf;
+using fluid::Pool;
+using fluid::Route;
+using fluid::route_of;
+using fluid::Stream;
 using fluid::task_time;
 using fluid::TaskTime;
-
-/// At least one step, so that what is scheduled now is handled in a later step.
-int steps_from_ticks(int ticks) {
-  return std::max(1, static_cast<int>(std::lround(core::seconds_from_ticks(ticks) / 60.0 / kStepMinutes)));
-}
-
-/// The circuit in the adaptive task order with its free-road driving: steps into each kind
-/// (from the entrance, then from the previous kind's stations), and from loading to the exit.
-struct Route {
-  std::array<StationKind, 4> order{};
-  std::array<int, 4> steps_in{};
-  int steps_out = 0;
-};
-
-/// Capacity-weighted mean over the stations of `from` of the drive to the nearest station
-/// of `to` (the exit when `to` is empty), plus the two moves through a gate and a bay.
-int mean_drive_ticks(const core::Yard& yard, const std::vector<int>& from_cells, const std::vector<int>& weights,
-                     std::optional<StationKind> to) {
-  double total = 0.0;
-  double weight = 0.0;
-  for (std::size_t i = 0; i < from_cells.size(); ++i) {
-    int best = core::kUnreachable;
-    if (to) {
-      for (core::StationId id : yard.stations_of(*to))
-        best = std::min(best, yard.distance_to_gate(id, from_cells[i]) + 2);
-    } else {
-      best = yard.distance_to_exit(from_cells[i]) + 1;
-    }
-    total += static_cast<double>(weights[i]) * best;
-    weight += weights[i];
-  }
-  return static_cast<int>(std::lround(total / weight));
-}
-
-Route route_of(const core::Yard& yard) {
-  Route r;
-  r.order = core::adaptive_task_order(yard);
-  std::vector<int> cells{yard.index(yard.entrance())};
-  std::vector<int> weights{1};
-  for (std::size_t i = 0; i < r.order.size(); ++i) {
-    r.steps_in[i] = steps_from_ticks(mean_drive_ticks(yard, cells, weights, r.order[i]));
-    cells.clear();
-    weights.clear();
-    for (core::StationId id : yard.stations_of(r.order[i])) {
-      cells.push_back(yard.index(yard.station(id).exit));
-      weights.push_back(yard.station(id).capacity);
-    }
-  }
-  r.steps_out = steps_from_ticks(mean_drive_ticks(yard, cells, weights, std::nullopt));
-  return r;
-}
 
 /// How a policy lets vehicles in and where they wait for a bay.
 enum class Rules {
@@ -94,42 +48,27 @@ Rules rules_of(core::PolicyKind policy) {
   return Rules::admit_all;
 }
 
-/// One kind's pool of bays in the fluid: vehicles working, done but still in a bay, waiting
-/// inside for a bay, and scheduled events by step.
-struct Pool {
-  int capacity = 0;
-  TaskTime time;
-  int steps_in = 0;
-  double working = 0.0;
-  double done = 0.0;
-  double waiting = 0.0;
-  double incoming = 0.0;             ///< on the way to a bay counted for them (hold_bay)
-  std::vector<double> ends;          ///< tasks ending at each step
-  std::vector<double> arrivals;      ///< vehicles reaching this kind at each step
-  std::vector<double> eligible;      ///< vehicles that may take a bay from this step on
-  double ready = 0.0;                ///< hold_bay: vehicles before this kind that may take a bay
-  double inflow_per_minute = 0.0;    ///< recent rate of vehicles reaching this kind
-  std::optional<NeedQueue> by_need;  ///< the order of those who want a bay, for charging
-  double occupied() const { return working + done + incoming; }
-};
-
 class FluidYard {
  public:
   FluidYard(const core::Yard& yard, const PlanRequest& request, std::size_t steps)
-      : route_(route_of(yard)),
-        rules_(rules_of(request.policy)),
+      : rules_(rules_of(request.policy)),
         parking_(yard.capacity_of(StationKind::parking)),
         rate_per_step_(request.demand / request.window_minutes * kStepMinutes),
         window_steps_(static_cast<std::size_t>(std::lround(request.window_minutes / kStepMinutes))),
         failure_rate_(request.inspection_failure_rate),
         exits_(steps + 1, 0.0) {
-    for (std::size_t i = 0; i < pools_.size(); ++i) {
-      pools_[i].capacity = yard.capacity_of(route_.order[i]);
-      pools_[i].time = task_time(route_.order[i]);
-      pools_[i].steps_in = route_.steps_in[i];
-      pools_[i].ends.assign(steps + 1, 0.0);
-      pools_[i].arrivals.assign(steps + 1, 0.0);
-      pools_[i].eligible.assign(steps + 1, 0.0);
+    const auto order = core::adaptive_task_order(yard);
+    streams_.push_back(stream_of(yard, order, steps));
+    if (request.policy == core::PolicyKind::adaptive) {
+      // The early stream: vehicles that took the bottleneck ahead of their order (design.md).
+      streams_.push_back(stream_of(yard, early_order(order), steps));
+      if (order[2] == StationKind::charging) {
+        Pool& charging = streams_[0].pools[2];
+        const auto after =
+            static_cast<std::size_t>(std::lround(task_time(StationKind::loading).mean_minutes / kStepMinutes));
+        charging.by_need.emplace(charging.time.pmf, fluid::PeakOrder{window_steps_, after});
+        return;
+      }
     }
     if (request.policy != core::PolicyKind::isolated) order_charging_by_need(yard);
   }
@@ -138,7 +77,8 @@ class FluidYard {
   double step(std::size_t n) {
     if (n < window_steps_) {
       outside_ += rate_per_step_;
-      if (rules_ == Rules::hold_bay) schedule(pools_[0].eligible, n + queueing_delay_steps(pools_[0]), rate_per_step_);
+      auto& first = streams_[0].pools[0];
+      if (rules_ == Rules::hold_bay) schedule(first.eligible, n + queueing_delay_steps(first), rate_per_step_);
     }
     finish_tasks(n);
     measure_inflow(n);
@@ -152,58 +92,84 @@ class FluidYard {
     return exits_[n];
   }
 
-  const std::array<Pool, 4>& pools() const { return pools_; }
-  const Route& route() const { return route_; }
+  const std::vector<Stream>& streams() const { return streams_; }
   double outside() const { return outside_; }
   double exited() const { return exited_; }
   double failed() const { return failed_; }
   double waiting_inside() const {
     double w = 0.0;
-    for (const auto& p : pools_) w += p.waiting;
+    for (const auto& stream : streams_)
+      for (const auto& p : stream.pools) w += p.waiting;
     return w;
   }
   double in_yard() const { return admitted_ - exited_ - failed_; }
 
  private:
+  static Stream stream_of(const core::Yard& yard, const std::array<StationKind, 4>& order, std::size_t steps) {
+    Stream stream{route_of(yard, order)};
+    for (std::size_t i = 0; i < stream.pools.size(); ++i) {
+      Pool& p = stream.pools[i];
+      p.capacity = yard.capacity_of(order[i]);
+      p.time = task_time(order[i]);
+      p.steps_in = stream.route.steps_in[i];
+      p.ends.assign(steps + 1, 0.0);
+      p.arrivals.assign(steps + 1, 0.0);
+      p.eligible.assign(steps + 1, 0.0);
+    }
+    return stream;
+  }
+
   /// The charging pool's queue in Eq. 1's order. A vehicle joins it after the kinds before
   /// charging, so it is past the mean circuit time that much later.
   void order_charging_by_need(const core::Yard& yard) {
+    auto& pools = streams_[0].pools;
+    const auto& route = streams_[0].route;
     double upstream_minutes = 0.0;
-    for (std::size_t i = 0; i < pools_.size(); ++i) {
-      upstream_minutes += pools_[i].steps_in * kStepMinutes;
-      if (route_.order[i] == StationKind::charging) {
+    for (std::size_t i = 0; i < pools.size(); ++i) {
+      upstream_minutes += pools[i].steps_in * kStepMinutes;
+      if (route.order[i] == StationKind::charging) {
         const double circuit_minutes = core::seconds_from_ticks(yard.expected_circuit_travel_ticks()) / 60.0 + 110.0;
         const double old_after = std::max(0.0, circuit_minutes - upstream_minutes) / kStepMinutes;
-        pools_[i].by_need.emplace(pools_[i].time.pmf, static_cast<std::size_t>(old_after));
+        pools[i].by_need.emplace(pools[i].time.pmf, static_cast<std::size_t>(old_after));
         return;
       }
-      upstream_minutes += pools_[i].time.mean_minutes;
+      upstream_minutes += pools[i].time.mean_minutes;
     }
   }
 
   void finish_tasks(std::size_t n) {
-    for (std::size_t i = 0; i < pools_.size(); ++i) {
-      auto& p = pools_[i];
+    for (auto& stream : streams_) finish_tasks(n, stream);
+  }
+
+  void finish_tasks(std::size_t n, Stream& stream) {
+    auto& pools = stream.pools;
+    const auto& route = stream.route;
+    for (std::size_t i = 0; i < pools.size(); ++i) {
+      auto& p = pools[i];
       double ended = p.ends[n];
       p.working -= ended;
-      if (route_.order[i] == StationKind::inspection) {
+      if (route.order[i] == StationKind::inspection) {
         // Failed vehicles stay in parking for good; the fluid counts them out of the circuit.
         failed_ += ended * failure_rate_;
         ended -= ended * failure_rate_;
       }
-      if (i + 1 == pools_.size()) {
-        schedule(exits_, n + static_cast<std::size_t>(route_.steps_out), ended);
+      if (i + 1 == pools.size()) {
+        schedule(exits_, n + static_cast<std::size_t>(route.steps_out), ended);
       } else {
         p.done += ended;
         // Under hold_bay a vehicle done here wants the next kind's bay, and may take one once
         // the wait random arrivals meet there is over.
-        if (rules_ == Rules::hold_bay) schedule(pools_[i + 1].eligible, n + queueing_delay_steps(pools_[i + 1]), ended);
+        if (rules_ == Rules::hold_bay) schedule(pools[i + 1].eligible, n + queueing_delay_steps(pools[i + 1]), ended);
       }
     }
   }
 
   void reach_pools(std::size_t n) {
-    for (auto& p : pools_) {
+    for (auto& stream : streams_) reach_pools(n, stream.pools);
+  }
+
+  void reach_pools(std::size_t n, std::array<Pool, 4>& pools) {
+    for (auto& p : pools) {
       const double reached = p.arrivals[n];
       if (reached <= 0.0) continue;
       if (rules_ == Rules::hold_bay) {
@@ -217,7 +183,7 @@ class FluidYard {
         schedule(p.eligible, n + queueing_delay_steps(p), reached);
       }
     }
-    for (auto& p : pools_) {
+    for (auto& p : pools) {
       const double ready = p.eligible[n];
       if (ready <= 0.0) continue;
       if (rules_ == Rules::hold_bay) {
@@ -258,7 +224,7 @@ class FluidYard {
 
   /// Follows each kind's inflow over about its mean task time.
   void measure_inflow(std::size_t n) {
-    for (auto& p : pools_) {
+    for (auto& p : streams_[0].pools) {
       const double alpha = std::min(1.0, kStepMinutes / std::max(p.time.mean_minutes, kStepMinutes));
       p.inflow_per_minute += alpha * (p.arrivals[n] / kStepMinutes - p.inflow_per_minute);
     }
@@ -285,11 +251,12 @@ class FluidYard {
   /// admit_all and parking_cover: a done vehicle leaves its bay at once for the next kind
   /// and waits there (in parking) until a bay is free.
   void move_freely(std::size_t n) {
-    for (std::size_t i = 0; i + 1 < pools_.size(); ++i) {
-      schedule(pools_[i + 1].arrivals, n + static_cast<std::size_t>(pools_[i + 1].steps_in), pools_[i].done);
-      pools_[i].done = 0.0;
+    auto& pools = streams_[0].pools;
+    for (std::size_t i = 0; i + 1 < pools.size(); ++i) {
+      schedule(pools[i + 1].arrivals, n + static_cast<std::size_t>(pools[i + 1].steps_in), pools[i].done);
+      pools[i].done = 0.0;
     }
-    for (auto& p : pools_) {
+    for (auto& p : pools) {
       const double entering = std::min(p.waiting, std::max(0.0, p.capacity - p.working));
       p.waiting -= entering;
       start(p, n, entering);
@@ -300,59 +267,95 @@ class FluidYard {
     }
     outside_ -= admitted;
     admitted_ += admitted;
-    schedule(pools_[0].arrivals, n + static_cast<std::size_t>(pools_[0].steps_in), admitted);
+    schedule(pools[0].arrivals, n + static_cast<std::size_t>(pools[0].steps_in), admitted);
   }
 
   /// Vehicles inside that still have a task: all but those driving from loading to the exit.
   double with_tasks_left(std::size_t n) const {
     double leaving = 0.0;
-    const auto out = static_cast<std::size_t>(route_.steps_out);
+    const auto out = static_cast<std::size_t>(streams_[0].route.steps_out);
     for (std::size_t k = n + 1; k <= n + out && k < exits_.size(); ++k) leaving += exits_[k];
     return in_yard() - leaving;
   }
 
   /// hold_bay: the next place is counted before anyone moves, downstream kinds first so
-  /// that the bays they free are offered upstream in the same step; waiting in parking goes
-  /// first, then the vehicles done in the previous kind's bays (or outside, for the first).
+  /// that the bays they free are offered upstream in the same step, and within a kind the
+  /// vehicles in their order before the early ones; waiting in parking goes first, then the
+  /// vehicles done in the previous kind's bays (or outside, for a stream's first kind).
   void move_holding_bays(std::size_t n) {
-    for (std::size_t i = pools_.size(); i-- > 0;) {
-      auto& p = pools_[i];
-      double room = std::max(0.0, p.capacity - p.occupied());
-      const double from_parking = std::min(room, p.waiting);
-      p.waiting -= from_parking;
-      room -= from_parking;
-      double& upstream = i == 0 ? outside_ : pools_[i - 1].done;
-      const double from_upstream = std::min(room, p.ready);
-      p.ready -= from_upstream;
-      upstream -= from_upstream;
-      if (i == 0) admitted_ += from_upstream;
-      const double moving = from_parking + from_upstream;
-      p.incoming += moving;
-      const auto reach = n + static_cast<std::size_t>(p.steps_in);
-      schedule(p.arrivals, reach, moving);
-      if (p.by_need && moving > 0.0) schedule_ends(p, reach, p.by_need->take(n, moving));
+    const auto& order = streams_[0].route.order;
+    for (std::size_t r = order.size(); r-- > 0;) {
+      for (std::size_t s = 0; s < streams_.size(); ++s) move_into(n, s, streams_[s].index_of(order[r]));
     }
     // A done vehicle whose next kind is full gives its bay up for parking when someone waits.
-    for (std::size_t i = 0; i + 1 < pools_.size(); ++i) {
-      auto& p = pools_[i];
-      auto& next = pools_[i + 1];
-      const double someone_waits = p.waiting + p.ready;
-      if (next.ready <= kNegligible || someone_waits <= kNegligible) continue;
-      const double parking_room = std::max(0.0, parking_ - waiting_inside());
-      const double parked = std::min({next.ready, parking_room, someone_waits});
-      p.done -= parked;
-      next.ready -= parked;
-      next.waiting += parked;
+    for (auto& stream : streams_) {
+      for (std::size_t i = 0; i + 1 < stream.pools.size(); ++i) {
+        auto& p = stream.pools[i];
+        auto& next = stream.pools[i + 1];
+        const double someone_waits = waiting_for(stream.route.order[i]);
+        if (next.ready <= kNegligible || someone_waits <= kNegligible) continue;
+        // The places kept for the early stream's vehicles in the bottleneck are theirs alone.
+        const bool keeps_a_place = &stream != &streams_[0] && i == 0;
+        const double kept = keeps_a_place ? 0.0 : kept_parking();
+        const double parking_room = std::max(0.0, parking_ - waiting_inside() - kept);
+        const double parked = std::min({next.ready, parking_room, someone_waits});
+        p.done -= parked;
+        next.ready -= parked;
+        next.waiting += parked;
+      }
     }
   }
 
-  Route route_;
+  /// Counts places of pool i of stream s and sends their vehicles on their way. A stream's
+  /// first pool takes from outside: the arrivals that may take a bay, which the early stream
+  /// shares, an early vehicle only while parking has a place to keep for it.
+  void move_into(std::size_t n, std::size_t s, std::size_t i) {
+    Stream& stream = streams_[s];
+    Pool& p = stream.pools[i];
+    double room = std::max(0.0, p.capacity - occupied(stream.route.order[i]));
+    const double from_parking = std::min(room, p.waiting);
+    p.waiting -= from_parking;
+    room -= from_parking;
+    double& ready = i == 0 ? streams_[0].pools[0].ready : p.ready;
+    double& upstream = i == 0 ? outside_ : stream.pools[i - 1].done;
+    if (s > 0 && i == 0) room = std::min(room, std::max(0.0, parking_ - waiting_inside() - kept_parking()));
+    const double from_upstream = std::min(room, ready);
+    ready -= from_upstream;
+    upstream -= from_upstream;
+    if (i == 0) admitted_ += from_upstream;
+    const double moving = from_parking + from_upstream;
+    p.incoming += moving;
+    const auto reach = n + static_cast<std::size_t>(p.steps_in);
+    schedule(p.arrivals, reach, moving);
+    if (p.by_need && moving > 0.0) schedule_ends(p, reach, p.by_need->take(n, moving));
+  }
+
+  /// Parking places kept for the early stream's vehicles while they are in the bottleneck.
+  double kept_parking() const { return streams_.size() > 1 ? streams_[1].pools[0].occupied() : 0.0; }
+
+  /// Bays of `kind` taken or counted, over every stream.
+  double occupied(StationKind kind) const {
+    double taken = 0.0;
+    for (const auto& stream : streams_) taken += stream.pools[stream.index_of(kind)].occupied();
+    return taken;
+  }
+
+  /// Vehicles that want a bay of `kind` next: in parking or done before it, over every stream.
+  double waiting_for(StationKind kind) const {
+    double waiting = 0.0;
+    for (const auto& stream : streams_) {
+      const auto& p = stream.pools[stream.index_of(kind)];
+      waiting += p.waiting + p.ready;
+    }
+    return waiting;
+  }
+
   Rules rules_;
   double parking_;
   double rate_per_step_;
   std::size_t window_steps_;
   double failure_rate_;
-  std::array<Pool, 4> pools_{};
+  std::vector<Stream> streams_;  ///< the yard's order; under adaptive also the early stream
   std::vector<double> exits_;
   double outside_ = 0.0;
   double admitted_ = 0.0;
@@ -432,11 +435,17 @@ PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
     const double remaining = exitable - fluid.exited();
     // The number still to leave is Poisson-like: the last exit is after t with chance 1 - e^-m(t).
     last_exit_minutes += (1.0 - std::exp(-std::max(0.0, remaining))) * kStepMinutes;
-    for (std::size_t i = 0; i < fluid.pools().size(); ++i) {
-      const auto& p = fluid.pools()[i];
-      const auto kind = static_cast<std::size_t>(fluid.route().order[i]);
-      bay_minutes[kind] += (p.working + p.done) * kStepMinutes;
-      f.kinds[kind].peak_waiting = std::max(f.kinds[kind].peak_waiting, p.waiting);
+    std::array<double, core::kStationKindCount> waiting_by_kind{};
+    for (const auto& stream : fluid.streams()) {
+      for (std::size_t i = 0; i < stream.pools.size(); ++i) {
+        const auto& p = stream.pools[i];
+        const auto kind = static_cast<std::size_t>(stream.route.order[i]);
+        bay_minutes[kind] += (p.working + p.done) * kStepMinutes;
+        waiting_by_kind[kind] += p.waiting;
+      }
+    }
+    for (std::size_t k = 0; k < waiting_by_kind.size(); ++k) {
+      f.kinds[k].peak_waiting = std::max(f.kinds[k].peak_waiting, waiting_by_kind[k]);
     }
     const double waiting = fluid.waiting_inside();
     bay_minutes[static_cast<std::size_t>(StationKind::parking)] += std::min(waiting, parking) * kStepMinutes;

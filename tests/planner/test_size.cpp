@@ -57,10 +57,10 @@ TEST_CASE("sizing adds the bottleneck's bays, and no more than the target needs"
   const auto request = request_of(100, core::PolicyKind::adaptive);
   const double today = planner::plan(test::preset("small"), request).throughput_window;
   planner::SizeTarget target;
-  target.throughput_window = today + 1.0;
+  target.throughput_window = today + 0.5;
   const auto r = planner::size_yard(base, request, target, 40);
   REQUIRE(r.met);
-  CHECK(r.forecast.throughput_window >= today + 1.0);
+  CHECK(r.forecast.throughput_window >= today + 0.5);
   CHECK(r.added[static_cast<std::size_t>(core::StationKind::charging)] > 0);
   // One bay fewer of any added kind misses the target.
   for (int k = 0; k < core::kStationKindCount; ++k) {

@@ -3,7 +3,8 @@
 /// vehicle. It integrates a fluid model of the yard (docs/sizing.md): arrivals as a rate over
 /// the window, each task kind a pool of bays whose entries leave after Table I's task time
 /// distribution (a many-server fluid queue), the kinds in the adaptive task order with the
-/// free-road driving between them, and the admission and waiting rules of each policy. It
+/// free-road driving between them (under adaptive also a stream that takes the bottleneck
+/// first), and the admission, waiting and ordering rules of each policy. It
 /// reads only the yard file, Table I and the policy: nothing is fitted to simulation output.
 /// Pure functions of their inputs; safe to call from any thread.
 
