@@ -162,3 +162,13 @@ TEST_CASE("adaptive never fails on generated yards, one-way and two-way, at and 
 TEST_CASE("adaptive never fails on many generated yards", "[sim][adaptive][full]") {
   check_generated(50, 4);
 }
+
+TEST_CASE("adaptive: vehicles that fail inspection find parking while every place is kept", "[sim][adaptive]") {
+  // Generated yard 38 at demand 90, seed 29: three vehicles fail inspection while the seven
+  // parking places are all kept for vehicles that took charging early and wait for inspection.
+  for (std::uint64_t g : {38U, 48U}) {
+    config::GeneratorOptions generator;
+    generator.seed = g;
+    check_completes(config::generate_yard(generator, "generated-" + std::to_string(g)), 90, 29);
+  }
+}

@@ -79,15 +79,18 @@ TEST_CASE("adaptive: an arrival takes a free bay of the tightest kind ahead of i
     auto early = test::inside(yard, 2, yard.station_id("charging-a"), 0, kTick - 1);
     early.remaining = core::kAllTasks;  // charging ahead of inspection and cleaning
     vehicles.push_back(early);
-    // A vehicle that failed inspection must not take that place either.
-    auto failed = done_in(yard, 3, "inspection", 0, core::kAllTasks, 0);
-    failed.failed_inspection = true;
-    vehicles.push_back(failed);
-    const auto plan =
-        core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
-    CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::inspection);
-    CHECK(state_of(plan, 3).assignment == core::kNoStation);
-    CHECK(state_of(plan, 3).station == yard.station_id("inspection"));
+    SECTION("so the next arrival keeps to its order") {
+      const auto plan =
+          core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
+      CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::inspection);
+    }
+    SECTION("but a vehicle that failed inspection, which needs parking for good, may take it") {
+      auto failed = done_in(yard, 3, "inspection", 0, core::kAllTasks, 0);
+      failed.failed_inspection = true;
+      vehicles.push_back(failed);
+      const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
+      CHECK(kind_of(yard, state_of(plan, 3).assignment) == StationKind::parking);
+    }
   }
   SECTION("a vehicle that took charging early, done while inspection is full, goes to its kept place") {
     fill(yard, StationKind::parking, 29, next_id, vehicles);

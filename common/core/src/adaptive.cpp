@@ -169,11 +169,12 @@ class AdaptivePlanner {
     return free;
   }
 
-  /// The nearest parking place for `v`, or kNoStation: kept fallbacks are left to their
-  /// holders, so `v` may use one only when it holds one itself.
+  /// The nearest parking place for `v`, or kNoStation. Kept places are left to their
+  /// holders and to vehicles that failed inspection: those need parking for good, and one
+  /// that waited for it would hold an inspection bay that holders may be waiting for.
   StationId parking_place(const VehicleState& v, int from) {
-    const std::uint32_t kept = fallbacks_ - (holds_fallback(v, false) ? 1U : 0U);
-    if (free_parking() <= kept) return kNoStation;
+    const bool may_take_kept = holds_fallback(v, false) || v.failed_inspection;
+    if (free_parking() <= (may_take_kept ? 0U : fallbacks_)) return kNoStation;
     return nearest_station_with_room(yard_, from, {StationKind::parking}, used_);
   }
 
