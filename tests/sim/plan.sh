@@ -55,7 +55,7 @@ for key in ("window", "drain"):
     assert abs(error) <= 0.10, key
 PY
 done
-"$yardsim" size --yard small --demand 100 --policy adaptive --throughput 11 --seeds 4 --out "$dir/sized.yaml" \
+"$yardsim" size --yard small --demand 100 --policy adaptive --drain 13 --seeds 4 --out "$dir/sized.yaml" \
   2>"$dir/size.err"
 cat "$dir/size.err"
 grep -q "recommended: the yard below meets the target" "$dir/size.err"
@@ -65,8 +65,8 @@ charging=$(sed -n 's/.*capacity by kind: charging \([0-9]*\).*/\1/p' "$dir/sized
 python3 - "$dir/size.err" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
-window = float(re.findall(r"simulated \(4 seeds\): window ([0-9.]+)", text)[-1])
-assert window >= 11.0, window
+drain = float(re.findall(r"simulated \(4 seeds\): window [0-9.]+ ± [0-9.]+ veh/h, drain ([0-9.]+)", text)[-1])
+assert drain >= 13.0, drain
 PY
 rc=0
 "$yardsim" size --yard small --demand 100 --throughput 40 --seeds 2 >"$dir/unmet.yaml" 2>"$dir/unmet.err" || rc=$?
