@@ -88,19 +88,7 @@ class NeedQueue {
       left -= take_share(cohorts_[young], std::min(1.0, left / cohorts_[young].total));
     }
     while (young < cohorts_.size() && cohorts_[young].joined + old_after_ <= n) ++young;
-    for (std::size_t j = 0; j < pmf_.size() && left > kNegligible; ++j) {
-      double mass = 0.0;
-      for (std::size_t c = young; c < cohorts_.size(); ++c) mass += cohorts_[c].by_need[j];
-      if (mass <= 0.0) continue;
-      const double share = std::min(1.0, left / mass);
-      for (std::size_t c = young; c < cohorts_.size(); ++c) {
-        const double t = cohorts_[c].by_need[j] * share;
-        cohorts_[c].by_need[j] -= t;
-        cohorts_[c].total -= t;
-        taken_[j] += t;
-      }
-      left -= mass * share;
-    }
+    for (std::size_t j = 0; j < pmf_.size() && left > kNegligible; ++j) left -= take_from_bin(j, left, young);
     while (!cohorts_.empty() && cohorts_.front().total <= kNegligible) cohorts_.pop_front();
     return taken_;
   }
@@ -123,19 +111,25 @@ class NeedQueue {
     double left = vehicles;
     for (std::size_t j : bins) {
       if (left <= kNegligible) break;
-      double mass = 0.0;
-      for (const Cohort& c : cohorts_) mass += c.by_need[j];
-      if (mass <= 0.0) continue;
-      const double share = std::min(1.0, left / mass);
-      for (Cohort& c : cohorts_) {
-        const double t = c.by_need[j] * share;
-        c.by_need[j] -= t;
-        c.total -= t;
-        taken_[j] += t;
-      }
-      left -= mass * share;
+      left -= take_from_bin(j, left, 0);
     }
     return taken_;
+  }
+
+  /// Takes up to `left` vehicles of need bin j from cohorts `first` on, the same share of
+  /// each; returns how many it took.
+  double take_from_bin(std::size_t j, double left, std::size_t first) {
+    double mass = 0.0;
+    for (std::size_t c = first; c < cohorts_.size(); ++c) mass += cohorts_[c].by_need[j];
+    if (mass <= 0.0) return 0.0;
+    const double share = std::min(1.0, left / mass);
+    for (std::size_t c = first; c < cohorts_.size(); ++c) {
+      const double t = cohorts_[c].by_need[j] * share;
+      cohorts_[c].by_need[j] -= t;
+      cohorts_[c].total -= t;
+      taken_[j] += t;
+    }
+    return mass * share;
   }
 
   double take_share(Cohort& c, double share) {

@@ -262,9 +262,10 @@ class AdaptivePlanner {
   void release_claim(std::size_t i, StationId place) {
     if (place >= used_.size()) return;
     --used_[place];
-    const bool parking = yard_.station(place).kind == StationKind::parking;
-    if (early_[i] || (parking && holds_fallback(vehicles_[i], false))) {
-      early_[i] ? --fallbacks_ : ++fallbacks_;
+    if (early_[i]) {
+      --fallbacks_;
+    } else if (yard_.station(place).kind == StationKind::parking && holds_fallback(vehicles_[i], false)) {
+      ++fallbacks_;
     }
   }
 
@@ -323,16 +324,17 @@ class AdaptivePlanner {
   /// together and the yard empties soonest. Other bottlenecks keep the priority order.
   void serve_bottleneck_order(std::vector<std::size_t>& ids) const {
     if (bottleneck_ != StationKind::charging) return;
-    auto key = [&](std::size_t i) {
+    std::vector<std::pair<int, Tick>> key(vehicles_.size());
+    for (std::size_t i : ids) {
       const auto& v = vehicles_[i];
       Tick after = 0;
       for (StationKind kind : order_) {
         if (kind != bottleneck_ && (v.remaining & task_bit(kind)) != 0) after += mean_task_ticks(kind);
       }
       const bool leaves_in_peak = k_ + v.charge_remaining + after <= config_.peak_end;
-      return std::pair{leaves_in_peak ? 0 : 1, leaves_in_peak ? v.charge_remaining : -v.charge_remaining};
-    };
-    std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+      key[i] = {leaves_in_peak ? 0 : 1, leaves_in_peak ? v.charge_remaining : -v.charge_remaining};
+    }
+    std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
   }
 
   [[nodiscard]] static Tick mean_task_ticks(StationKind kind) {
