@@ -160,16 +160,21 @@ EOF
     stream=$!
     wait $run || true
     [ -f "$dir/t.jsonl" ] || { echo "the run left no trace" >&2; cat "$dir/logs"/*.log >&2; exit 1; }
-    kill $stream 2>/dev/null || true
-    wait $stream 2>/dev/null || true
     # The run is over; the view, which may be behind it (docs/performance.md), records the
-    # rest from what it holds and its last tick once the final Tick reaches it.
+    # rest from what it holds and its last tick once the final Tick reaches it. The stream
+    # stays open until it has sent that last tick too.
     for _ in $(seq 1 600); do
       grep -q "the run is over" "$dir/view.err" && break
       sleep 0.1
     done
     grep "the run is over" "$dir/view.err" || { cat "$dir/view.err" >&2; exit 1; }
     end=$(end_tick "$dir/t.jsonl")
+    for _ in $(seq 1 100); do
+      grep -q "\"state\":{\"t\":$end," "$dir/events" && break
+      sleep 0.1
+    done
+    kill $stream 2>/dev/null || true
+    wait $stream 2>/dev/null || true
     wait $frame_view || { cat "$dir/frame.err" >&2; exit 1; }
     check frame "$dir/t.jsonl" "$dir/frame.txt" $frame_tick
     check events "$dir/t.jsonl" "$dir/events" 5 $paths

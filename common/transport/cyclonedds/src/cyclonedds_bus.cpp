@@ -301,7 +301,7 @@ class CycloneBus final : public Bus {
     dds_qos_t* qos = make_qos(q);
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
     if (e.topic >= 0 && spec.written_by(role_)) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
-    e.reader_qos = q.for_reader();
+    e.reader_qos = spec.reader_qos(role_);
     dds_delete_qos(qos);
     check(e.topic, std::string("cannot create topic ") + name + secured_as());
     check(e.writer, std::string("cannot create the writer of ") + name + secured_as());

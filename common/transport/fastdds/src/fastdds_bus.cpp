@@ -368,7 +368,7 @@ class FastBus final : public Bus {
       writers_.push_back(e.writer);
     }
     e.reader_qos = subscriber_->get_default_datareader_qos();
-    apply(e.reader_qos, q.for_reader());
+    apply(e.reader_qos, spec.reader_qos(role_));
     topics_.push_back(e.topic);
     open_reader(e);
   }

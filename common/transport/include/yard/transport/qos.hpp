@@ -2,6 +2,7 @@
 /// QoS of every topic, vendor-neutral; each DDS backend maps it to its own QoS objects and
 /// the topic table (topics.hpp) gives each topic its QoS and docs/protocol.md explains the choice.
 
+#include <algorithm>
 #include <string>
 
 namespace yard::transport {
@@ -20,6 +21,13 @@ struct TopicQos {
   [[nodiscard]] constexpr TopicQos for_reader() const {
     return TopicQos{reliable, transient_local, reader_depth, reader_depth};
   }
+  /// A monitor's readers (yard-view) keep at least `monitor_depth` samples per key: a monitor
+  /// is in no lockstep, so on a machine the run fills it can fall hundreds of ticks behind
+  /// between two takes, and a keep-last reader then drops samples nobody sends again.
+  [[nodiscard]] constexpr TopicQos for_monitor(int monitor_depth) const {
+    const int d = std::max(reader_depth, monitor_depth);
+    return TopicQos{reliable, transient_local, d, d};
+  }
 };
 
 /// VehicleState, StationStatus: the newest states per key matter, and a late joiner needs
@@ -33,6 +41,9 @@ inline constexpr TopicQos kStateQos{true, true, 64, 64};
 inline constexpr TopicQos kConfigQos{true, true, 1, 8};
 /// Tick, Arrival, TaskCompletion, InspectionFailure: every sample matters, only live readers.
 inline constexpr TopicQos kEventQos{true, false, 64, 64};
+/// A monitor's reader history per key (TopicQos::for_monitor): 1,024 ticks, a second of a run
+/// at 1,000 ticks a second.
+inline constexpr int kMonitorReaderDepth = 1024;
 
 inline std::string describe(const TopicQos& q) {
   return std::string(q.reliable ? "reliable" : "best-effort") + ", " +

@@ -34,10 +34,14 @@ constexpr Roles roles_bit(Role r) {
 /// roles differ in is what they write.
 struct TopicSpec {
   const char* name;  ///< the DDS topic name (the IDL type is yard::<name>)
-  TopicQos qos;      ///< writer QoS; readers use qos.for_reader()
+  TopicQos qos;      ///< writer QoS; readers use reader_qos(role)
   Roles writers;     ///< roles that publish it (Role::any always does)
 
   [[nodiscard]] constexpr bool written_by(Role r) const { return r == Role::any || (writers & roles_bit(r)) != 0; }
+  /// The QoS of this topic's reader in a participant of role `r`.
+  [[nodiscard]] constexpr TopicQos reader_qos(Role r) const {
+    return r == Role::monitor ? qos.for_monitor(kMonitorReaderDepth) : qos.for_reader();
+  }
 };
 
 inline constexpr Roles kWorld = roles_bit(Role::world);
