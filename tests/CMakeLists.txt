@@ -15,6 +15,7 @@ add_executable(yard_tests
   config/test_yard_generator.cpp
   core/test_adaptive.cpp
   core/test_adaptive_plan.cpp
+  core/test_bay_schedule.cpp
   core/test_assignment.cpp
   core/test_isolated.cpp
   core/test_motion.cpp

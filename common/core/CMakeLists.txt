@@ -3,6 +3,7 @@
 add_library(yard_core STATIC
   src/adaptive.cpp
   src/assignment.cpp
+  src/bay_schedule.cpp
   src/isolated.cpp
   src/motion.cpp
   src/orchestrated.cpp

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "yard/core/assignment.hpp"
+#include "yard/core/bay_schedule.hpp"
 #include "yard/core/motion.hpp"
 #include "yard/core/space_time_astar.hpp"
 #include "yard/core/station_rules.hpp"
@@ -335,6 +336,29 @@ class AdaptivePlanner {
       key[i] = {leaves_in_peak ? 0 : 1, leaves_in_peak ? v.charge_remaining : -v.charge_remaining};
     }
     std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    if (k_ > config_.peak_end && !ids.empty()) ids = finish_soonest(ids);
+  }
+
+  /// After the arrival window every charge still to come is known (the queue outside
+  /// included): the free bays go to the charges that let all of them end soonest.
+  [[nodiscard]] std::vector<std::size_t> finish_soonest(const std::vector<std::size_t>& ids) const {
+    std::vector<StationId> place(vehicles_.size(), kNoStation);
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const auto& v = vehicles_[i];
+      if (is_inside(v)) {
+        place[i] = v.station;
+      } else if (is_on_road(v) || (roles_[i] == Role::follow && !v.path.empty())) {
+        place[i] = v.assignment;
+      } else {
+        place[i] = claim_[i];
+      }
+    }
+    const BaySchedule schedule = charging_schedule(yard_, k_, vehicles_, place, ids);
+    std::vector<Tick> needs;
+    for (std::size_t i : ids) needs.push_back(vehicles_[i].charge_remaining);
+    std::vector<std::size_t> ordered;
+    for (std::size_t at : finish_soonest_order(schedule, needs)) ordered.push_back(ids[at]);
+    return ordered;
   }
 
   [[nodiscard]] static Tick mean_task_ticks(StationKind kind) {

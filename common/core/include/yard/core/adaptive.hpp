@@ -8,7 +8,8 @@
 ///    be taken early while a parking place is kept for the vehicle to step back to, so that
 ///    the bottleneck starts with the first arrivals; when that kind is charging its bays go to
 ///    the vehicles that can still leave in the arrival window, shortest charge first, then
-///    longest first, so that the last charges end together;
+///    longest first, and after the window to the charges that let every charge still to
+///    come end soonest (bay_schedule.hpp);
 ///  - a vehicle leaves its place (bay, parking, the queue outside) only with a place of its
 ///    next kind counted for it and a complete conflict-free path there, and otherwise stays
 ///    where it is, holding its bay; a vehicle on the road therefore always has somewhere to go;
