@@ -26,6 +26,7 @@ struct EmbeddedVehicle::Impl {
     participant.role = transport::Role::vehicles;
     participant.security = options.security;
     participant.identity = options.identity.empty() ? "vehicle-" + std::to_string(options.vehicle) : options.identity;
+    participant.policy_file = options.policy_file;
     bus = process::open_participant(participant);
   }
 };
@@ -41,6 +42,7 @@ void EmbeddedVehicle::join(std::chrono::milliseconds timeout) {
   config.policy.policy = run.sample.policy;
   config.policy.model = run.sample.model;
   config.policy.window_ticks = run.sample.window_ticks;
+  config.policy.orchestrated = process::policy_parameters(impl_->participant);
   impl_->host = std::make_unique<VehicleHost>(impl_->yard, *impl_->bus, config);
   impl_->host->join(run);
 }

@@ -1,7 +1,7 @@
 #!/bin/bash
 # embed.sh BUILD_DIR SOURCE_DIR: installs yardmesh into a fresh prefix, builds the embedding
 # example against the installed package only, and runs it as vehicle 0 of a live run over
-# Cyclone DDS (inside the caller's network namespace).
+# Cyclone DDS (inside the caller's network namespace), every process with one policy file.
 set -euo pipefail
 build=$1 src=$2
 dir=$(mktemp -d)
@@ -10,6 +10,11 @@ cmake --install "$build" --prefix "$dir/prefix" >/dev/null
 cmake -S "$src/deploy/examples/embed" -B "$dir/example" -DCMAKE_PREFIX_PATH="$dir/prefix" >/dev/null
 cmake --build "$dir/example" >/dev/null
 profile="$src/deploy/dds/cyclonedds-loopback.xml"
+# Every process, the embedded vehicle included, runs with the same non-default policy file
+# (each refuses a run whose parameters differ from its own).
+sed 's/battery: 60 /battery: 45 /' "$src/deploy/policies/paper.yaml" >"$dir/policy.yaml"
+grep -q "battery: 45" "$dir/policy.yaml"
+export YARD_POLICY_FILE="$dir/policy.yaml"
 common=(--transport cyclonedds --profile "$profile")
 "$build/station/yard-station" --yard small --all "${common[@]}" 2>/dev/null &
 "$build/agent/yard-agent" --yard small --host-range 1-1000 "${common[@]}" 2>/dev/null &

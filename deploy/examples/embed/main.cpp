@@ -1,6 +1,7 @@
 // vehicle-main YARD VEHICLE [TRANSPORT [PROFILE [DOMAIN]]]: a vehicle's own main loop with its
-// yardmesh agent embedded. The loop does the vehicle's work; each time the agent decides a
-// tick, the loop reads where the vehicle should be and would drive there.
+// yardmesh agent embedded; YARD_POLICY_FILE names the run's policy file, as for yard-agent. The loop does the vehicle's
+// work; each time the agent decides a tick, the loop reads where the vehicle should be and would drive there.
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     if (argc > 3) options.transport = argv[3];
     if (argc > 4) options.profile = argv[4];
     if (argc > 5) options.domain = std::stoi(argv[5]);
+    if (const char* policy_file = std::getenv("YARD_POLICY_FILE")) options.policy_file = policy_file;
     yard::agent::EmbeddedVehicle agent(options);
     std::cerr << "vehicle " << options.vehicle << ": " << agent.describe() << "\n";
     agent.join(std::chrono::seconds(60));

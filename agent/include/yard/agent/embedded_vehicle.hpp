@@ -33,17 +33,21 @@ class EmbeddedVehicle {
     /// (empty: vehicle-ID); an empty folder makes a plain participant.
     std::string security;
     std::string identity;
+    /// Policy parameters (YAML, docs/policy-file.md), empty for the defaults: the same file
+    /// as the run's, or join() refuses it and says what differs.
+    std::string policy_file;
   };
 
   /// Loads the yard and opens the participant. Throws std::runtime_error (bad yard file,
-  /// unknown transport, DDS failure) with a message that says which.
+  /// unknown transport, DDS failure) with a message that says which; a bad policy file
+  /// throws at join().
   explicit EmbeddedVehicle(Options options);
   ~EmbeddedVehicle();
   EmbeddedVehicle(const EmbeddedVehicle&) = delete;
   EmbeddedVehicle& operator=(const EmbeddedVehicle&) = delete;
 
-  /// Waits for yardsim's RunConfig; throws if none comes within `timeout` or the run's yard
-  /// differs from this vehicle's.
+  /// Waits for yardsim's RunConfig; throws if none comes within `timeout`, or if the run's
+  /// yard or policy parameters differ from this vehicle's.
   void join(std::chrono::milliseconds timeout);
   /// Decides the next tick if its inputs are here; true if it did. Never blocks.
   bool poll();
