@@ -62,9 +62,9 @@ std::vector<std::size_t> finish_soonest_order(const BaySchedule& schedule, const
       if (!chosen[c]) pool.push_back(candidates[c]);
     }
     pool = longest_first(std::move(pool));
+    // The bays as this slot sees them; free_at[busy.size()] is the free bay being filled.
     std::vector<Tick> free_at = busy;
-    free_at.push_back(schedule.now);
-    free_at.insert(free_at.end(), schedule.free_bays - slot - 1, schedule.now);
+    free_at.insert(free_at.end(), schedule.free_bays - slot, schedule.now);
     std::size_t best = kSkipNone;
     Tick best_end = 0;
     Tick tried = -1;
