@@ -13,6 +13,7 @@
 #include "yard/core/snapshot.hpp"
 #include "yard/sim/world.hpp"
 #include "yard/station/station_host.hpp"
+#include "yard/transport/fault_bus.hpp"
 #include "yard/transport/inproc_bus.hpp"
 
 using namespace yard;
@@ -41,6 +42,19 @@ void drain_the_rest(transport::Bus& bus) {
   bus.take(e);
   bus.take(f);
   bus.take(g);
+}
+
+/// A paced run at demand 80 with a stations host and a vehicles host, stations stopped after
+/// 100 silent ticks.
+sim::WorldConfig paced_with_two_hosts(core::PolicyKind policy, std::uint64_t seed) {
+  sim::WorldConfig config;
+  config.policy = policy;
+  config.seed = seed;
+  config.demand = 80;
+  config.paced = true;
+  config.participants = 2;
+  config.station_stop_ticks = 100;
+  return config;
 }
 
 InsideFromTrace read_inside(const std::string& trace) {
@@ -83,13 +97,7 @@ TEST_CASE("a station host killed in a paced run admits nobody new, and restarted
       auto world_bus = network->join();
       auto vehicle_bus = network->join();
       auto probe = network->join();  // records every station status, as an outside observer
-      sim::WorldConfig config;
-      config.policy = policy;
-      config.seed = 23;
-      config.demand = 80;
-      config.paced = true;
-      config.participants = 2;
-      config.station_stop_ticks = 100;
+      const auto config = paced_with_two_hosts(policy, 23);
       std::ostringstream trace;
       sim::TraceWriter writer(trace);
       sim::World world(yard, *world_bus, config, &writer);
@@ -187,4 +195,78 @@ TEST_CASE("a station host killed in a paced run admits nobody new, and restarted
       CHECK(entered_while_gone > 0);
     }
   }
+}
+
+TEST_CASE("a restarted station host that never got an event of a tick it must decide is sent it again",
+          "[sim][stale]") {
+  // A host restarted under way matches the world's writers one topic at a time: Tick may
+  // reach it before TaskCompletion does, and the completion of a tick it must decide is then
+  // lost to it. Paced, the world moves on without it; only the world sending that tick again
+  // lets it carry on. Here the restarted host loses a share of every TaskCompletion.
+  const auto yard = test::preset("small");
+  auto network = transport::InprocNetwork::create();
+  auto world_bus = network->join();
+  auto vehicle_bus = network->join();
+  const auto config = paced_with_two_hosts(core::PolicyKind::orchestrated, 31);
+  std::ostringstream trace;
+  sim::TraceWriter writer(trace);
+  sim::World world(yard, *world_bus, config, &writer);
+  agent::VehicleHostConfig all;
+  all.policy.policy = config.policy;
+  all.last = world.vehicle_capacity() - 1;
+  agent::VehicleHost vehicles(yard, *vehicle_bus, all);
+  constexpr core::Tick kKilled = 4000;
+  constexpr core::Tick kRestarted = 4400;
+  // Every 50 ticks, for the run loop's resend interval.
+  constexpr core::Tick kLookEvery = 50;
+  auto station_bus = network->join();
+  auto stations = std::make_unique<station::StationHost>(yard, *station_bus, test::every_station(yard));
+  transport::FaultPlan lossy;
+  lossy.drop_by_topic["TaskCompletion"] = 0.25;
+  lossy.seed = 7;
+  core::Tick next = 0;  // the next tick the stations host decides: it goes at its own pace
+  world.start();
+  core::Tick k = 0;
+  for (;; ++k) {
+    REQUIRE(k < 40'000);
+    world.begin_tick(k);
+    if (k == kKilled) {
+      stations.reset();
+      station_bus.reset();
+    }
+    if (k == kRestarted) {
+      station_bus = transport::with_faults(network->join(), lossy, "stations");
+      stations = std::make_unique<station::StationHost>(yard, *station_bus, test::every_station(yard));
+      next = k;
+    }
+    for (int round = 0; stations && next <= k && round < 3 * 40'000; ++round) {
+      if (!stations->step(next)) break;
+      ++next;
+    }
+    REQUIRE(vehicles.step(k));
+    const auto over = world.try_end_tick(k);
+    if (over && *over) break;
+    if (k % kLookEvery == 0) (void)world.resend_to_hosts_behind();
+  }
+  world.finish(k);
+  const auto& summary = world.summary();
+  for (const auto& line : summary.incidents) UNSCOPED_INFO(line);
+  INFO("stale station-ticks " << summary.stale_station_ticks << ", sent again " << summary.behind_resends << "; "
+                              << summary.cause);
+  REQUIRE(station_bus);
+  // Not vacuous: the restarted host lost completions, and the world sent them again.
+  CHECK(transport::fault_counts(*station_bus).dropped > 0);
+  CHECK(summary.behind_resends > 0);
+  CHECK(summary.result == sim::RunResult::completed);
+  CHECK(summary.collisions == 0);
+  CHECK(summary.capacity_violations == 0);
+  CHECK(summary.illegal_moves == 0);
+  CHECK(summary.exited + summary.failed_inspections == summary.arrivals);
+  CHECK(summary.recovered_stations == summary.stopped_stations);
+  // It decided every tick up to the end, late or not.
+  CHECK(next >= k);
+  std::istringstream in(trace.str());
+  const auto report = test::check_trace(in);
+  INFO((report.violations.empty() ? std::string() : report.violations.front()));
+  CHECK(report.violation_count == 0);
 }

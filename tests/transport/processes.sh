@@ -230,7 +230,7 @@ PY
     python3 - "$dir/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-print({k: s.get(k) for k in ("result", "arrivals", "exited", "stale_station_ticks", "stopped_stations",
+print({k: s.get(k) for k in ("result", "arrivals", "exited", "stale_station_ticks", "behind_resends", "stopped_stations",
                              "recovered_stations", "collisions", "capacity_violations", "illegal_moves", "incidents")})
 assert s["result"] == "completed", s["result"]
 assert s["collisions"] == 0 and s["capacity_violations"] == 0 and s["illegal_moves"] == 0, s

@@ -85,6 +85,11 @@ class RunLoop {
     const auto tick_start = Clock::now();
     world_.begin_tick(k);
     opened_.emplace(k, tick_start);
+    // Paced, a tick need not stall for a host to be stuck: the clock moves on without it.
+    if (paced_ && tick_start - looked_behind_at_ >= peers_.resend_after()) {
+      looked_behind_at_ = tick_start;
+      (void)world_.resend_to_hosts_behind();
+    }
     auto resent_at = tick_start;
     bool stalled = false;
     while (true) {
@@ -152,6 +157,7 @@ class RunLoop {
   Clock::time_point started_;
   std::vector<double> tick_micros_;
   std::uint64_t stalled_ticks_ = 0;
+  Clock::time_point looked_behind_at_;  ///< paced: the last World::resend_to_hosts_behind
   /// Paced: when each tick whose ground truth is still open began, for the deadline.
   std::map<core::Tick, Clock::time_point> opened_;
   std::size_t reported_ = 0;  ///< incidents passed to options.on_incident

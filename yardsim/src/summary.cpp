@@ -50,6 +50,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["illegal_moves"] = s.illegal_moves;
   j["replans"] = s.replans;
   j["stalled_ticks"] = s.stalled_ticks;
+  j["behind_resends"] = s.behind_resends;
   j["stale_vehicle_ticks"] = s.stale_vehicle_ticks;
   j["stopped_vehicles"] = s.stopped_vehicles;
   j["recovered_vehicles"] = s.recovered_vehicles;
@@ -125,6 +126,10 @@ void print_text(std::ostream& out, const RunSummary& s) {
   if (s.stopped_stations > 0) {
     out << "  stations lost       " << s.stopped_stations << " station(s) stopped admitting, " << s.recovered_stations
         << " recovered\n";
+  }
+  if (s.behind_resends > 0) {
+    out << "  hosts left behind   " << s.behind_resends
+        << " tick(s) sent again to a host that had stopped deciding on them\n";
   }
   if (!s.incidents.empty()) {
     for (const auto& line : s.incidents) out << "                      " << line << "\n";

@@ -172,6 +172,10 @@ void World::begin_tick(core::Tick k) {
     }
   }
   bus_.publish(tick);
+  if (config_.paced) {
+    recent_.push_back(sent_);
+    if (recent_.size() > kRecentTicks) recent_.pop_front();
+  }
 }
 
 bool World::outage() const {
@@ -184,10 +188,14 @@ void World::resend() {
   // A host that lost RunConfig (transient-local only helps one that joins later) has joined
   // nothing and holds every sample of the run: without this it would wait for good.
   bus_.publish(run_config());
-  for (const auto& a : sent_.arrivals) bus_.publish(a);
-  for (const auto& c : sent_.completions) bus_.publish(c);
-  for (const auto& f : sent_.failures) bus_.publish(f);
+  publish_events_again(sent_);
   bus_.publish(sent_.tick);
+}
+
+void World::publish_events_again(const SentEvents& events) {
+  for (const auto& a : events.arrivals) bus_.publish(a);
+  for (const auto& c : events.completions) bus_.publish(c);
+  for (const auto& f : events.failures) bus_.publish(f);
 }
 
 bool World::all_finished() {

@@ -62,6 +62,41 @@ std::string World::hosts_behind(core::Tick k) const {
   return text;
 }
 
+std::size_t World::resend_to_hosts_behind() {
+  if (recent_.empty()) return 0;
+  inbox_.poll_hosts();
+  const core::Tick oldest = recent_.front().tick.tick;
+  std::vector<core::Tick> waited_for;
+  for (const auto& [name, host] : inbox_.hosts()) {
+    auto [look, first_look] = last_looks_.try_emplace(name, LastLook{host.tick, 0});
+    if (first_look || look->second.decided != host.tick) {
+      look->second = LastLook{host.tick, 0};
+      continue;
+    }
+    // One that has decided nothing yet is still joining, and skips a tick it cannot decide
+    // (StationHost::step, agent::VehicleHost::step); a host that is gone for good is
+    // not sent to for ever.
+    const core::Tick next = host.tick + 1;
+    if (host.tick < 0 || next < oldest || next > sent_.tick.tick || look->second.resends >= kMaxBehindResends) {
+      continue;
+    }
+    ++look->second.resends;
+    waited_for.push_back(next);
+  }
+  std::sort(waited_for.begin(), waited_for.end());
+  waited_for.erase(std::unique(waited_for.begin(), waited_for.end()), waited_for.end());
+  for (const core::Tick t : waited_for) {
+    const auto& events = recent_[static_cast<std::size_t>(t - oldest)];
+    if (events.tick.tick != t) throw std::logic_error("[yard::sim::World] recent ticks are not consecutive");
+    // Not Tick t itself: a host joining under way takes the first Tick it sees for the
+    // run's present (StationHost::step), and a host that lacks it is left behind
+    // (LockstepInbox::left_behind) and opens its readers again.
+    publish_events_again(events);
+  }
+  summary_.behind_resends += waited_for.size();
+  return waited_for.size();
+}
+
 std::string World::missing_states(core::Tick k) const {
   std::string missing;
   auto it = received_.find(k);

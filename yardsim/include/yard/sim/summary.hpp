@@ -50,6 +50,9 @@ struct RunSummary {
   /// Ticks that stalled until the world sent their events again (a sample lost below the
   /// Bus; see transport::DriveOptions::resend). Runs in processes only.
   std::uint64_t stalled_ticks = 0;
+  /// Paced runs: ticks whose events the world sent again to a host left behind on them
+  /// (World::resend_to_hosts_behind).
+  std::uint64_t behind_resends = 0;
   /// Paced runs: vehicle-ticks listed as stale (a vehicle whose state of k-1 had not reached
   /// the world when tick k opened, planned around by everyone; docs/design.md, section 5). 0 in lockstep.
   std::uint64_t stale_vehicle_ticks = 0;

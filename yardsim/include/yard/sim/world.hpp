@@ -126,6 +126,13 @@ class World {
   /// Publishes RunConfig, the events and the Tick last sent (by begin_tick or finish) again,
   /// for a participant that lost one; copies are idempotent.
   void resend();
+  /// Paced runs: a host whose last decided tick is the same as at the previous call, while
+  /// the world has sent the tick after it, gets that tick's events again (up to
+  /// kMaxBehindResends times). Paced, the world moves on without it, so an event that host
+  /// never got (sent, say, before its reader of that topic matched, as a restarted host's
+  /// readers match one topic at a time) would hold it up for good. Call at the resend
+  /// interval; copies are idempotent. Returns how many ticks it sent again.
+  std::size_t resend_to_hosts_behind();
   /// Waits up to `timeout` for every reader to acknowledge the world's samples (Bus::settle),
   /// so that a reader nobody waits for, such as yard-view, gets the final Tick before the
   /// world leaves; false if some reader had not by then.
@@ -182,6 +189,19 @@ class World {
     std::vector<core::InspectionFailure> failures;
   };
   SentEvents sent_;
+  /// Its arrivals, completions and failures; not its Tick.
+  void publish_events_again(const SentEvents& events);
+  /// Paced runs: what begin_tick sent in the last kRecentTicks ticks, oldest first, and, by
+  /// host name, the tick it had decided at the last resend_to_hosts_behind and how many
+  /// times the world has sent it the next one since.
+  static constexpr std::size_t kRecentTicks = 4096;
+  static constexpr int kMaxBehindResends = 20;
+  std::deque<SentEvents> recent_;
+  struct LastLook {
+    core::Tick decided;
+    int resends;
+  };
+  std::map<std::string, LastLook> last_looks_;
   std::uint64_t run_id_ = 0;
   core::Tick processed_ = -1;  // ground truth is done up to here
   struct TaskEnd {
