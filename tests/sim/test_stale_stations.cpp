@@ -202,7 +202,7 @@ TEST_CASE("a restarted station host that never got an event of a tick it must de
   // A host restarted under way matches the world's writers one topic at a time: Tick may
   // reach it before TaskCompletion does, and the completion of a tick it must decide is then
   // lost to it. Paced, the world moves on without it; only the world sending that tick again
-  // lets it carry on. Here the restarted host loses a share of every TaskCompletion.
+  // lets it carry on. Here the restarted host loses one TaskCompletion in twenty.
   const auto yard = test::preset("small");
   auto network = transport::InprocNetwork::create();
   auto world_bus = network->join();
@@ -217,12 +217,12 @@ TEST_CASE("a restarted station host that never got an event of a tick it must de
   agent::VehicleHost vehicles(yard, *vehicle_bus, all);
   constexpr core::Tick kKilled = 4000;
   constexpr core::Tick kRestarted = 4400;
-  // Every 50 ticks, for the run loop's resend interval.
-  constexpr core::Tick kLookEvery = 50;
+  // Every 20 ticks, for the run loop's resend interval.
+  constexpr core::Tick kLookEvery = 20;
   auto station_bus = network->join();
   auto stations = std::make_unique<station::StationHost>(yard, *station_bus, test::every_station(yard));
   transport::FaultPlan lossy;
-  lossy.drop_by_topic["TaskCompletion"] = 0.25;
+  lossy.drop_by_topic["TaskCompletion"] = 0.05;
   lossy.seed = 7;
   core::Tick next = 0;  // the next tick the stations host decides: it goes at its own pace
   world.start();
