@@ -22,7 +22,8 @@ std::string contents(const fs::path& path) {
 sim::ExperimentOptions small_grid(const fs::path& out, std::uint32_t index, std::uint32_t count) {
   sim::ExperimentOptions options;
   options.out_dir = out.string();
-  options.yards = {{"small", "small", {40, 60}, ""}};
+  // Light demands: what these cases prove is in the files, not in the load.
+  options.yards = {{"small", "small", {10, 20}, ""}};
   options.policies = {core::PolicyKind::isolated, core::PolicyKind::orchestrated};
   options.seeds = 2;
   options.jobs = 1;
@@ -87,7 +88,7 @@ TEST_CASE("summaries of experiments of other policies combine into one table", "
   CHECK_THROWS_WITH(
       sim::combine_summaries((dir / "twice").string(),
                              {(dir / "both/summary.csv").string(), (dir / "isolated/summary.csv").string()}, false),
-      Catch::Matchers::Contains("small 40 isolated is in"));
+      Catch::Matchers::Contains("small 10 isolated is in"));
   std::ofstream((dir / "bad.csv").string()) << "yard,demand\nsmall,40\n";
   CHECK_THROWS_WITH(sim::combine_summaries((dir / "bad").string(), {(dir / "bad.csv").string()}, false),
                     Catch::Matchers::Contains("bad.csv:1: not a summary.csv"));
