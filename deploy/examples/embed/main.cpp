@@ -1,6 +1,7 @@
 // vehicle-main YARD VEHICLE [TRANSPORT [PROFILE [DOMAIN]]]: a vehicle's own main loop with its
-// yardmesh agent embedded; YARD_POLICY_FILE names the run's policy file, as for yard-agent. The loop does the vehicle's
-// work; each time the agent decides a tick, the loop reads where the vehicle should be and would drive there.
+// yardmesh agent embedded; YARD_POLICY_FILE names the run's policy file, as for yard-agent.
+// The loop does the vehicle's work; each time the agent decides a tick, the loop reads where
+// the vehicle should be and would drive there.
 #include <cstdlib>
 #include <iostream>
 #include <string>
