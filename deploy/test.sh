@@ -36,8 +36,12 @@ main_filter=(-LE full)
 [ "$mode" = full ] && main_filter=()
 ctest --test-dir build --output-on-failure -j2 "${main_filter[@]}"
 
+# The sanitizer and fuzz trees are unity builds with line tables only (-g1: all that the
+# sanitizers' reports use), which cuts most of what a change to a widely included header costs
+# them; build/ stays a build of one object per source with full debug information.
+unity_flags=(-DCMAKE_UNITY_BUILD=ON)
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
-  -DYARD_BUILD_BENCHMARKS=OFF >/dev/null
+  -DYARD_BUILD_BENCHMARKS=OFF "${unity_flags[@]}" -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1 >/dev/null
 cmake --build build-asan -j2
 # intercept_tls_get_addr=0: up to GCC 13, the sanitizer's __tls_get_addr hook takes a dynamic
 # TLS block that malloc happened to place 16 bytes past a 4 KiB boundary for a pre-2.25 glibc
@@ -51,6 +55,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTI
 # libFuzzer targets (clang, ASan+UBSan), each fuzzing for YARD_FUZZ_SECONDS.
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DYARD_FUZZ=ON -DYARD_SANITIZE=ON -DYARD_WARNINGS_AS_ERRORS=ON \
-  -DYARD_BUILD_TESTS=OFF -DYARD_BUILD_BENCHMARKS=OFF -DYARD_FUZZ_SECONDS="${YARD_FUZZ_SECONDS:-30}" >/dev/null
+  -DYARD_BUILD_TESTS=OFF -DYARD_BUILD_BENCHMARKS=OFF -DYARD_FUZZ_SECONDS="${YARD_FUZZ_SECONDS:-30}" \
+  "${unity_flags[@]}" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" >/dev/null
 cmake --build build-fuzz -j2 --target fuzz-yard-file fuzz-messages fuzz-wire
 ctest --test-dir build-fuzz --output-on-failure -j2 -L fuzz

@@ -8,6 +8,11 @@ add_library(yard_test_support STATIC
 target_include_directories(yard_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(yard_test_support PUBLIC nlohmann_json::nlohmann_json yard::config yard::transport PRIVATE yard_warnings)
 
+# Catch2's implementation for every test executable; each brings its own main.
+add_library(yard_catch STATIC support/catch_session.cpp)
+target_include_directories(yard_catch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(yard_catch PUBLIC Catch2::Catch2 PRIVATE yard_warnings)
+
 add_executable(yard_tests
   main.cpp
   config/test_policy_file.cpp
@@ -39,7 +44,7 @@ add_executable(yard_tests
   transport/test_security.cpp
   view/test_timeline.cpp
 )
-target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::planner yard::sim yard::agent yard::station yard::view yard_test_support Catch2::Catch2 yard_warnings)
+target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::planner yard::sim yard::agent yard::station yard::view yard_test_support yard_catch yard_warnings)
 target_compile_definitions(yard_tests PRIVATE YARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the
@@ -65,7 +70,7 @@ add_executable(transport_conformance
   transport/conformance.cpp
   transport/test_conformance.cpp
 )
-target_link_libraries(transport_conformance PRIVATE yard::transports yard::transport Catch2::Catch2 yard_warnings)
+target_link_libraries(transport_conformance PRIVATE yard::transports yard::transport yard_catch yard_warnings)
 set(conformance_backends inproc)
 if(YARD_WITH_CYCLONEDDS)
   list(APPEND conformance_backends cyclonedds)
@@ -96,12 +101,12 @@ set_tests_properties("transport: inproc" PROPERTIES LABELS "transport;quick")
 
 # Malformed bytes from a participant written with Fast DDS's own API, read by each DDS backend.
 if(YARD_WITH_FASTDDS)
-  add_executable(transport_malformed transport/test_malformed.cpp transport/conformance.cpp)
+  add_executable(transport_malformed main.cpp transport/test_malformed.cpp transport/conformance.cpp)
   # The generated Fast DDS types and the backend's conversions, to make well-formed bytes.
   target_include_directories(transport_malformed PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/fastdds/src)
   target_include_directories(transport_malformed SYSTEM PRIVATE ${PROJECT_BINARY_DIR}/common/transport/fastdds/generated)
   target_link_libraries(transport_malformed PRIVATE yard::transports yard_transport_fastdds fastrtps fastcdr
-                                                    Catch2::Catch2 yard_warnings)
+                                                    yard_catch yard_warnings)
   foreach(backend IN LISTS conformance_backends)
     if(NOT backend STREQUAL "inproc")
       add_test(NAME "transport: ${backend} drops malformed samples"
@@ -125,8 +130,8 @@ target_link_options(yard_foreign_transport_plugin PRIVATE -Wl,--exclude-libs,ALL
 set_target_properties(yard_foreign_transport_plugin PROPERTIES PREFIX "" OUTPUT_NAME yardmesh-transport-cyclonedds
   LIBRARY_OUTPUT_DIRECTORY ${foreign_plugins} CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 file(WRITE ${foreign_plugins}/yardmesh-transport-fastdds.so "not a shared library\n")
-add_executable(transport_plugins transport/test_plugins.cpp)
-target_link_libraries(transport_plugins PRIVATE yard::transports Catch2::Catch2 yard_warnings)
+add_executable(transport_plugins main.cpp transport/test_plugins.cpp)
+target_link_libraries(transport_plugins PRIVATE yard::transports yard_catch yard_warnings)
 add_dependencies(transport_plugins yard_foreign_transport_plugin)
 # Every DDS backend built (the conformance list without inproc), and the foreign folder.
 set(plugin_cases ${conformance_backends})

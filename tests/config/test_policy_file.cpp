@@ -9,7 +9,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string policy_file_error(const std::string& text) {
   try {
     (void)config::load_policy_text(text, "policy.yaml");
   } catch (const config::ConfigError& e) {
@@ -67,22 +67,23 @@ TEST_CASE("a policy file sets the adaptive gate's admission limits", "[config][p
 }
 
 TEST_CASE("a bad policy file is refused with file, line and key", "[config][policy]") {
-  CHECK_THAT(error_of("priority:\n  battery: 60\n  speed: 3\n"),
+  CHECK_THAT(policy_file_error("priority:\n  battery: 60\n  speed: 3\n"),
              Contains("policy.yaml:3: priority.speed: unknown key (known: battery, completed, overtime, trust)"));
-  CHECK_THAT(error_of("planning:\n  horizon: soon\n"), Contains("policy.yaml:2: planning.horizon: expected"));
-  CHECK_THAT(error_of("priority:\n  trust: -1\n"), Contains("policy.yaml:2: priority.trust: must be in [0, 1000000]"));
-  CHECK_THAT(error_of("planning:\n  horizon: 300\n"), Contains("planning.horizon: must be in [1, 255] ticks"));
-  CHECK_THAT(error_of("planning:\n  horizon: 100\n  wait_slack: 101\n"),
+  CHECK_THAT(policy_file_error("planning:\n  horizon: soon\n"), Contains("policy.yaml:2: planning.horizon: expected"));
+  CHECK_THAT(policy_file_error("priority:\n  trust: -1\n"),
+             Contains("policy.yaml:2: priority.trust: must be in [0, 1000000]"));
+  CHECK_THAT(policy_file_error("planning:\n  horizon: 300\n"), Contains("planning.horizon: must be in [1, 255] ticks"));
+  CHECK_THAT(policy_file_error("planning:\n  horizon: 100\n  wait_slack: 101\n"),
              Contains("policy.yaml:3: planning.wait_slack: must be in [0, horizon] (100)"));
-  CHECK_THAT(error_of("weights: {}\n"),
+  CHECK_THAT(policy_file_error("weights: {}\n"),
              Contains("policy.yaml:1: weights: unknown key (known: admission, planning, priority)"));
-  CHECK_THAT(error_of("admission:\n  max_in_yard: -3\n"),
+  CHECK_THAT(policy_file_error("admission:\n  max_in_yard: -3\n"),
              Contains("policy.yaml:2: admission.max_in_yard: must be in [0, 1000000]"));
-  CHECK_THAT(error_of("admission:\n  reserve: 3\n"),
+  CHECK_THAT(policy_file_error("admission:\n  reserve: 3\n"),
              Contains("policy.yaml:2: admission.reserve: unknown key (known: max_in_yard, parking_reserve)"));
-  CHECK_THAT(error_of("admission: 5\n"), Contains("policy.yaml:1: admission: expected a mapping"));
-  CHECK_THAT(error_of("- 1\n- 2\n"), Contains("policy.yaml:1: (document)"));
-  CHECK_THAT(error_of("priority: [1, 2\n"), Contains("policy.yaml:"));
+  CHECK_THAT(policy_file_error("admission: 5\n"), Contains("policy.yaml:1: admission: expected a mapping"));
+  CHECK_THAT(policy_file_error("- 1\n- 2\n"), Contains("policy.yaml:1: (document)"));
+  CHECK_THAT(policy_file_error("priority: [1, 2\n"), Contains("policy.yaml:"));
   try {
     (void)config::load_policy_file("/nonexistent/policy.yaml");
     FAIL("no error");

@@ -7,7 +7,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string yard_file_error(const std::string& text) {
   try {
     (void)config::load_yard_text(text, "bad.yaml");
   } catch (const config::ConfigError& e) {
@@ -48,51 +48,51 @@ TEST_CASE("presets have exactly the capacities of Table II", "[config][yard]") {
 
 TEST_CASE("yard file errors name file, line and key", "[config][yard]") {
   SECTION("unknown key") {
-    const auto e = error_of(corridor_with("stations:", "colour: blue\nstations:"));
+    const auto e = yard_file_error(corridor_with("stations:", "colour: blue\nstations:"));
     CHECK_THAT(e, Contains("bad.yaml:10: colour: unknown key"));
   }
   SECTION("unknown station key") {
-    const auto e = error_of(corridor_with("capacity: 2, gate: [1, 2]", "capacity: 2, bays: 3, gate: [1, 2]"));
+    const auto e = yard_file_error(corridor_with("capacity: 2, gate: [1, 2]", "capacity: 2, bays: 3, gate: [1, 2]"));
     CHECK_THAT(e, Contains("bad.yaml:11: stations[0].bays: unknown key"));
   }
   SECTION("duplicate station name") {
-    const auto e = error_of(corridor_with("name: charge-2", "name: charge-1"));
+    const auto e = yard_file_error(corridor_with("name: charge-2", "name: charge-1"));
     CHECK_THAT(e, Contains("bad.yaml:16: stations[5].name: duplicate station name [charge-1]"));
   }
   SECTION("capacity differs from the bay count") {
-    const auto e = error_of(corridor_with("symbol: W, capacity: 2", "symbol: W, capacity: 3"));
+    const auto e = yard_file_error(corridor_with("symbol: W, capacity: 2", "symbol: W, capacity: 3"));
     CHECK_THAT(e, Contains("bad.yaml:13: stations[2].capacity: capacity 3 but the map has 2 bay cells 'W'"));
   }
   SECTION("gate not on a road") {
-    const auto e = error_of(corridor_with("gate: [4, 2]", "gate: [3, 1]"));
+    const auto e = yard_file_error(corridor_with("gate: [4, 2]", "gate: [3, 1]"));
     CHECK_THAT(e, Contains("stations[1].gate: gate [3, 1] is not on a road"));
   }
   SECTION("unreachable station") {
     // A one-way cell pointing back west cuts every road from the entrance to the east end.
     auto text = corridor_with("E..........X", "E..<.......X");
     text = text.replace(text.find("#..........#"), 12, "#...<......#");
-    const auto e = error_of(text);
+    const auto e = yard_file_error(text);
     CHECK_THAT(e, Contains("unreachable"));
   }
   SECTION("unknown kind") {
-    const auto e = error_of(corridor_with("kind: cleaning", "kind: washing"));
+    const auto e = yard_file_error(corridor_with("kind: cleaning", "kind: washing"));
     CHECK_THAT(e, Contains("bad.yaml:13: stations[2].kind: unknown kind [washing]"));
   }
   SECTION("missing key") {
-    const auto e = error_of(corridor_with(", exit: [8, 4]", ""));
+    const auto e = yard_file_error(corridor_with(", exit: [8, 4]", ""));
     CHECK_THAT(e, Contains("stations[5].exit: missing"));
   }
   SECTION("YAML syntax") {
-    const auto e = error_of("name: [unclosed\nmap: |\n  ##\n");
+    const auto e = yard_file_error("name: [unclosed\nmap: |\n  ##\n");
     CHECK_THAT(e, Contains("bad.yaml:"));
     CHECK_THAT(e, Contains("(syntax)"));
   }
   SECTION("map symbol without a station") {
-    const auto e = error_of(corridor_with("#LL#PP#DD###", "#LL#PP#DDZ##"));
+    const auto e = yard_file_error(corridor_with("#LL#PP#DD###", "#LL#PP#DDZ##"));
     CHECK_THAT(e, Contains("symbol 'Z' (1 cells) names no station"));
   }
   SECTION("a key that is not a name (found by tests/fuzz)") {
-    const auto e = error_of(corridor_with("stations:", "[a, b]: 1\nstations:"));
+    const auto e = yard_file_error(corridor_with("stations:", "[a, b]: 1\nstations:"));
     CHECK_THAT(e, Contains("bad.yaml:10: (key): a key must be a plain name"));
   }
   SECTION("a missing file") {

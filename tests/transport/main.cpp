@@ -2,11 +2,9 @@
 // the peer process of the two-process case: it publishes vehicle 4242 until it receives
 // station status 242, then exits 0 (or 1 after 120 s: a bound for a hung test, not a
 // budget; a Fast DDS case that retires 60 vehicles spends seconds waiting for acknowledgements).
-#define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
 #include <cstdlib>
 
+#include "catch_session.hpp"
 #include "conformance.hpp"
 
 namespace {
@@ -31,5 +29,5 @@ int run_peer() {
 
 int main(int argc, char** argv) {
   if (std::getenv("YARD_CONFORMANCE_PEER") != nullptr) return run_peer();
-  return Catch::Session().run(argc, argv);
+  return yard::test::run_catch_session(argc, argv);
 }

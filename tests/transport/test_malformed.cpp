@@ -3,7 +3,6 @@
 // ones. The backend under test (YARD_TRANSPORT) must drop exactly the malformed samples,
 // deliver the others in order, and keep working: a reader that threw on them would end its
 // process on the first hostile datagram. Runs inside a private network namespace.
-#define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>

@@ -1,7 +1,6 @@
 // The DDS backends are modules loaded when chosen: a process maps only the vendor it uses, and
 // a module it cannot trust is refused with an error that names it. Each case is its own
 // process (a module stays loaded once loaded), inside a private network namespace.
-#define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
