@@ -42,6 +42,7 @@ add_executable(yard_tests
   sim/test_validation.cpp
   transport/test_lockstep.cpp
   transport/test_security.cpp
+  view/test_live_feed.cpp
   view/test_timeline.cpp
 )
 target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::planner yard::sim yard::agent yard::station yard::view yard_test_support yard_catch yard_warnings)

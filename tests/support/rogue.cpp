@@ -33,6 +33,8 @@ void Rogue::listen() {
     newest_ = std::max(newest_, t.tick);
     over_ = over_ || t.final_tick;
     expected_states_[t.tick] = t.vehicles_expected - std::min<std::size_t>(t.stale.size(), t.vehicles_expected);
+    const std::size_t stations = yard_.stations().size();
+    expected_statuses_[t.tick] = stations - std::min(t.stale_stations.size(), stations);
   }
   std::vector<transport::Received<core::VehicleState>> states;
   bus_.receive(states);
@@ -54,6 +56,9 @@ void Rogue::listen() {
   bus_.receive(f);
   bus_.receive(st);
   bus_.receive(p);
+  for (const auto& [status, sender] : st) {
+    if (joined_ && sender != self_ && status.run_id == run_.run_id) statuses_heard_[status.tick].insert(status.station);
+  }
   auto heard = [this](const auto& received) {
     for (const auto& r : received) {
       if (r.sender == self_) continue;
@@ -64,6 +69,8 @@ void Rogue::listen() {
   // Only the last few ticks are ever compared.
   expected_states_.erase(expected_states_.begin(), expected_states_.lower_bound(newest_ - 8));
   states_heard_.erase(states_heard_.begin(), states_heard_.lower_bound(newest_ - 8));
+  expected_statuses_.erase(expected_statuses_.begin(), expected_statuses_.lower_bound(newest_ - 8));
+  statuses_heard_.erase(statuses_heard_.begin(), statuses_heard_.lower_bound(newest_ - 8));
   heard(configs);
   heard(ticks);
   heard(states);
@@ -76,10 +83,14 @@ void Rogue::listen() {
 }
 
 bool Rogue::hears_less_than_run() const {
-  const auto expected = expected_states_.find(newest_);
-  if (expected == expected_states_.end() || newest_ < 1) return false;
-  const auto heard = states_heard_.find(newest_ - 1);
-  return (heard == states_heard_.end() ? 0 : heard->second.size()) < expected->second;
+  if (newest_ < 1) return false;
+  const auto short_of = [this](const auto& expected_by_tick, const auto& heard_by_tick) {
+    const auto expected = expected_by_tick.find(newest_);
+    if (expected == expected_by_tick.end()) return false;
+    const auto heard = heard_by_tick.find(newest_ - 1);
+    return (heard == heard_by_tick.end() ? 0 : heard->second.size()) < expected->second;
+  };
+  return short_of(expected_states_, states_heard_) || short_of(expected_statuses_, statuses_heard_);
 }
 
 void Rogue::attack_blind(core::Tick k, transport::Role role) {

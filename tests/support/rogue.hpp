@@ -37,8 +37,9 @@ class Rogue {
   [[nodiscard]] const std::map<std::string, std::uint64_t>& heard() const { return heard_; }
   [[nodiscard]] core::Tick newest_tick() const { return newest_; }
   [[nodiscard]] bool run_over() const { return over_; }
-  /// The newest Tick's announced vehicle states of the tick before it are not all here (for
-  /// a listener: some participant has not matched this one, or they are still on the way).
+  /// The vehicle states or station statuses of the tick before the newest Tick, as that Tick
+  /// announces them, are not all here (for a listener: some participant has not matched this
+  /// one, or they are still on the way).
   [[nodiscard]] bool hears_less_than_run() const;
   /// Samples sent so far by kind ("teleport", "impersonation", ...).
   [[nodiscard]] const std::map<std::string, std::uint64_t>& sent() const { return sent_; }
@@ -61,8 +62,10 @@ class Rogue {
   transport::SenderId world_ = 0;
   core::Tick newest_ = -1;
   std::map<core::VehicleId, core::VehicleState> latest_;
-  std::map<core::Tick, std::size_t> expected_states_;             ///< by tick k: states of k-1 Tick k announces
-  std::map<core::Tick, std::set<core::VehicleId>> states_heard_;  ///< by tick: vehicles whose state arrived
+  std::map<core::Tick, std::size_t> expected_states_;               ///< by tick k: states of k-1 Tick k announces
+  std::map<core::Tick, std::set<core::VehicleId>> states_heard_;    ///< by tick: vehicles whose state arrived
+  std::map<core::Tick, std::size_t> expected_statuses_;             ///< by tick k: statuses of k-1 (stations not stale)
+  std::map<core::Tick, std::set<core::StationId>> statuses_heard_;  ///< by tick: stations whose status arrived
   std::map<std::string, std::uint64_t> sent_;
   std::set<transport::SenderId> senders_;
   std::map<std::string, std::uint64_t> heard_;

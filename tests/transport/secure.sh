@@ -10,7 +10,8 @@
 #                       world's writers are refused; the monitor identity reads the run to its
 #                       end from every participant (joining again if some participant never
 #                       matched it) and is refused writers. The trace equals in-process and no participant
-#                       dropped a single sample (none of the forgeries arrived).
+#                       dropped a single sample (none of the forgeries arrived); every tool's
+#                       standard output holds its JSON alone (vendor logs go to standard error).
 #   mixed               a secured yard over both vendors is refused at start, saying why; a
 #                       Fast DDS host started by hand beside a Cyclone DDS world makes both give
 #                       up with the reason
@@ -116,6 +117,12 @@ case $case_name in
     refused host-as-world "cannot create the writer of RunConfig" $host_as_world
     refused monitor-writes "cannot create the writer of RunConfig" $monitor_writes
     wait $monitor || { cat "$dir/monitor.err"; exit 1; }
+    # What the refusals made the vendor log went to standard error: standard output holds
+    # only what the tools print for programs to read.
+    if grep -v '^{' "$dir"/*.json; then
+      echo "a vendor's log reached standard output" >&2
+      exit 1
+    fi
     grep -h "joined the domain again" "$dir/monitor.err" || true
     python3 - "$dir/monitor.json" "$dir/in.jsonl" <<'PY'
 import json, sys

@@ -45,6 +45,14 @@ bool LiveFeed::has_every_state(core::Tick k) const {
   return inbox_.vehicle_state_count(k) >= expected;
 }
 
+bool LiveFeed::has_every_status(core::Tick k) const {
+  const auto next = inbox_.tick(k + 1);
+  if (!next) return false;
+  const std::size_t stations = timeline_->yard().stations().size();
+  const std::size_t stale = std::min(next->stale_stations.size(), stations);
+  return inbox_.station_status_count(k) >= stations - stale;
+}
+
 bool LiveFeed::complete(core::Tick k) const {
   if (has_every_state(k)) return true;
   const auto opened = opened_.find(k + 1);
@@ -111,8 +119,11 @@ bool LiveFeed::poll() {
   while (next_ < newest_tick_ && complete(next_)) {
     // Only the newest tick's paths are shown: those of the ticks before it in this batch
     // would be replaced at once.
-    last_recorded_incomplete_ = !has_every_state(next_);
-    if (last_recorded_incomplete_) ++incomplete_ticks_;
+    const bool every_state = has_every_state(next_);
+    if (!every_state) ++incomplete_ticks_;
+    // A participant that never matched the view leaves a gap in one topic or the other: the
+    // stations host in the statuses alone.
+    last_recorded_incomplete_ = !every_state || !has_every_status(next_);
     record(next_, next_ + 1 == newest_tick_ || !complete(next_ + 1));
     inbox_.forget_before(next_);
     opened_.erase(next_);

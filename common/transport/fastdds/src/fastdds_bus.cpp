@@ -4,6 +4,8 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <utility>
@@ -30,6 +33,20 @@ namespace yard::transport {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
+
+/// Fast DDS logs to standard output by default, which is where yardsim --json, yard-view and
+/// the other tools print what programs read: a vendor warning there (a refused writer, a
+/// failed handshake) makes that output unreadable. Every kind goes to standard error instead.
+/// The log is process-wide, so this is done once.
+void log_to_stderr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    auto consumer = std::make_unique<dds::StdoutErrConsumer>();
+    consumer->stderr_threshold(dds::Log::Kind::Info);
+    dds::Log::ClearConsumers();
+    dds::Log::RegisterConsumer(std::move(consumer));
+  });
+}
 
 /// Profiles are process-wide in Fast DDS: load each file once, before any QoS is read.
 void load_profile(const std::string& path) {
@@ -121,6 +138,7 @@ class FastBus final : public Bus {
         profile_(options.profile),
         role_(options.role),
         identity_(options.security.identity) {
+    log_to_stderr();
     auto* factory = dds::DomainParticipantFactory::get_instance();
     if (!profile_.empty()) load_profile(profile_);
     // Until load_profiles() runs, the default participant QoS is the built-in one whatever

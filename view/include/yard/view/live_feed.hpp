@@ -29,8 +29,9 @@ class LiveFeed {
   static constexpr std::chrono::milliseconds kPollInterval{50};
   /// Samples dropped by validation, for the log.
   std::function<void(const std::string&)> on_rejection;
-  /// Where a rejoin of the bus is reported: when the ticks it records keep lacking states
-  /// (some participant has not matched the view), it joins the domain again
+  /// Where a rejoin of the bus is reported: when the ticks it records keep lacking vehicle
+  /// states or station statuses (some participant has not matched the view), it joins the
+  /// domain again
   /// (transport::DiscoveryWatch::check_heard).
   std::function<void(const std::string&)> on_rejoin;
 
@@ -39,10 +40,15 @@ class LiveFeed {
   static constexpr std::chrono::seconds kGiveUpAfter{5};
   /// Ticks recorded without every state the next Tick announced.
   [[nodiscard]] std::uint64_t incomplete_ticks() const { return incomplete_ticks_; }
+  /// The tick recorded last lacked vehicle states or station statuses the next Tick announced:
+  /// kept up for DiscoveryWatch::after, the view joins the domain again.
+  [[nodiscard]] bool hears_less_than_run() const { return last_recorded_incomplete_; }
 
  private:
   /// The states Tick k+1 announces for tick k are all here.
   [[nodiscard]] bool has_every_state(core::Tick k) const;
+  /// Every station that Tick k+1 does not list as stale has its status of tick k here.
+  [[nodiscard]] bool has_every_status(core::Tick k) const;
   /// Tick k may be recorded: it has every state, or waited kGiveUpAfter for the rest.
   [[nodiscard]] bool complete(core::Tick k) const;
   void record(core::Tick k, bool keep_paths);
