@@ -4,8 +4,6 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/log/Log.hpp>
-#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -19,11 +17,11 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <random>
 #include <utility>
 
 #include "convert.hpp"
 #include "drops_malformed.hpp"
+#include "participant_setup.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
 #include "yard/transport/topics.hpp"
@@ -33,65 +31,6 @@ namespace yard::transport {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
-
-/// Fast DDS logs to standard output by default, which is where yardsim --json, yard-view and
-/// the other tools print what programs read: a vendor warning there (a refused writer, a
-/// failed handshake) makes that output unreadable. Every kind goes to standard error instead.
-/// The log is process-wide, so this is done once.
-void log_to_stderr() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    auto consumer = std::make_unique<dds::StdoutErrConsumer>();
-    consumer->stderr_threshold(dds::Log::Kind::Info);
-    dds::Log::ClearConsumers();
-    dds::Log::RegisterConsumer(std::move(consumer));
-  });
-}
-
-/// Profiles are process-wide in Fast DDS: load each file once, before any QoS is read.
-void load_profile(const std::string& path) {
-  static std::mutex mutex;
-  static std::vector<std::string> loaded;
-  std::lock_guard lock(mutex);
-  if (std::find(loaded.begin(), loaded.end(), path) != loaded.end()) return;
-  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
-    throw TransportError("[fastdds] cannot load XML profiles from " + path);
-  }
-  loaded.push_back(path);
-}
-
-/// Adds the DDS Security builtin plugins (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the
-/// identity's files to `qos`; a plain participant when `files` is not enabled.
-void secure(dds::DomainParticipantQos& qos, const SecurityFiles& files) {
-  if (!files.enabled()) return;
-  auto& properties = qos.properties().properties();
-  const std::pair<const char*, std::string> settings[] = {
-      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
-      {"dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + files.identity_ca},
-      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + files.certificate},
-      {"dds.sec.auth.builtin.PKI-DH.private_key", "file://" + files.private_key},
-      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
-      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + files.permissions_ca},
-      {"dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance},
-      {"dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions},
-      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
-  };
-  for (const auto& [name, value] : settings) properties.emplace_back(name, value);
-}
-
-/// A random candidate GUID prefix with eProsima's vendor id first, as Fast DDS makes its own.
-/// DDS Security derives a secured participant's GUID from its candidate and its identity, so
-/// the same candidate gives a participant that rejoins the GUID it had (FastBus::rejoin).
-eprosima::fastrtps::rtps::GuidPrefix_t candidate_prefix() {
-  eprosima::fastrtps::rtps::GuidPrefix_t prefix;
-  std::random_device random;
-  prefix.value[0] = 0x01;
-  prefix.value[1] = 0x0f;
-  for (std::size_t i = 2; i < eprosima::fastrtps::rtps::GuidPrefix_t::size; ++i) {
-    prefix.value[i] = static_cast<eprosima::fastrtps::rtps::octet>(random() & 0xffU);
-  }
-  return prefix;
-}
 
 template <typename Qos>
 void apply(Qos& qos, const TopicQos& q) {
@@ -138,16 +77,16 @@ class FastBus final : public Bus {
         profile_(options.profile),
         role_(options.role),
         identity_(options.security.identity) {
-    log_to_stderr();
+    fastdds_setup::log_to_stderr();
     auto* factory = dds::DomainParticipantFactory::get_instance();
-    if (!profile_.empty()) load_profile(profile_);
+    if (!profile_.empty()) fastdds_setup::load_profile(profile_);
     // Until load_profiles() runs, the default participant QoS is the built-in one whatever
     // XML was loaded: the profile's transports would be ignored, and shared memory would carry
     // every sample.
     if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) throw TransportError("[fastdds] cannot load profiles");
     factory->get_default_participant_qos(participant_qos_);
-    secure(participant_qos_, options.security);
-    if (!identity_.empty()) participant_qos_.wire_protocol().prefix = candidate_prefix();
+    fastdds_setup::secure(participant_qos_, options.security);
+    if (!identity_.empty()) participant_qos_.wire_protocol().prefix = fastdds_setup::candidate_prefix();
     join();
   }
 
