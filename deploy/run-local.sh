@@ -8,8 +8,10 @@
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
 #                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
 #                       [--policy-file FILE] [--security DIR] [--model yardmesh|paper]
+#                       [--faults-of yardsim|stations|host-I "..."]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
-# --faults passes fault-injection options (yardsim run --help) to every process.
+# --faults passes fault-injection options (yardsim run --help) to every process; --faults-of
+# NAME passes more to one process alone (repeatable), e.g. --faults-of host-1 "--stall-states-at 40".
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
 # that share of its ticks (yard-agent --slow-share), so that its vehicles turn stale.
 # --window MIN makes the arrival window MIN minutes long (default 300, the paper's five hours);
@@ -31,6 +33,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
 yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
 logs="" trace="" json="" faults=() pace="" slow=() drain=() window=() model=()
+declare -A faults_of=()
 while (($#)); do
   case $1 in
     --yard) yard=$2; shift 2 ;;
@@ -44,6 +47,9 @@ while (($#)); do
     --trace) trace=$2; shift 2 ;;
     --json) json=--json; shift ;;
     --faults) read -r -a faults <<<"$2"; shift 2 ;;
+    --faults-of) (($# >= 3)) || { echo "run-local: --faults-of takes a process name and its options" >&2; exit 2; }
+      [[ $2 =~ ^(yardsim|stations|host-[0-9]+)$ ]] || { echo "run-local: --faults-of names yardsim, stations or host-I, not [$2]" >&2; exit 2; }
+      faults_of[$2]="${faults_of[$2]:-} $3"; shift 3 ;;
     --pace) pace=$2; shift 2 ;;
     --slow) read -r share ms <<<"$2"; slow=(--slow-share "$share" --slow-ms "$ms"); shift 2 ;;
     --no-drain) drain=(--no-drain); shift ;;
@@ -94,17 +100,20 @@ profile_of() {
 # pair may never match, and a participant left short joins the domain again after 10 s:
 # docs/vendor-issues.md); starting one process every 0.5 s makes that rarer.
 stagger() { if [ -n "${YARD_DDS_SECURITY:-}" ] && [ "$vendor" = fastdds ]; then sleep 0.5; fi; }
+own_faults() { read -r -a own <<<"${faults_of[$1]:-}"; }  # NAME: its --faults-of options in own
 v=$(vendor_of 0)
+own_faults stations
 "$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \
-  >"$logs/stations.log" 2>&1 &
+  "${own[@]}" >"$logs/stations.log" 2>&1 &
 pids+=($!)
 stagger
 for ((i = 0; i < hosts; i++)); do
   v=$(vendor_of "$i")
   late=()
   ((i == 0)) && late=("${slow[@]}")
+  own_faults "host-$i"
   "$bin/agent/yard-agent" --yard "$yard" --host "$i/$hosts" --policy "$policy" --seed "$seed" --transport "$v" \
-    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" "${late[@]}" >"$logs/agent-$i.log" 2>&1 &
+    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" "${late[@]}" "${own[@]}" >"$logs/agent-$i.log" 2>&1 &
   pids+=($!)
   stagger
 done
@@ -112,6 +121,8 @@ v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
       --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
       --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}" "${window[@]}" "${model[@]}")
+own_faults yardsim
+args+=("${own[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 [ -n "$pace" ] && args+=(--pace "$pace" --stop-after "${YARD_STOP_AFTER:-5}")

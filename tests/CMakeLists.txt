@@ -180,7 +180,7 @@ endif()
 
 # Separate processes through deploy/run-local.sh, each case in its own network namespace.
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
-  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed equal-paper lossy-cyclonedds killed mismatch rogue-mixed paced-late restarted restarted-two stations-restarted)
+  foreach(process_case IN ITEMS equal-cyclonedds equal-fastdds equal-mixed equal-paper lossy-cyclonedds killed mismatch rogue-mixed stalled-cyclonedds stalled-fastdds paced-late restarted restarted-two stations-restarted)
     add_test(NAME "processes: ${process_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                      ${process_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -105,10 +105,8 @@ core::VehicleState VehicleAgent::hold(const core::Yard& yard, const core::Snapsh
   return held;
 }
 
-void VehicleHost::report_discovery(core::Tick waiting_for) {
-  const bool left_behind = inbox_.left_behind(waiting_for);
-  if (presence_->report_discovery(inbox_.most_matched_readers(), left_behind) && on_rejoin_)
-    on_rejoin_(presence_->rejoin_note());
+void VehicleHost::report_waiting(core::Tick waiting_for) {
+  if (presence_->report_waiting(inbox_, waiting_for) && on_rejoin_) on_rejoin_(presence_->rejoin_note());
 }
 
 bool VehicleHost::step(core::Tick k) {
@@ -117,7 +115,7 @@ bool VehicleHost::step(core::Tick k) {
   if (!start_) {
     const auto first = inbox_.first_tick();
     if (!first) {
-      report_discovery(k);
+      report_waiting(k);
       return false;
     }
     // Tick 0 opens only once every host has joined. Seeing a later tick first means the run
@@ -135,7 +133,7 @@ bool VehicleHost::step(core::Tick k) {
       start_ = k + 1;
       return true;
     }
-    report_discovery(k);
+    report_waiting(k);
     return false;
   }
   if (inbox_.tick(k)->final_tick) {

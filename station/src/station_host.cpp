@@ -24,10 +24,8 @@ StationHost::StationHost(const core::Yard& yard, transport::Bus& bus, std::vecto
   presence_.emplace(bus_, std::move(status));
 }
 
-void StationHost::report_discovery(core::Tick waiting_for) {
-  const bool left_behind = inbox_.left_behind(waiting_for);
-  if (presence_->report_discovery(inbox_.most_matched_readers(), left_behind) && on_rejoin_)
-    on_rejoin_(presence_->rejoin_note());
+void StationHost::report_waiting(core::Tick waiting_for) {
+  if (presence_->report_waiting(inbox_, waiting_for) && on_rejoin_) on_rejoin_(presence_->rejoin_note());
 }
 
 bool StationHost::step(core::Tick k) {
@@ -36,7 +34,7 @@ bool StationHost::step(core::Tick k) {
   if (!start_) {
     const auto first = inbox_.first_tick();
     if (!first) {
-      report_discovery(k);
+      report_waiting(k);
       return false;
     }
     // As for a vehicle host (agent::VehicleHost::step): a later first tick means a restart,
@@ -56,7 +54,7 @@ bool StationHost::step(core::Tick k) {
       start_ = k + 1;
       return true;
     }
-    report_discovery(k);
+    report_waiting(k);
     return false;
   };
   if (!inbox_.ready_for(k, 0)) return not_yet();

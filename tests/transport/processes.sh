@@ -11,6 +11,10 @@
 #   lossy-<vendor>  10 % of UDP datagrams dropped by nftables: the trace still equals in-process
 #                   (each vendor with its deploy/dds/VENDOR-lossy.xml profile)
 #   rogue-<vendor>  a hostile participant joins midway: identical trace, every rejection counted
+#   stalled-<vendor>  agent host 1's VehicleState reader stops for good at tick 40, and
+#                   yardsim's at tick 90 (yard-agent --stall-states-at): each renews its
+#                   readers once its peers are past the tick it waits for
+#                   (transport::StallWatch), and the trace still equals in-process
 #   paced-late      paced at 500x real time, one agent host stalls for 20 ms after 5 % of its
 #                   ticks: its vehicles turn stale, everyone plans around them; no collision,
 #                   no capacity violation, a valid trace, and the run completes
@@ -136,6 +140,20 @@ assert summary["collisions"] == 0 and summary["capacity_violations"] == 0, summa
 missing = [r for r in expected if reasons.get(r, 0) == 0]
 assert not missing, "no rejection counted for " + ", ".join(missing)
 PY
+    ;;
+  stalled-*)
+    vendor=${case_name#stalled-}
+    scenario=(--yard small --demand 30 --window 60 --seed 5 --policy orchestrated)
+    "$build/yardsim/yardsim" run "${scenario[@]}" --trace "$dir/in.jsonl" >/dev/null
+    "$src/deploy/run-local.sh" "${scenario[@]}" --hosts 3 --vendor "$vendor" --trace "$dir/dds.jsonl" --json \
+      --logs "$dir/logs" --faults-of host-1 "--stall-states-at 40" --faults-of yardsim "--stall-states-at 90" \
+      >"$dir/summary.json"
+    cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+    grep -h "opened its readers again" "$dir/logs/agent-1.log" "$dir/logs/yardsim.log"
+    for log in agent-1 yardsim; do
+      grep -q "opened its readers again" "$dir/logs/$log.log" || { echo "$log never renewed its readers" >&2; exit 1; }
+    done
+    echo "two readers stalled for good over $vendor: renewed, identical trace"
     ;;
   paced-late)
     # Over Cyclone DDS: with a Fast DDS host a lockstep tick takes 3.4-3.6 ms on average on 2

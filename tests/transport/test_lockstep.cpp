@@ -1,6 +1,7 @@
 // LockstepInbox over the in-memory bus: what a participant deciding tick k reads, whatever
 // order and however many times its samples arrive; and when a participant waiting to join
-// rejoins the domain (DiscoveryWatch).
+// rejoins the domain (DiscoveryWatch), and when one stuck mid-run renews its readers
+// (StallWatch).
 #include <catch2/catch.hpp>
 
 #include "../support/test_yards.hpp"
@@ -305,4 +306,55 @@ TEST_CASE("a host is left behind once a peer decided a tick after the one it wai
   CHECK(watch.note().find("whose Tick never reached this one for 10 s: opened its readers again") != std::string::npos);
   CHECK(host.renewed == 1);
   CHECK(host.rejoined == 0);
+}
+
+TEST_CASE("a host is outrun once a peer decided the tick it waits for", "[transport][lockstep]") {
+  Participants p;
+  std::unique_ptr<transport::Bus> peer = p.network->join();
+  p.world->publish(run_of(p.yard, 5));
+  p.world->publish(tick_with(0, 0, 5));
+  p.inbox.poll();
+  CHECK_FALSE(p.inbox.outrun(0));  // nobody decided anything yet
+  auto decided = claim("vehicles 0-4", 0, 4);
+  decided.run_id = 5;
+  decided.tick = 0;
+  peer->publish(decided);
+  p.inbox.poll();
+  CHECK(p.inbox.outrun(0));  // the peer had everything tick 0 needs
+  CHECK_FALSE(p.inbox.outrun(1));
+}
+
+TEST_CASE("a participant stuck on one tick while its peers are past it renews its readers, and again after as long",
+          "[transport][lockstep]") {
+  constexpr std::chrono::seconds kStuck{5};
+  LonelyBus host;
+  host.readers = 5;
+  host.writers = 1;
+  transport::StallWatch watch(kStuck);
+  CHECK_FALSE(watch.check(host, 122, true, t0));
+  CHECK_FALSE(watch.check(host, 122, true, t0 + kStuck - std::chrono::milliseconds(1)));
+  CHECK(watch.check(host, 122, true, t0 + kStuck));
+  CHECK(watch.note().find("tick 122 waited 5 s") != std::string::npos);
+  CHECK(watch.note().find("opened its readers again (1 time)") != std::string::npos);
+  CHECK_FALSE(watch.check(host, 122, true, t0 + kStuck + std::chrono::seconds(1)));  // the new readers' own time
+  CHECK(watch.check(host, 122, true, t0 + 2 * kStuck));
+  CHECK(host.renewed == 2);
+  CHECK(watch.renewals() == 2);
+  CHECK(host.rejoined == 0);
+}
+
+TEST_CASE("a tick that is slow but moves on, or that nobody has got past, renews nothing", "[transport][lockstep]") {
+  constexpr std::chrono::seconds kStuck{5};
+  LonelyBus host;
+  transport::StallWatch watch(kStuck);
+  // Every tick waits a while after a peer decided it, but each comes in time.
+  for (core::Tick k = 0; k < 10; ++k) CHECK_FALSE(watch.check(host, k, true, t0 + k * (kStuck / 2)));
+  // Nobody has decided the tick: what it lacks has not been sent yet.
+  CHECK_FALSE(watch.check(host, 10, false, t0));
+  CHECK_FALSE(watch.check(host, 10, false, t0 + 3 * kStuck));
+  // Outrun only from now on: the wait starts here.
+  CHECK_FALSE(watch.check(host, 10, true, t0 + 3 * kStuck));
+  CHECK_FALSE(watch.check(host, 10, true, t0 + 4 * kStuck - std::chrono::milliseconds(1)));
+  CHECK(watch.check(host, 10, true, t0 + 4 * kStuck));
+  CHECK(host.renewed == 1);
 }

@@ -117,6 +117,8 @@ class RunLoop {
         resent_at = Clock::now();
         world_.resend();
         peers_.resend();
+        if (world_.renew_readers_if_outrun() && options_.on_incident)
+          options_.on_incident("the world: " + world_.renewal_note());
       }
       const auto deadline = (opened_.empty() ? tick_start : opened_.begin()->second) + options_.tick_timeout;
       if (Clock::now() > deadline) {

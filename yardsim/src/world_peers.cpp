@@ -97,6 +97,14 @@ std::size_t World::resend_to_hosts_behind() {
   return waited_for.size();
 }
 
+bool World::renew_readers_if_outrun() {
+  // In-process peers share this participant's fate; paced, the clock stops a silent host.
+  if (config_.participants == 0 || config_.paced) return false;
+  const core::Tick t = oldest_open_tick();
+  const bool outrun = !complete(t) && inbox_.hosts_done(t) > 0;
+  return stall_watch_.check(bus_, t, outrun);
+}
+
 std::string World::missing_states(core::Tick k) const {
   std::string missing;
   auto it = received_.find(k);

@@ -65,6 +65,10 @@ void add_fault_options(CLI::App& app, transport::FaultPlan& faults) {
                  "delay a share of samples (--delay-share, default 0.1) by this many ticks")
       ->group(group);
   app.add_option("--delay-share", faults.delay_share, "share of samples --delay applies to (0-1)")->group(group);
+  app.add_option("--stall-states-at", faults.stall_states_at,
+                 "from this tick on, no VehicleState arrives until the participant opens its readers again")
+      ->group(group)
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--fault-seed", faults.seed, "seed of the fault draws")->group(group)->capture_default_str();
 }
 

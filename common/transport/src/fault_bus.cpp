@@ -69,7 +69,11 @@ class FaultBus final : public Bus {
   [[nodiscard]] std::size_t matched_writers() const override { return inner_->matched_writers(); }
   [[nodiscard]] std::uint64_t undecodable_samples() const override { return inner_->undecodable_samples(); }
   bool rejoin() override { return inner_->rejoin(); }
-  bool renew_readers() override { return inner_->renew_readers(); }
+  bool renew_readers() override {
+    if (!inner_->renew_readers()) return false;
+    if (stalling()) stall_lifted_ = true;
+    return true;
+  }
   bool settle(std::chrono::milliseconds timeout) override { return inner_->settle(timeout); }
 
   bool wait(std::chrono::milliseconds timeout) override {
@@ -105,9 +109,10 @@ class FaultBus final : public Bus {
       return true;
     });
     const double drop_share = drop_of(kTopic<T>.name);
+    const bool stalled = std::is_same_v<T, core::VehicleState> && stalling();
     for (auto& sample : fresh) {
       ++counts.received;
-      if (draw() < drop_share) {
+      if (stalled || draw() < drop_share) {
         ++counts.dropped;
         continue;
       }
@@ -135,6 +140,10 @@ class FaultBus final : public Bus {
     return it == plan_.drop_by_topic.end() ? plan_.drop : it->second;
   }
 
+  [[nodiscard]] bool stalling() const {
+    return plan_.stall_states_at >= 0 && newest_tick_ >= plan_.stall_states_at && !stall_lifted_;
+  }
+
   [[nodiscard]] bool releasable() const {
     bool any = false;
     std::apply(
@@ -152,6 +161,7 @@ class FaultBus final : public Bus {
   FaultPlan plan_;
   std::mt19937_64 random_;
   core::Tick newest_tick_ = -1;
+  bool stall_lifted_ = false;  ///< see FaultPlan::stall_states_at
   std::tuple<std::deque<Held<core::RunConfig>>, std::deque<Held<core::TickMessage>>, std::deque<Held<core::Arrival>>,
              std::deque<Held<core::TaskCompletion>>, std::deque<Held<core::InspectionFailure>>,
              std::deque<Held<core::VehicleState>>, std::deque<Held<core::StationStatus>>,
@@ -163,6 +173,7 @@ class FaultBus final : public Bus {
 
 bool FaultPlan::any() const {
   return drop > 0.0 || duplicate > 0.0 || reorder > 0.0 || (delay_ticks > 0 && delay_share > 0.0) ||
+         stall_states_at >= 0 ||
          std::any_of(drop_by_topic.begin(), drop_by_topic.end(), [](const auto& e) { return e.second > 0.0; });
 }
 
@@ -180,6 +191,9 @@ std::string FaultPlan::describe() const {
   }
   text += ", duplicate " + percent(duplicate) + ", reorder " + percent(reorder);
   if (delay_ticks > 0) text += ", delay " + percent(delay_share) + " by " + std::to_string(delay_ticks) + " ticks";
+  if (stall_states_at >= 0) {
+    text += ", VehicleState stalled from tick " + std::to_string(stall_states_at) + " until the readers are renewed";
+  }
   return text + ", seed " + std::to_string(seed);
 }
 
@@ -205,6 +219,9 @@ void validate(const FaultPlan& plan) {
   rate("reorder", plan.reorder, true);
   rate("delay share", plan.delay_share, false);
   if (plan.delay_ticks < 0) throw std::invalid_argument("delay: " + std::to_string(plan.delay_ticks) + " ticks < 0");
+  if (plan.stall_states_at < -1) {
+    throw std::invalid_argument("stall states at: tick " + std::to_string(plan.stall_states_at) + " < 0");
+  }
   if (plan.delay_share > 0.0 && plan.delay_ticks == 0) {
     throw std::invalid_argument("delay share: " + percent(plan.delay_share) + " of samples delayed by 0 ticks");
   }

@@ -1,5 +1,6 @@
 // Joining a run: DiscoveryWatch (rejoining a participant that discovery left short),
-// waiting for RunConfig, and what differs between a run and this process.
+// StallWatch (renewing the readers of one whose stream stalled mid-run), waiting for
+// RunConfig, and what differs between a run and this process.
 #include <string>
 
 #include "yard/transport/lockstep.hpp"
@@ -40,6 +41,26 @@ bool DiscoveryWatch::rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall>
   last_ = *shortfall;
   ++rejoins_;
   return true;
+}
+
+bool StallWatch::check(Bus& bus, core::Tick waiting_for, bool outrun, Clock::time_point now) {
+  if (!outrun || waiting_for != tick_) {
+    tick_ = waiting_for;
+    stuck_since_ = outrun ? std::optional(now) : std::nullopt;
+    return false;
+  }
+  if (!stuck_since_) stuck_since_ = now;
+  if (now - *stuck_since_ < after_) return false;
+  stuck_since_ = now;
+  if (!bus.renew_readers()) return false;
+  ++renewals_;
+  return true;
+}
+
+std::string StallWatch::note() const {
+  return "tick " + std::to_string(tick_) + " waited " + std::to_string(after_.count() / 1000) +
+         " s for samples that other participants had already decided it from: opened its readers again (" +
+         std::to_string(renewals_) + (renewals_ == 1 ? " time)" : " times)");
 }
 
 std::string DiscoveryWatch::note() const {

@@ -427,7 +427,15 @@ bool Presence::report_discovery(std::size_t reported, bool left_behind) {
   if (status_.tick >= 0) return false;
   const bool rejoined = watch_.check(bus_, reported, left_behind);
   if (refresh_matches() || rejoined) bus_.publish(status_);
+  if (rejoined) note_ = watch_.note();
   return rejoined;
+}
+
+bool Presence::report_waiting(const LockstepInbox& inbox, core::Tick waiting_for) {
+  if (status_.tick < 0) return report_discovery(inbox.most_matched_readers(), inbox.left_behind(waiting_for));
+  if (!stall_watch_.check(bus_, waiting_for, inbox.outrun(waiting_for))) return false;
+  note_ = stall_watch_.note();
+  return true;
 }
 
 void Presence::decided(core::Tick k, std::uint64_t run_id) {

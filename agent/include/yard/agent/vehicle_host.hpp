@@ -65,8 +65,8 @@ class VehicleHost {
   void join(const transport::Received<core::RunConfig>& run) { inbox_.join(run); }
   /// Where each dropped sample is reported (rate-limited); see transport::LockstepInbox.
   void on_rejection(std::function<void(const std::string&)> report) { inbox_.on_rejection = std::move(report); }
-  /// Where a rejoin of the host's participant during the start is reported
-  /// (transport::DiscoveryWatch).
+  /// Where a rejoin of the host's participant during the start (transport::DiscoveryWatch),
+  /// or a renewal of its readers during the run (transport::StallWatch), is reported.
   void on_rejoin(std::function<void(const std::string&)> report) { on_rejoin_ = std::move(report); }
   /// Received samples dropped by validation, by reason.
   [[nodiscard]] const transport::RejectionCounts& rejections() const { return inbox_.rejections(); }
@@ -95,8 +95,9 @@ class VehicleHost {
   [[nodiscard]] std::optional<core::VehicleState> state_of(core::VehicleId vehicle) const;
 
  private:
-  /// Before the first decided tick: the discovery report (transport::Presence).
-  void report_discovery(core::Tick waiting_for);
+  /// While tick `waiting_for` is not ready: the discovery report before the first decided
+  /// tick, the stall watch after it (transport::Presence::report_waiting).
+  void report_waiting(core::Tick waiting_for);
   std::function<void(const std::string&)> on_rejoin_;
   [[nodiscard]] bool serves(core::VehicleId id) const { return id >= config_.first && id <= config_.last; }
 

@@ -15,6 +15,7 @@
 #include "yard/sim/summary.hpp"
 #include "yard/sim/trace.hpp"
 #include "yard/transport/bus.hpp"
+#include "yard/transport/lockstep.hpp"
 #include "yard/transport/world_inbox.hpp"
 
 namespace yard::sim {
@@ -133,6 +134,12 @@ class World {
   /// readers match one topic at a time) would hold it up for good. Call at the resend
   /// interval; copies are idempotent. Returns how many ticks it sent again.
   std::size_t resend_to_hosts_behind();
+  /// Lockstep runs with hosts in other processes, while the oldest open tick stalls: renews
+  /// the world's readers once it has waited transport::StallWatch::kAfter while some host
+  /// already decided it, which no host does before the world's samples of it went out.
+  /// Call at the resend interval; true when it renewed just now (renewal_note says so).
+  bool renew_readers_if_outrun();
+  [[nodiscard]] std::string renewal_note() const { return stall_watch_.note(); }
   /// Waits up to `timeout` for every reader to acknowledge the world's samples (Bus::settle),
   /// so that a reader nobody waits for, such as yard-view, gets the final Tick before the
   /// world leaves; false if some reader had not by then.
@@ -202,6 +209,7 @@ class World {
     int resends;
   };
   std::map<std::string, LastLook> last_looks_;
+  transport::StallWatch stall_watch_;
   std::uint64_t run_id_ = 0;
   core::Tick processed_ = -1;  // ground truth is done up to here
   struct TaskEnd {

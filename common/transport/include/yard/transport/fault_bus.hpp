@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "yard/core/messages.hpp"
 #include "yard/transport/bus.hpp"
 
 namespace yard::transport {
@@ -22,7 +23,11 @@ struct FaultPlan {
   double reorder = 0.0;                         ///< share held back until after the next samples [0, 1]
   double delay_share = 0.0;                     ///< share delayed by `delay_ticks` [0, 1]
   int delay_ticks = 0;                          ///< a delayed sample waits until this many more Ticks were seen
-  std::uint64_t seed = 1;                       ///< with the participant's label, decides which samples
+  /// From the first Tick at or after this one seen (>= 0), no VehicleState arrives until the
+  /// participant renews its readers (Bus::renew_readers), once: a reader whose stream stopped
+  /// for good, which resends cannot repair. -1: none.
+  core::Tick stall_states_at = -1;
+  std::uint64_t seed = 1;  ///< with the participant's label, decides which samples
 
   [[nodiscard]] bool any() const;
   /// "drop 10% (VehicleState 30%), duplicate 5%, ..." for the log.

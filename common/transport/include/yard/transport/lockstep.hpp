@@ -55,6 +55,10 @@ class LockstepInbox {
   /// the world's samples has stalled (see DiscoveryWatch). Only a paced run lets peers get
   /// ahead of a host, and only a host that has not decided a tick yet asks.
   [[nodiscard]] bool left_behind(core::Tick k) const { return newest_peer_tick_ > k && !tick(k + 1); }
+  /// True when some participant reports (ParticipantStatus) having decided tick k: everything
+  /// deciding k needs was sent and reached it. For a host that has decided ticks before and is
+  /// still not ready for k, some writer's stream to this participant has stalled (StallWatch).
+  [[nodiscard]] bool outrun(core::Tick k) const { return newest_peer_tick_ >= k; }
   /// The first Tick received, for a host joining a run that is already under way.
   [[nodiscard]] std::optional<core::Tick> first_tick() const { return first_tick_; }
 
@@ -179,6 +183,38 @@ class DiscoveryWatch {
   int rejoins_ = 0;
 };
 
+/// Watches a participant during the run for a tick that stalls while its peers have got past
+/// it: another participant reports (ParticipantStatus) having decided what this one still
+/// waits for, so every sample it lacks was sent and reached someone. Resending repairs a
+/// sample lost on the way; it cannot repair a reader whose stream from some writer has
+/// stopped for good, which Fast DDS 2.9 can leave after a secured participant rejoined
+/// (docs/vendor-issues.md). After `after` on one tick, it renews the bus's readers
+/// (Bus::renew_readers): state topics come again from transient-local history, the events
+/// from the resends everyone stalled makes. Every `after` again while the same tick stays
+/// stuck; a tick that moves on starts the wait over. Not thread-safe.
+class StallWatch {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// A lockstep tick takes milliseconds and a lost sample is resent every 500 ms; well under
+  /// the 30 s a run gives one tick.
+  static constexpr std::chrono::milliseconds kAfter{5'000};
+
+  explicit StallWatch(std::chrono::milliseconds after = kAfter) : after_(after) {}
+  /// Call while tick `waiting_for` waits, with whether peers have got past what it needs
+  /// (`outrun`); true when it renewed the readers of `bus` just now. `now` for tests.
+  bool check(Bus& bus, core::Tick waiting_for, bool outrun, Clock::time_point now = Clock::now());
+  /// How many times it renewed the readers.
+  [[nodiscard]] int renewals() const { return renewals_; }
+  /// One line for the log on the last renewal.
+  [[nodiscard]] std::string note() const;
+
+ private:
+  std::chrono::milliseconds after_;
+  core::Tick tick_ = -1;  ///< the tick the wait is for
+  std::optional<Clock::time_point> stuck_since_;
+  int renewals_ = 0;
+};
+
 /// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined
 /// (tick -1) and how far its discovery has got, again whenever that changes before its first
 /// tick, and every tick it decides. Not thread-safe; one per host, sharing the host's Bus.
@@ -192,8 +228,12 @@ class Presence {
   /// enough to call on every poll. `left_behind`: LockstepInbox::left_behind of the tick it
   /// waits for.
   bool report_discovery(std::size_t reported, bool left_behind);
-  /// One line for the log on the last rejoin.
-  [[nodiscard]] std::string rejoin_note() const { return watch_.note(); }
+  /// While tick `waiting_for` is not ready in `inbox`: before the first decided tick, the
+  /// discovery report above; after it, renews the bus's readers when peers got past the tick
+  /// long ago (StallWatch). True when it rejoined or renewed just now.
+  bool report_waiting(const LockstepInbox& inbox, core::Tick waiting_for);
+  /// One line for the log on the last rejoin or renewal.
+  [[nodiscard]] const std::string& rejoin_note() const { return note_; }
   /// Tick k is decided (for the run `run_id`).
   void decided(core::Tick k, std::uint64_t run_id);
   /// Publishes the current status again (after a stall).
@@ -205,6 +245,8 @@ class Presence {
   Bus& bus_;
   core::ParticipantStatus status_;
   DiscoveryWatch watch_;
+  StallWatch stall_watch_;
+  std::string note_;
 };
 
 /// What a host published for its last two decided ticks, to send again after a stall: a
