@@ -78,7 +78,9 @@ class FluidYard {
     if (n < window_steps_) {
       outside_ += rate_per_step_;
       auto& first = streams_[0].pools[0];
-      if (rules_ == Rules::hold_bay) schedule(first.eligible, n + queueing_delay_steps(first), rate_per_step_);
+      if (rules_ == Rules::hold_bay) {
+        schedule(first.eligible, n + queueing_delay_steps(first, streams_[0].route.order[0]), rate_per_step_);
+      }
     }
     finish_tasks(n);
     measure_inflow(n);
@@ -159,17 +161,21 @@ class FluidYard {
         p.done += ended;
         // Under hold_bay a vehicle done here wants the next kind's bay, and may take one once
         // the wait random arrivals meet there is over.
-        if (rules_ == Rules::hold_bay) schedule(pools[i + 1].eligible, n + queueing_delay_steps(pools[i + 1]), ended);
+        if (rules_ == Rules::hold_bay) {
+          schedule(pools[i + 1].eligible, n + queueing_delay_steps(pools[i + 1], route.order[i + 1]), ended);
+        }
       }
     }
   }
 
   void reach_pools(std::size_t n) {
-    for (auto& stream : streams_) reach_pools(n, stream.pools);
+    for (auto& stream : streams_) reach_pools(n, stream);
   }
 
-  void reach_pools(std::size_t n, std::array<Pool, 4>& pools) {
-    for (auto& p : pools) {
+  void reach_pools(std::size_t n, Stream& stream) {
+    auto& pools = stream.pools;
+    for (std::size_t i = 0; i < pools.size(); ++i) {
+      auto& p = pools[i];
       const double reached = p.arrivals[n];
       if (reached <= 0.0) continue;
       if (rules_ == Rules::hold_bay) {
@@ -180,7 +186,7 @@ class FluidYard {
           start(p, n, reached);
         }
       } else {
-        schedule(p.eligible, n + queueing_delay_steps(p), reached);
+        schedule(p.eligible, n + queueing_delay_steps(p, stream.route.order[i]), reached);
       }
     }
     for (auto& p : pools) {
@@ -199,10 +205,15 @@ class FluidYard {
   /// have: the pointwise stationary approximation, Allen and Cunneen's GI/G/c wait (Erlang C
   /// times the mean of the squared coefficients of variation) at the recent inflow rate. Once
   /// vehicles queue in the fluid, the fluid's own queue is the wait.
-  std::size_t queueing_delay_steps(const Pool& p) const {
-    // Under hold_bay the waiting vehicle holds the bay it is in, which the stationary formula
-    // does not know: the delay would block upstream bays the real yard keeps working.
-    if (rules_ == Rules::hold_bay || p.waiting > kNegligible) return 0;
+  ///
+  /// Under hold_bay only loading has it. Vehicles reach loading as their last task ends, at
+  /// random, and wait in the bay they are done in. The kinds before it are fed from buffers
+  /// instead: vehicles wait for them in bays and parking, and the bottleneck also takes
+  /// vehicles early (design.md, rule 2). A delay there would hold back vehicles the yard keeps
+  /// moving, and would starve the fluid's bottleneck.
+  std::size_t queueing_delay_steps(const Pool& p, StationKind kind) const {
+    if (rules_ == Rules::hold_bay && (kind != StationKind::loading || waiting_for(kind) > kNegligible)) return 0;
+    if (p.waiting > kNegligible) return 0;
     const double service_rate = 1.0 / p.time.mean_minutes;  // per bay, per minute
     const double offered = p.inflow_per_minute / service_rate;
     const int c = p.capacity;
@@ -222,11 +233,16 @@ class FluidYard {
     return static_cast<std::size_t>(std::lround(std::min(wait_minutes, p.time.mean_minutes) / kStepMinutes));
   }
 
-  /// Follows each kind's inflow over about its mean task time.
+  /// Follows each kind's inflow, over every stream, over about its mean task time.
   void measure_inflow(std::size_t n) {
-    for (auto& p : streams_[0].pools) {
-      const double alpha = std::min(1.0, kStepMinutes / std::max(p.time.mean_minutes, kStepMinutes));
-      p.inflow_per_minute += alpha * (p.arrivals[n] / kStepMinutes - p.inflow_per_minute);
+    for (const StationKind kind : streams_[0].route.order) {
+      double reached = 0.0;
+      for (const auto& stream : streams_) reached += stream.pools[stream.index_of(kind)].arrivals[n];
+      for (auto& stream : streams_) {
+        auto& p = stream.pools[stream.index_of(kind)];
+        const double alpha = std::min(1.0, kStepMinutes / std::max(p.time.mean_minutes, kStepMinutes));
+        p.inflow_per_minute += alpha * (reached / kStepMinutes - p.inflow_per_minute);
+      }
     }
   }
 
@@ -279,13 +295,20 @@ class FluidYard {
   }
 
   /// hold_bay: the next place is counted before anyone moves, downstream kinds first so
-  /// that the bays they free are offered upstream in the same step, and within a kind the
-  /// vehicles in their order before the early ones; waiting in parking goes first, then the
+  /// that the bays they free are offered upstream in the same step. At the bottleneck the
+  /// vehicles in their order go before the early ones (design.md, rule 2); at the other
+  /// kinds, when the bottleneck is charging, the early ones go first: charged already, they
+  /// top Eq. 1's battery term (at loading, where everyone is charged, the same order fits
+  /// the simulation better than the other one). Within a stream waiting in parking goes first, then the
   /// vehicles done in the previous kind's bays (or outside, for a stream's first kind).
   void move_holding_bays(std::size_t n) {
     const auto& order = streams_[0].route.order;
     for (std::size_t r = order.size(); r-- > 0;) {
-      for (std::size_t s = 0; s < streams_.size(); ++s) move_into(n, s, streams_[s].index_of(order[r]));
+      const bool early_first = r != 2 && order[2] == StationKind::charging;
+      for (std::size_t k = 0; k < streams_.size(); ++k) {
+        const std::size_t s = early_first ? streams_.size() - 1 - k : k;
+        move_into(n, s, streams_[s].index_of(order[r]));
+      }
     }
     // A done vehicle whose next kind is full gives its bay up for parking when someone waits.
     for (auto& stream : streams_) {

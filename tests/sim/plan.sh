@@ -2,7 +2,8 @@
 # plan.sh BUILD_DIR SOURCE_DIR: `yardsim plan` on a preset and on a generated yard file gives
 # the run summary's keys with sane values; bad input is refused with a reason; its forecast
 # of an overloaded cell is within 10 % of the mean of 12 simulated runs, for the window and
-# the drain throughput, under each gated policy; and `yardsim size` recommends a yard that
+# the drain throughput, under each gated policy, and so is that of two generated yards under
+# adaptive; and `yardsim size` recommends a yard that
 # simulation confirms, or says by how much a target nothing reaches falls short.
 set -euo pipefail
 build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
@@ -40,21 +41,32 @@ refused "no-such.yaml" "$yardsim" plan --yard no-such.yaml --demand 60
 refused "demand" "$yardsim" plan --yard small --demand -4
 refused "demand" "$yardsim" plan --yard small
 
-for policy in orchestrated-metered adaptive; do
-  "$yardsim" experiment --out "$dir/$policy" --yards small --demands 100 --policies $policy --seeds 12 --jobs 2 \
-    --quiet --no-plots
-  "$yardsim" plan --yard small --demand 100 --policy $policy --json >"$dir/$policy.json"
-  python3 - "$dir/$policy/summary.csv" "$dir/$policy.json" <<'PY'
+# within_a_tenth NAME YARD DEMAND POLICY: the forecast of the cell against 12 simulated runs.
+within_a_tenth() {
+  local name=$1 yard=$2 demand=$3 policy=$4
+  "$yardsim" experiment --out "$dir/$name" --yards "$yard" --demands "$demand" --policies "$policy" --seeds 12 \
+    --jobs 2 --quiet --no-plots
+  "$yardsim" plan --yard "$yard" --demand "$demand" --policy "$policy" --json >"$dir/$name.json"
+  python3 - "$dir/$name/summary.csv" "$dir/$name.json" "$name" <<'PY'
 import csv, json, sys
 row = next(csv.DictReader(open(sys.argv[1])))
 plan = json.load(open(sys.argv[2]))
 for key in ("window", "drain"):
     sim = float(row[f"throughput_{key}_mean"])
     error = (plan[f"throughput_{key}"] - sim) / sim
-    print(f"{row['policy']} {key}: simulated {sim:.2f}, planned {plan[f'throughput_{key}']:.2f}, {100 * error:+.1f} %")
+    print(f"{sys.argv[3]} {key}: simulated {sim:.2f}, planned {plan[f'throughput_{key}']:.2f}, {100 * error:+.1f} %")
     assert abs(error) <= 0.10, key
 PY
-done
+}
+for policy in orchestrated-metered adaptive; do within_a_tenth "small-100-$policy" small 100 $policy; done
+# Generated yards under adaptive: cleaning almost as tight as charging at 1.5 times the
+# bound, where vehicles charged early must go first at the other kinds; and a yard whose
+# 3 loading bays get vehicles almost as fast as they serve them in the window, where
+# vehicles wait for loading at random.
+"$yardsim" yard generate --seed 40 --out "$dir/g40.yaml"
+"$yardsim" yard generate --seed 17 --out "$dir/g17.yaml"
+within_a_tenth g40-120-adaptive "$dir/g40.yaml" 120 adaptive
+within_a_tenth g17-45-adaptive "$dir/g17.yaml" 45 adaptive
 "$yardsim" size --yard small --demand 100 --policy adaptive --drain 13 --seeds 4 --out "$dir/sized.yaml" \
   2>"$dir/size.err"
 cat "$dir/size.err"
