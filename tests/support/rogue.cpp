@@ -56,6 +56,10 @@ void Rogue::listen() {
   bus_.receive(f);
   bus_.receive(st);
   bus_.receive(p);
+  for (const auto& [status, sender] : p) {
+    if (joined_ && sender != self_ && status.run_id == run_.run_id)
+      newest_decided_ = std::max(newest_decided_, status.tick);
+  }
   for (const auto& [status, sender] : st) {
     if (joined_ && sender != self_ && status.run_id == run_.run_id) statuses_heard_[status.tick].insert(status.station);
   }
@@ -83,6 +87,8 @@ void Rogue::listen() {
 }
 
 bool Rogue::hears_less_than_run() const {
+  // Participants decide ticks whose Tick never came here: the world has not matched it.
+  if (newest_ < 0) return newest_decided_ >= 0;
   if (newest_ < 1) return false;
   const auto short_of = [this](const auto& expected_by_tick, const auto& heard_by_tick) {
     const auto expected = expected_by_tick.find(newest_);

@@ -90,8 +90,11 @@ int main(int argc, char** argv) {
     while (!rogue.run_over()) {
       const auto before = rogue.newest_tick();
       rogue.listen();
-      // As yard-view does: a listener some participant never matched joins again.
-      if (listen_only && watch.check_heard(*bus, rogue.hears_less_than_run())) log->warn("{}", watch.note());
+      // As yard-view does: a listener some participant never matched joins again; so does one
+      // that no other participant's writer has matched at all (before the run, yard-view
+      // waits for RunConfig with the same rule).
+      const bool alone = bus->matched_writers() == 0;
+      if (listen_only && watch.check_heard(*bus, alone || rogue.hears_less_than_run())) log->warn("{}", watch.note());
       const auto now = Clock::now();
       if (rogue.newest_tick() != before) last_progress = now;
       if (rogue.newest_tick() < 0 && now > joined_by) throw std::runtime_error("no run seen on the bus");

@@ -1,5 +1,6 @@
 // LiveFeed over the in-memory bus: a view that some participant never matched notices it
-// from what it records, whichever host that is.
+// from what it records, whichever host that is, and one the world never matched from the
+// ticks others report decided.
 #include <catch2/catch.hpp>
 
 #include "test_yards.hpp"
@@ -78,4 +79,25 @@ TEST_CASE("a live view knows when a tick it recorded lacks a station's status, a
   feed.poll();
   CHECK(feed.timeline().newest() == 1);
   CHECK_FALSE(feed.hears_less_than_run());
+}
+
+TEST_CASE("a live view that no Tick reached knows it once a participant reports a tick decided", "[view][live]") {
+  LiveRun run;
+  const auto config = run.start();
+  view::LiveFeed feed(*run.view_bus, config, run.yard);
+  feed.poll();
+  CHECK_FALSE(feed.hears_less_than_run());  // the run has not started: nothing to miss
+
+  core::ParticipantStatus decided;
+  decided.name = "stations";
+  decided.role = core::ParticipantRole::stations;
+  decided.tick = 0;
+  decided.run_id = kRun;
+  run.stations->publish(decided);  // Tick 0 went out, and never reached the view
+  feed.poll();
+  CHECK(feed.hears_less_than_run());
+
+  run.open_tick(1);
+  feed.poll();
+  CHECK_FALSE(feed.hears_less_than_run());  // the world's ticks reach it now
 }

@@ -103,7 +103,10 @@ bool LiveFeed::poll() {
   if (next_ < 0) {
     // The first Tick heard: the view may join a run under way.
     const auto first = inbox_.first_tick();
-    if (!first) return false;
+    if (!first) {
+      if (watch_.check_heard(bus_, hears_less_than_run()) && on_rejoin) on_rejoin(watch_.note());
+      return false;
+    }
     next_ = *first;
     newest_tick_ = *first;
   }
@@ -130,7 +133,7 @@ bool LiveFeed::poll() {
     ++next_;
   }
   if (final_tick_ && next_ >= *final_tick_) finish(*final_tick_ - 1);
-  if (!over_ && watch_.check_heard(bus_, last_recorded_incomplete_) && on_rejoin) on_rejoin(watch_.note());
+  if (!over_ && watch_.check_heard(bus_, hears_less_than_run()) && on_rejoin) on_rejoin(watch_.note());
   return over_;
 }
 

@@ -30,9 +30,9 @@ class LiveFeed {
   /// Samples dropped by validation, for the log.
   std::function<void(const std::string&)> on_rejection;
   /// Where a rejoin of the bus is reported: when the ticks it records keep lacking vehicle
-  /// states or station statuses (some participant has not matched the view), it joins the
-  /// domain again
-  /// (transport::DiscoveryWatch::check_heard).
+  /// states or station statuses (some participant has not matched the view), or no Tick has
+  /// come while participants report ticks decided (the world has not matched it), it joins
+  /// the domain again (transport::DiscoveryWatch::check_heard).
   std::function<void(const std::string&)> on_rejoin;
 
   /// A tick counts as complete once the next Tick is here with the states it expects, or this
@@ -40,9 +40,12 @@ class LiveFeed {
   static constexpr std::chrono::seconds kGiveUpAfter{5};
   /// Ticks recorded without every state the next Tick announced.
   [[nodiscard]] std::uint64_t incomplete_ticks() const { return incomplete_ticks_; }
-  /// The tick recorded last lacked vehicle states or station statuses the next Tick announced:
-  /// kept up for DiscoveryWatch::after, the view joins the domain again.
-  [[nodiscard]] bool hears_less_than_run() const { return last_recorded_incomplete_; }
+  /// The tick recorded last lacked vehicle states or station statuses the next Tick announced,
+  /// or no Tick has come while some participant reports a tick decided: kept up for
+  /// DiscoveryWatch::after, the view joins the domain again.
+  [[nodiscard]] bool hears_less_than_run() const {
+    return last_recorded_incomplete_ || (next_ < 0 && inbox_.outrun(0));
+  }
 
  private:
   /// The states Tick k+1 announces for tick k are all here.
