@@ -206,12 +206,14 @@ class FluidYard {
   /// times the mean of the squared coefficients of variation) at the recent inflow rate. Once
   /// vehicles queue in the fluid, the fluid's own queue is the wait.
   ///
-  /// Under hold_bay only loading has it. Vehicles reach loading as their last task ends, at
-  /// random, and wait in the bay they are done in. The kinds before it are fed from buffers
-  /// instead: vehicles wait for them in bays and parking, and the bottleneck also takes
-  /// vehicles early (design.md, rule 2). A delay there would hold back vehicles the yard keeps
-  /// moving, and would starve the fluid's bottleneck.
+  /// A delayed vehicle is in no queue, so its kind's bays may idle while it waits. The order's
+  /// bottleneck (its third kind) never has the wait: there the yard keeps every bay busy while
+  /// anyone wants one, and a delay would take away capacity the yard does not lose. Under
+  /// hold_bay only loading has it: vehicles reach loading as their last task ends, at random,
+  /// and wait in the bay they are done in, while the kinds before it are fed from buffers
+  /// (bays and parking, the bottleneck also early, design.md, rule 2).
   std::size_t queueing_delay_steps(const Pool& p, StationKind kind) const {
+    if (kind == streams_[0].route.order[2]) return 0;
     if (rules_ == Rules::hold_bay && (kind != StationKind::loading || waiting_for(kind) > kNegligible)) return 0;
     if (p.waiting > kNegligible) return 0;
     const double service_rate = 1.0 / p.time.mean_minutes;  // per bay, per minute

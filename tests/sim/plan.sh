@@ -3,7 +3,7 @@
 # the run summary's keys with sane values; bad input is refused with a reason; its forecast
 # of an overloaded cell is within 10 % of the mean of 12 simulated runs, for the window and
 # the drain throughput, under each gated policy, and so is that of two generated yards under
-# adaptive; and `yardsim size` recommends a yard that
+# adaptive and one under orchestrated-metered; and `yardsim size` recommends a yard that
 # simulation confirms, or says by how much a target nothing reaches falls short.
 set -euo pipefail
 build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
@@ -67,6 +67,10 @@ for policy in orchestrated-metered adaptive; do within_a_tenth "small-100-$polic
 "$yardsim" yard generate --seed 17 --out "$dir/g17.yaml"
 within_a_tenth g40-120-adaptive "$dir/g40.yaml" 120 adaptive
 within_a_tenth g17-45-adaptive "$dir/g17.yaml" 45 adaptive
+# And under the metered gate at 1.5 times the bound, where a wait at charging would leave
+# its bays idle while the gate holds the yard at its parking.
+"$yardsim" yard generate --seed 25 --out "$dir/g25.yaml"
+within_a_tenth g25-45-metered "$dir/g25.yaml" 45 orchestrated-metered
 "$yardsim" size --yard small --demand 100 --policy adaptive --drain 13 --seeds 4 --out "$dir/sized.yaml" \
   2>"$dir/size.err"
 cat "$dir/size.err"
