@@ -57,8 +57,13 @@ void Rogue::listen() {
   bus_.receive(st);
   bus_.receive(p);
   for (const auto& [status, sender] : p) {
-    if (joined_ && sender != self_ && status.run_id == run_.run_id)
-      newest_decided_ = std::max(newest_decided_, status.tick);
+    if (!joined_ || sender == self_) continue;
+    if (status.role == core::ParticipantRole::vehicles && status.first_vehicle <= status.last_vehicle) {
+      auto& last = claims_[status.first_vehicle];
+      last = std::max(last, status.last_vehicle);
+    }
+    if (status.role == core::ParticipantRole::stations) stations_claimed_ = true;
+    if (status.run_id == run_.run_id) newest_decided_ = std::max(newest_decided_, status.tick);
   }
   for (const auto& [status, sender] : st) {
     if (joined_ && sender != self_ && status.run_id == run_.run_id) statuses_heard_[status.tick].insert(status.station);
@@ -86,9 +91,19 @@ void Rogue::listen() {
   senders_.erase(self_);
 }
 
+bool Rogue::claims_short() const {
+  core::VehicleId next = 0;  // the lowest id no claim covers yet
+  for (const auto& [first, last] : claims_) {
+    if (first > next) break;
+    next = std::max<core::VehicleId>(next, static_cast<core::VehicleId>(last + 1));
+  }
+  return next < run_.vehicle_capacity || !stations_claimed_;
+}
+
 bool Rogue::hears_less_than_run() const {
   // Participants decide ticks whose Tick never came here: the world has not matched it.
   if (newest_ < 0) return newest_decided_ >= 0;
+  if (claims_short()) return true;
   if (newest_ < 1) return false;
   const auto short_of = [this](const auto& expected_by_tick, const auto& heard_by_tick) {
     const auto expected = expected_by_tick.find(newest_);

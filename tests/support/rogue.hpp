@@ -40,7 +40,7 @@ class Rogue {
   /// The vehicle states or station statuses of the tick before the newest Tick, as that Tick
   /// announces them, are not all here (for a listener: some participant has not matched this
   /// one, or they are still on the way); or no Tick has come while a participant of the run
-  /// reports a tick decided.
+  /// reports a tick decided; or ticks come while a host's claim was never heard.
   [[nodiscard]] bool hears_less_than_run() const;
   /// Samples sent so far by kind ("teleport", "impersonation", ...).
   [[nodiscard]] const std::map<std::string, std::uint64_t>& sent() const { return sent_; }
@@ -62,7 +62,11 @@ class Rogue {
   core::RunConfig run_;
   transport::SenderId world_ = 0;
   core::Tick newest_ = -1;
-  core::Tick newest_decided_ = -1;  ///< the newest tick a participant of the run reports decided
+  core::Tick newest_decided_ = -1;                     ///< the newest tick a participant of the run reports decided
+  std::map<core::VehicleId, core::VehicleId> claims_;  ///< vehicle id ranges hosts claimed, first to last
+  bool stations_claimed_ = false;
+  /// Some vehicle id of the run, or the stations, has no host's claim heard here.
+  [[nodiscard]] bool claims_short() const;
   std::map<core::VehicleId, core::VehicleState> latest_;
   std::map<core::Tick, std::size_t> expected_states_;               ///< by tick k: states of k-1 Tick k announces
   std::map<core::Tick, std::set<core::VehicleId>> states_heard_;    ///< by tick: vehicles whose state arrived

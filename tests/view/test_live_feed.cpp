@@ -18,9 +18,11 @@ struct LiveRun {
   std::shared_ptr<transport::InprocNetwork> network = transport::InprocNetwork::create();
   std::unique_ptr<transport::Bus> world = network->join();
   std::unique_ptr<transport::Bus> stations = network->join();
+  std::unique_ptr<transport::Bus> vehicles = network->join();
   std::unique_ptr<transport::Bus> view_bus = network->join();
 
-  transport::Received<core::RunConfig> start() {
+  /// `with_vehicles_host`: the host that claims every vehicle id is heard by the view.
+  transport::Received<core::RunConfig> start(bool with_vehicles_host = true) {
     core::RunConfig run;
     run.run_id = kRun;
     run.yard_name = yard.name();
@@ -33,6 +35,16 @@ struct LiveRun {
     claim.tick = -1;
     claim.run_id = kRun;
     stations->publish(claim);
+    if (with_vehicles_host) {
+      core::ParticipantStatus host;
+      host.name = "vehicles 0-3";
+      host.role = core::ParticipantRole::vehicles;
+      host.first_vehicle = 0;
+      host.last_vehicle = 3;
+      host.tick = -1;
+      host.run_id = kRun;
+      vehicles->publish(host);
+    }
     std::vector<transport::Received<core::RunConfig>> configs;
     view_bus->receive(configs);
     REQUIRE(configs.size() == 1);
@@ -100,4 +112,17 @@ TEST_CASE("a live view that no Tick reached knows it once a participant reports 
   run.open_tick(1);
   feed.poll();
   CHECK_FALSE(feed.hears_less_than_run());  // the world's ticks reach it now
+}
+
+TEST_CASE("a live view that never heard a host's claim knows it once ticks come", "[view][live]") {
+  LiveRun run;
+  const auto config = run.start(false);  // the vehicles host never matched the view
+  view::LiveFeed feed(*run.view_bus, config, run.yard);
+  // No vehicle has arrived, so every state the ticks announce is in; the claim is not.
+  run.open_tick(0);
+  run.statuses(0);
+  run.open_tick(1);
+  feed.poll();
+  CHECK(feed.timeline().newest() == 0);
+  CHECK(feed.hears_less_than_run());
 }

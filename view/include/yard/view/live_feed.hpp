@@ -40,11 +40,14 @@ class LiveFeed {
   static constexpr std::chrono::seconds kGiveUpAfter{5};
   /// Ticks recorded without every state the next Tick announced.
   [[nodiscard]] std::uint64_t incomplete_ticks() const { return incomplete_ticks_; }
-  /// The tick recorded last lacked vehicle states or station statuses the next Tick announced,
-  /// or no Tick has come while some participant reports a tick decided: kept up for
-  /// DiscoveryWatch::after, the view joins the domain again.
+  /// The tick recorded last lacked vehicle states or station statuses the next Tick announced;
+  /// or no Tick has come while some participant reports a tick decided; or ticks come while
+  /// some vehicle id, or the stations, has no host's claim here (a run starts only once all
+  /// are claimed, so a host has not matched the view): kept up for DiscoveryWatch::after, the
+  /// view joins the domain again.
   [[nodiscard]] bool hears_less_than_run() const {
-    return last_recorded_incomplete_ || (next_ < 0 && inbox_.outrun(0));
+    if (next_ < 0) return inbox_.outrun(0);
+    return last_recorded_incomplete_ || !inbox_.unclaimed(true).empty();
   }
 
  private:
