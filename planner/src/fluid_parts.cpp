@@ -83,4 +83,19 @@ TaskTime task_time(StationKind kind) {
   return t;
 }
 
+double stationary_wait_minutes(int bays, double inflow_per_minute, const TaskTime& time) {
+  const double service_rate = 1.0 / time.mean_minutes;  // per bay, per minute
+  const double offered = inflow_per_minute / service_rate;
+  if (offered <= 0.0 || offered >= bays) return 0.0;
+  double term = 1.0;  // offered^k / k!
+  double below = 0.0;
+  for (int k = 0; k < bays; ++k) {
+    below += term;
+    term *= offered / (k + 1);
+  }
+  const double rho = offered / bays;
+  const double waiting_share = term / (1.0 - rho) / (below + term / (1.0 - rho));
+  return waiting_share / (bays * service_rate - inflow_per_minute) * (1.0 + time.squared_cv) / 2.0;
+}
+
 }  // namespace yard::planner::fluid

@@ -44,6 +44,12 @@ struct TaskTime {
 
 TaskTime task_time(core::StationKind kind);
 
+/// Allen and Cunneen's approximation of the mean wait, in minutes, of a GI/G/c queue with
+/// `bays` servers fed `inflow_per_minute` vehicles a minute whose service is `time`: Erlang C
+/// over c·μ − λ, times (1 + the squared coefficients of variation) / 2. 0 with no inflow or at
+/// or past saturation, where no stationary wait exists.
+double stationary_wait_minutes(int bays, double inflow_per_minute, const TaskTime& time);
+
 /// The adaptive policy's order at charging: a vehicle that can still leave before the
 /// arrival window ends (its charge and `after_steps` more done by `window_end_step`) goes
 /// first, shortest need first; then the others, longest need first.

@@ -216,20 +216,7 @@ class FluidYard {
     if (kind == streams_[0].route.order[2]) return 0;
     if (rules_ == Rules::hold_bay && (kind != StationKind::loading || waiting_for(kind) > kNegligible)) return 0;
     if (p.waiting > kNegligible) return 0;
-    const double service_rate = 1.0 / p.time.mean_minutes;  // per bay, per minute
-    const double offered = p.inflow_per_minute / service_rate;
-    const int c = p.capacity;
-    if (offered <= 0.0 || offered >= c) return 0;
-    double term = 1.0;  // offered^k / k!
-    double below = 0.0;
-    for (int k = 0; k < c; ++k) {
-      below += term;
-      term *= offered / (k + 1);
-    }
-    const double rho = offered / c;
-    const double waiting_share = term / (1.0 - rho) / (below + term / (1.0 - rho));
-    const double wait_minutes =
-        waiting_share / (c * service_rate - p.inflow_per_minute) * (1.0 + p.time.squared_cv) / 2.0;
+    const double wait_minutes = fluid::stationary_wait_minutes(p.capacity, p.inflow_per_minute, p.time);
     // Near saturation the stationary wait grows without bound, which a queue that started
     // empty never reaches within a task time; beyond it the fluid's queue takes over.
     return static_cast<std::size_t>(std::lround(std::min(wait_minutes, p.time.mean_minutes) / kStepMinutes));
