@@ -144,6 +144,7 @@ class LonelyBus final : public transport::Bus {
   bool can_rejoin = true;
   int rejoined = 0;
   int renewed = 0;
+  std::vector<core::ParticipantStatus> statuses;  ///< every ParticipantStatus published
 
   void publish(const core::RunConfig&) override {}
   void publish(const core::TickMessage&) override {}
@@ -152,7 +153,7 @@ class LonelyBus final : public transport::Bus {
   void publish(const core::InspectionFailure&) override {}
   void publish(const core::VehicleState&) override {}
   void publish(const core::StationStatus&) override {}
-  void publish(const core::ParticipantStatus&) override {}
+  void publish(const core::ParticipantStatus& s) override { statuses.push_back(s); }
   void retire_vehicle(core::VehicleId) override {}
   void receive(std::vector<transport::Received<core::RunConfig>>&) override {}
   void receive(std::vector<transport::Received<core::TickMessage>>&) override {}
@@ -253,6 +254,32 @@ TEST_CASE("a reader that keeps hearing less of the run than it announces rejoins
   CHECK(watch.check_heard(monitor, true, t0 + 2 * kLonely));
   CHECK(watch.note().find("fell short of what the run announced") != std::string::npos);
   CHECK(monitor.rejoined == 1);
+}
+
+TEST_CASE("a joining host reports its discovery at most every quarter second, and its last change always",
+          "[transport][lockstep]") {
+  using std::chrono::milliseconds;
+  LonelyBus bus;
+  bus.writers = 1;
+  core::ParticipantStatus status;
+  status.name = "vehicles 0-9";
+  transport::Presence presence(bus, status);
+  const auto start = transport::Presence::Clock::now();  // not before its first report
+  REQUIRE(bus.statuses.size() == 1);                     // on joining
+  bus.readers = 2;
+  presence.report_discovery(0, false, start + milliseconds(1));
+  bus.readers = 3;
+  presence.report_discovery(0, false, start + milliseconds(100));
+  CHECK(bus.statuses.size() == 1);  // matches come one endpoint at a time: no report each
+  presence.report_discovery(0, false, start + transport::Presence::kReportEvery);
+  REQUIRE(bus.statuses.size() == 2);
+  CHECK(bus.statuses.back().matched_readers == 3);  // the newest counts, though nothing changed since
+  presence.report_discovery(0, false, start + 4 * transport::Presence::kReportEvery);
+  CHECK(bus.statuses.size() == 2);  // nothing new to say
+  bus.readers = 4;
+  presence.report_discovery(0, false, start + 4 * transport::Presence::kReportEvery);
+  REQUIRE(bus.statuses.size() == 3);  // long after the last report: at once
+  CHECK(bus.statuses.back().matched_readers == 4);
 }
 
 TEST_CASE("a process refuses a run whose model or policy it does not define, or that differs from its own",

@@ -61,6 +61,7 @@ class RunLoop {
       : world_(world), peers_(peers), options_(options), paced_(paced) {}
 
   RunSummary run() {
+    const auto joining = Clock::now();
     peers_.start(world_);
     started_ = Clock::now();
     core::Tick k = 0;
@@ -74,7 +75,10 @@ class RunLoop {
     RunSummary summary = world_.summary();
     summary.stalled_ticks = stalled_ticks_;
     peers_.add_to(summary);
-    if (peers_.measures_ticks()) tick_percentiles(std::move(tick_micros_), summary);
+    if (peers_.measures_ticks()) {
+      summary.join_s = std::chrono::duration<double>(started_ - joining).count();
+      tick_percentiles(std::move(tick_micros_), summary);
+    }
     return summary;
   }
 

@@ -71,6 +71,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
                    {"reordered", s.faults.reordered},
                    {"delayed", s.faults.delayed}};
   }
+  j["join_s"] = s.join_s;
   j["tick_p50_ms"] = s.tick_p50_ms;
   j["tick_p99_ms"] = s.tick_p99_ms;
   j["state_bytes_per_vehicle_tick"] = s.state_bytes_per_vehicle_tick;
@@ -107,6 +108,7 @@ void print_text(std::ostream& out, const RunSummary& s) {
   else
     out << ", never full\n";
   if (s.tick_p50_ms > 0.0) {
+    out << "  joined              every participant matched after " << s.join_s << " s\n";
     out << "  lockstep tick       p50 " << s.tick_p50_ms << " ms, p99 " << s.tick_p99_ms << " ms; "
         << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks
         << " stalled tick(s) recovered by sending again\n";

@@ -411,7 +411,13 @@ void LockstepInbox::forget_before(core::Tick k) {
 Presence::Presence(Bus& bus, core::ParticipantStatus status) : bus_(bus), status_(std::move(status)) {
   status_.tick = -1;
   refresh_matches();
+  publish_status(Clock::now());
+}
+
+void Presence::publish_status(Clock::time_point now) {
   bus_.publish(status_);
+  reported_at_ = now;
+  unreported_change_ = false;
 }
 
 bool Presence::refresh_matches() {
@@ -423,10 +429,11 @@ bool Presence::refresh_matches() {
   return changed;
 }
 
-bool Presence::report_discovery(std::size_t reported, bool left_behind) {
+bool Presence::report_discovery(std::size_t reported, bool left_behind, Clock::time_point now) {
   if (status_.tick >= 0) return false;
-  const bool rejoined = watch_.check(bus_, reported, left_behind);
-  if (refresh_matches() || rejoined) bus_.publish(status_);
+  const bool rejoined = watch_.check(bus_, reported, left_behind, now);
+  if (refresh_matches()) unreported_change_ = true;
+  if (rejoined || (unreported_change_ && now - reported_at_ >= kReportEvery)) publish_status(now);
   if (rejoined) note_ = watch_.note();
   return rejoined;
 }
@@ -442,7 +449,7 @@ void Presence::decided(core::Tick k, std::uint64_t run_id) {
   refresh_matches();
   status_.tick = k;
   status_.run_id = run_id;
-  bus_.publish(status_);
+  publish_status(Clock::now());
 }
 
 }  // namespace yard::transport

@@ -52,6 +52,10 @@ void apply(Qos& qos, const TopicQos& q) {
 /// writer together always hold the last kStateQos.depth ticks of every key for late joiners.
 constexpr core::Tick kWriterTicks = 128;
 static_assert(kWriterTicks >= kStateQos.depth);
+/// How many ticks before it takes over the next writer is created. A writer counts as matched
+/// once it has discovered the readers, but a reader takes the writer's samples only once it has
+/// discovered the writer in turn; samples sent before that wait for the next heartbeat's repair.
+constexpr core::Tick kWriterLeadTicks = kWriterTicks / 2;
 // A retired vehicle's states leave with the writer rotated out after the one that wrote them.
 static_assert(2 * kWriterTicks < kTicksAfterRetiring);
 
@@ -240,19 +244,20 @@ class FastBus final : public Bus {
   /// reader handles those one by one with a system call each: the cost grows with the run
   /// until the readers' receive threads fall behind, their socket buffers overflow and ticks
   /// stall (docs/vendor-issues.md, "GAPs handled one sequence number at a time"). A fresh writer has a fresh history,
-  /// so a state topic's writer is replaced every kWriterTicks ticks: the next one is created ahead and takes over once
-  /// it has matched as many readers as the current one (its first samples must not wait for discovery); the one it
-  /// replaces stays for kWriterTicks more, so that late joiners still get the last 64 ticks, and is then deleted with
-  /// whatever it left, the states of the vehicles retired meanwhile included (retire_vehicle).
+  /// so a state topic's writer is replaced every kWriterTicks ticks: the next one is created kWriterLeadTicks ahead and
+  /// takes over once it has matched as many readers as the current one (its first samples must not wait for discovery);
+  /// the one it replaces stays for kWriterTicks more, so that late joiners still get the last 64 ticks, and is then
+  /// deleted with whatever it left, the states of the vehicles retired meanwhile included (retire_vehicle).
   template <typename PubSubType>
   void rotate(Endpoint<PubSubType>& e, core::Tick tick) {
     if (e.writer == nullptr) return;                     // not this role's topic: write() says so
     if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
-    if (tick - e.serving_since < kWriterTicks) return;
+    if (tick - e.serving_since < kWriterTicks - kWriterLeadTicks) return;
     if (e.next == nullptr) {
       e.next = publisher_->create_datawriter(e.topic, e.writer_qos);
       if (e.next == nullptr) return;  // try again with the next sample; the current one serves on
     }
+    if (tick - e.serving_since < kWriterTicks) return;
     if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
     if (e.previous != nullptr) publisher_->delete_datawriter(e.previous);
     e.previous = e.writer;

@@ -75,6 +75,9 @@ struct RunSummary {
   /// for a run in one process, at every participant.
   transport::RejectionCounts rejected;
   double tick_p50_ms = 0.0;  ///< wall time of one lockstep tick at the world (runs in processes)
+  /// Runs in processes: seconds from the world's start until every participant had joined and
+  /// matched every other (discovery), 0 in one process.
+  double join_s = 0.0;
   double tick_p99_ms = 0.0;
   double state_bytes_per_vehicle_tick = 0.0;  ///< VehicleState payload, estimated from the XCDR1 layout
 };

@@ -216,18 +216,26 @@ class StallWatch {
 };
 
 /// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined
-/// (tick -1) and how far its discovery has got, again whenever that changes before its first
-/// tick, and every tick it decides. Not thread-safe; one per host, sharing the host's Bus.
+/// (tick -1) and how far its discovery has got, again when that changes before its first
+/// tick (at most every kReportEvery), and every tick it decides. Not thread-safe; one per
+/// host, sharing the host's Bus.
 class Presence {
  public:
+  using Clock = std::chrono::steady_clock;
+  /// Matched counts change once per endpoint matched, thousands of times while a yard of a
+  /// hundred participants discovers itself, and every report reaches every participant: one
+  /// report per change would cost the square of the participants in samples each time round.
+  static constexpr std::chrono::milliseconds kReportEvery{250};
+
   /// Publishes `status` (its tick set to -1) at once.
   Presence(Bus& bus, core::ParticipantStatus status);
-  /// Before the first decided tick: publishes again if the matched counts changed, and
+  /// Before the first decided tick: publishes again if the matched counts changed (the last
+  /// change at most kReportEvery late), and
   /// rejoins the bus when discovery left it short (DiscoveryWatch; `reported` is what the
   /// inbox heard, LockstepInbox::most_matched_readers). True when it rejoined just now. Cheap
   /// enough to call on every poll. `left_behind`: LockstepInbox::left_behind of the tick it
   /// waits for.
-  bool report_discovery(std::size_t reported, bool left_behind);
+  bool report_discovery(std::size_t reported, bool left_behind, Clock::time_point now = Clock::now());
   /// While tick `waiting_for` is not ready in `inbox`: before the first decided tick, the
   /// discovery report above; after it, renews the bus's readers when peers got past the tick
   /// long ago (StallWatch). True when it rejoined or renewed just now.
@@ -242,8 +250,11 @@ class Presence {
 
  private:
   bool refresh_matches();
+  void publish_status(Clock::time_point now);
   Bus& bus_;
   core::ParticipantStatus status_;
+  Clock::time_point reported_at_;
+  bool unreported_change_ = false;
   DiscoveryWatch watch_;
   StallWatch stall_watch_;
   std::string note_;
