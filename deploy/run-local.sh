@@ -8,8 +8,13 @@
 #                       [--logs DIR] [--trace FILE] [--json] [--faults "--drop 0.1 ..."]
 #                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
 #                       [--policy-file FILE] [--security DIR] [--model yardmesh|paper]
-#                       [--faults-of yardsim|stations|host-I "..."]
+#                       [--faults-of yardsim|stations|host-I "..."] [--per-vehicle N]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
+# --per-vehicle N gives each of vehicles 0..N-1 a yard-agent process of its own (yard-agent
+# --vehicle V, as on vehicle computers; identity vehicle-V when secured) and the --hosts K
+# hosts (default 1; 0 when N covers every arrival, or the run waits for a claim on the rest)
+# the ids from N on between them; every process is a DDS participant, and discovery
+# grows with the square of them.
 # --faults passes fault-injection options (yardsim run --help) to every process; --faults-of
 # NAME passes more to one process alone (repeatable), e.g. --faults-of host-1 "--stall-states-at 40".
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
@@ -32,7 +37,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${YARD_BIN:-$here/../build}
 yard=medium demand=160 policy=orchestrated seed=1 vendor=cyclonedds hosts=4 domain=0
-logs="" trace="" json="" faults=() pace="" slow=() drain=() window=() model=()
+logs="" trace="" json="" faults=() pace="" slow=() drain=() window=() model=() per_vehicle=0 hosts_given=
 declare -A faults_of=()
 while (($#)); do
   case $1 in
@@ -41,7 +46,7 @@ while (($#)); do
     --policy) policy=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --vendor) vendor=$2; shift 2 ;;
-    --hosts) hosts=$2; shift 2 ;;
+    --hosts) hosts=$2; hosts_given=1; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --logs) logs=$2; shift 2 ;;
     --trace) trace=$2; shift 2 ;;
@@ -50,6 +55,7 @@ while (($#)); do
     --faults-of) (($# >= 3)) || { echo "run-local: --faults-of takes a process name and its options" >&2; exit 2; }
       [[ $2 =~ ^(yardsim|stations|host-[0-9]+)$ ]] || { echo "run-local: --faults-of names yardsim, stations or host-I, not [$2]" >&2; exit 2; }
       faults_of[$2]="${faults_of[$2]:-} $3"; shift 3 ;;
+    --per-vehicle) per_vehicle=$2; shift 2 ;;
     --pace) pace=$2; shift 2 ;;
     --slow) read -r share ms <<<"$2"; slow=(--slow-share "$share" --slow-ms "$ms"); shift 2 ;;
     --no-drain) drain=(--no-drain); shift ;;
@@ -70,7 +76,24 @@ if [ -n "${YARD_DDS_SECURITY:-}" ] && [ "$vendor" = mixed ]; then
     "choose --vendor cyclonedds or fastdds" >&2
   exit 2
 fi
-[[ $hosts =~ ^[1-9][0-9]*$ ]] || { echo "run-local: --hosts must be a positive number" >&2; exit 2; }
+[[ $hosts =~ ^[0-9]+$ ]] || { echo "run-local: --hosts must be a number" >&2; exit 2; }
+if ! [[ $per_vehicle =~ ^[0-9]+$ ]] || ((per_vehicle > 1000)); then
+  echo "run-local: --per-vehicle takes a number of vehicles from 0 to 1000" >&2
+  exit 2
+fi
+patience=()  # what each process gives discovery: a yard of many participants takes minutes
+if ((hosts == 0 && per_vehicle == 0)); then
+  echo "run-local: --hosts 0 leaves the vehicles nobody to serve; give --per-vehicle N for every arrival" >&2
+  exit 2
+fi
+if ((per_vehicle > 0)); then
+  [ -z "$hosts_given" ] && hosts=1
+  patience=(--join-timeout 600 --idle-timeout 600)
+fi
+if ((per_vehicle > 0)) && [ -n "${YARD_DDS_SECURITY:-}" ]; then
+  echo "run-local: --per-vehicle with --security needs identities vehicle-0 ... (make-pki.sh makes host-I only)" >&2
+  exit 2
+fi
 for exe in yardsim/yardsim station/yard-station agent/yard-agent; do
   [ -x "$bin/$exe" ] || { echo "run-local: $bin/$exe not built (run deploy/setup.sh)" >&2; exit 2; }
 done
@@ -104,28 +127,44 @@ own_faults() { read -r -a own <<<"${faults_of[$1]:-}"; }  # NAME: its --faults-o
 v=$(vendor_of 0)
 own_faults stations
 "$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \
-  "${own[@]}" >"$logs/stations.log" 2>&1 &
+  "${patience[@]}" "${own[@]}" >"$logs/stations.log" 2>&1 &
 pids+=($!)
 stagger
+# Which ids agent host I serves: its share of the run's ids, or with --per-vehicle N its share
+# of the ids from N on (the run's arrival count is known only to yardsim, so the last host's
+# range is open-ended; ids past the last arrival are never used).
+serves() {
+  if ((per_vehicle == 0)); then echo "--host $1/$hosts"; return; fi
+  local chunk=$(( (1000000 + hosts - 1) / hosts ))
+  echo "--host-range $((per_vehicle + $1 * chunk))-$((per_vehicle + ($1 + 1) * chunk - 1))"
+}
+for ((i = 0; i < per_vehicle; i++)); do
+  "$bin/agent/yard-agent" --yard "$yard" --vehicle "$i" --policy "$policy" --seed "$seed" --transport "$(vendor_of 0)" \
+    --profile "$(profile_of "$(vendor_of 0)")" --domain "$domain" "${faults[@]}" "${patience[@]}" \
+    >"$logs/vehicle-$i.log" 2>&1 &
+  pids+=($!)
+done
 for ((i = 0; i < hosts; i++)); do
   v=$(vendor_of "$i")
   late=()
   ((i == 0)) && late=("${slow[@]}")
   own_faults "host-$i"
-  "$bin/agent/yard-agent" --yard "$yard" --host "$i/$hosts" --policy "$policy" --seed "$seed" --transport "$v" \
-    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" "${late[@]}" "${own[@]}" >"$logs/agent-$i.log" 2>&1 &
+  read -r -a ids <<<"$(serves "$i")"
+  "$bin/agent/yard-agent" --yard "$yard" "${ids[@]}" --policy "$policy" --seed "$seed" --transport "$v" \
+    --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" "${late[@]}" "${patience[@]}" "${own[@]}" >"$logs/agent-$i.log" 2>&1 &
   pids+=($!)
   stagger
 done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
-      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
+      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + per_vehicle + 1))
       --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}" "${window[@]}" "${model[@]}")
 own_faults yardsim
 args+=("${own[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 [ -n "$pace" ] && args+=(--pace "$pace" --stop-after "${YARD_STOP_AFTER:-5}")
+((per_vehicle > 0)) && args+=(--start-timeout 600)
 status=0
 "$bin/yardsim/yardsim" "${args[@]}" 2>"$logs/yardsim.log" || status=$?
 if ((status != 0)); then

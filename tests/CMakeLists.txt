@@ -194,6 +194,12 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   # Two hosts killed at once repeats what one killed host proves, with twice the processes:
   # in the full set, to keep CI short.
   set_tests_properties("processes: restarted-two" PROPERTIES LABELS "transport;processes;full")
+  # One participant per vehicle: a test of the deployment, with as many processes as vehicles,
+  # in the full set (about 30 s on 2 cores).
+  add_test(NAME "processes: per-vehicle"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
+                   per-vehicle ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("processes: per-vehicle" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes;full")
   # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
   # takes seconds (deploy/dds/fastdds-lossy.xml): in the full set.
   add_test(NAME "processes: lossy-fastdds"

@@ -8,6 +8,8 @@
 #   killed          an agent host killed midway: yardsim fails within its tick timeout,
 #                   naming the vehicles, and nothing is left running
 #   mismatch        an agent started with another seed refuses to run, saying so
+#   per-vehicle     every arrival's agent a yard-agent process of its own (run-local
+#                   --per-vehicle N --hosts 0), one participant each: the trace equals in-process
 #   lossy-<vendor>  10 % of UDP datagrams dropped by nftables: the trace still equals in-process
 #                   (each vendor with its deploy/dds/VENDOR-lossy.xml profile)
 #   rogue-<vendor>  a hostile participant joins midway: identical trace, every rejection counted
@@ -302,6 +304,19 @@ PY
       if kill -0 "$pid" 2>/dev/null; then echo "process $pid left: $(tr '\0' ' ' </proc/$pid/cmdline)" >&2; exit 1; fi
     done
     echo "failed after $elapsed s as it should"
+    ;;
+  per-vehicle)
+    scenario=(--yard small --demand 20 --seed 3 --policy orchestrated)
+    "$build/yardsim/yardsim" run "${scenario[@]}" --trace "$dir/in.jsonl" --json >"$dir/in.json"
+    arrivals=$(grep -o '"arrivals":[0-9]*' "$dir/in.json" | cut -d: -f2)
+    "$src/deploy/run-local.sh" "${scenario[@]}" --per-vehicle "$arrivals" --hosts 0 --trace "$dir/dds.jsonl" --json \
+      --logs "$dir/logs" >"$dir/summary.json"
+    cmp "$dir/dds.jsonl" "$dir/in.jsonl"
+    # Each vehicle's own process served it, and no other.
+    for ((v = 0; v < arrivals; v++)); do
+      grep -q "serving vehicles $v-$v\$" "$dir/logs/vehicle-$v.log"
+    done
+    echo "$arrivals vehicles, each in a yard-agent of its own, over cyclonedds: identical ($(wc -l <"$dir/dds.jsonl") lines)"
     ;;
   mismatch)
     "$build/yardsim/yardsim" run --yard small --demand 60 --seed 1 --transport cyclonedds \
