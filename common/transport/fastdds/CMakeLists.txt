@@ -31,5 +31,5 @@ add_library(yard_transport_fastdds STATIC
 )
 add_library(yard::transport_fastdds ALIAS yard_transport_fastdds)
 target_include_directories(yard_transport_fastdds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(yard_transport_fastdds PUBLIC yard::transport PRIVATE yard_idl_fastdds fastrtps fastcdr yard_warnings)
+target_link_libraries(yard_transport_fastdds PUBLIC yard::transport PRIVATE yard_idl_fastdds fastrtps fastcdr Boost::headers Threads::Threads yard_warnings)
 add_subdirectory(plugin)

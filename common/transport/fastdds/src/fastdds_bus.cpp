@@ -12,9 +12,15 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
+
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -56,6 +62,8 @@ static_assert(kWriterTicks >= kStateQos.depth);
 /// once it has discovered the readers, but a reader takes the writer's samples only once it has
 /// discovered the writer in turn; samples sent before that wait for the next heartbeat's repair.
 constexpr core::Tick kWriterLeadTicks = kWriterTicks / 2;
+/// How long closing a participant waits for its writers' creations and deletions (FastBus::chores_).
+constexpr std::chrono::seconds kChoresPatience{10};
 // A retired vehicle's states leave with the writer rotated out after the one that wrote them.
 static_assert(2 * kWriterTicks < kTicksAfterRetiring);
 
@@ -72,6 +80,14 @@ struct Endpoint {
   dds::DataWriter* previous = nullptr;
   dds::DataWriter* next = nullptr;
   core::Tick serving_since = 0;  ///< first tick `writer` wrote
+  /// The next writer as the chores thread created it, until rotate takes it (FastBus::chores_).
+  struct Created {
+    std::mutex mutex;
+    dds::DataWriter* writer = nullptr;
+    bool asked = false;  ///< a creation is under way, or done and not taken yet
+  };
+  // Shared with the chore that creates it, which may outlive the endpoint (FastBus::close).
+  std::shared_ptr<Created> created = std::make_shared<Created>();
 };
 
 class FastBus final : public Bus {
@@ -253,18 +269,49 @@ class FastBus final : public Bus {
     if (e.writer == nullptr) return;                     // not this role's topic: write() says so
     if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
     if (tick - e.serving_since < kWriterTicks - kWriterLeadTicks) return;
-    if (e.next == nullptr) {
-      e.next = publisher_->create_datawriter(e.topic, e.writer_qos);
-      if (e.next == nullptr) return;  // try again with the next sample; the current one serves on
-    }
+    if (e.next == nullptr && !take_created(e)) return;  // the current one serves on meanwhile
     if (tick - e.serving_since < kWriterTicks) return;
     if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
-    if (e.previous != nullptr) publisher_->delete_datawriter(e.previous);
+    if (dds::DataWriter* old = e.previous; old != nullptr) {
+      boost::asio::post(*chores_, [publisher = publisher_, old] { publisher->delete_datawriter(old); });
+    }
     e.previous = e.writer;
     e.writer = e.next;
     e.next = nullptr;
     e.serving_since = tick;
     std::replace(writers_.begin(), writers_.end(), e.previous, e.writer);
+  }
+
+  /// Takes the next writer into `e.next` once the chores thread has created it, and asks for
+  /// it when nobody has yet (again after a failed creation); true once it is there.
+  template <typename PubSubType>
+  bool take_created(Endpoint<PubSubType>& e) {
+    auto& created = *e.created;
+    std::lock_guard lock(created.mutex);
+    if (created.writer != nullptr) {
+      e.next = std::exchange(created.writer, nullptr);
+      created.asked = false;
+      return true;
+    }
+    if (!created.asked) {
+      created.asked = true;
+      boost::asio::post(*chores_, [publisher = publisher_, topic = e.topic, qos = e.writer_qos, slot = e.created] {
+        dds::DataWriter* writer = publisher->create_datawriter(topic, qos);
+        std::lock_guard done(slot->mutex);
+        slot->writer = writer;
+        slot->asked = writer != nullptr;
+      });
+    }
+    return false;
+  }
+
+  /// Waits until the chores thread has done everything asked of it so far, for at most
+  /// `patience`; true when it has.
+  bool finish_chores(std::chrono::milliseconds patience) {
+    auto done = std::make_shared<std::promise<void>>();
+    auto finished = done->get_future();
+    boost::asio::post(*chores_, [done] { done->set_value(); });
+    return finished.wait_for(patience) == std::future_status::ready;
   }
 
   [[nodiscard]] static std::int64_t matched_readers_of(dds::DataWriter* writer) {
@@ -373,26 +420,21 @@ class FastBus final : public Bus {
     }
   }
 
-  // Readers and writers go before their topics, topics before the participant.
   void close() {
     if (participant_ == nullptr) return;
-    for (dds::DataReader* r : readers_) {
-      waitset_.detach_condition(r->get_statuscondition());
-      subscriber_->delete_datareader(r);
+    if (finish_chores(kChoresPatience)) {
+      delete_entities();
+    } else {
+      // Deleting what a stuck chore works on would wait on it as well. Only the end of a
+      // process closes a participant whose writers rotated (rejoin comes before tick 0), so
+      // the participant is left to the exit, and with it the chores thread.
+      std::fprintf(stderr,
+                   "[fastdds] a writer's creation or deletion did not return within %lld s; the participant "
+                   "is left to the end of the process\n",
+                   static_cast<long long>(kChoresPatience.count()));
+      static_cast<void>(chores_.release());
+      chores_ = std::make_unique<boost::asio::thread_pool>(1);
     }
-    for (dds::DataWriter* w : writers_) publisher_->delete_datawriter(w);
-    auto delete_rotated = [this](auto& e) {
-      for (dds::DataWriter* w : {e.previous, e.next}) {
-        if (w != nullptr) publisher_->delete_datawriter(w);
-      }
-    };
-    delete_rotated(vehicle_);
-    delete_rotated(station_);
-    delete_rotated(participant_status_);
-    if (subscriber_ != nullptr) participant_->delete_subscriber(subscriber_);
-    if (publisher_ != nullptr) participant_->delete_publisher(publisher_);
-    for (dds::Topic* t : topics_) participant_->delete_topic(t);
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
     participant_ = nullptr;
     publisher_ = nullptr;
     subscriber_ = nullptr;
@@ -408,6 +450,27 @@ class FastBus final : public Bus {
     forget(vehicle_);
     forget(station_);
     forget(participant_status_);
+  }
+
+  // Readers and writers go before their topics, topics before the participant.
+  void delete_entities() {
+    for (dds::DataReader* r : readers_) {
+      waitset_.detach_condition(r->get_statuscondition());
+      subscriber_->delete_datareader(r);
+    }
+    for (dds::DataWriter* w : writers_) publisher_->delete_datawriter(w);
+    auto delete_rotated = [this](auto& e) {
+      for (dds::DataWriter* w : {e.previous, e.next, std::exchange(e.created->writer, nullptr)}) {
+        if (w != nullptr) publisher_->delete_datawriter(w);
+      }
+    };
+    delete_rotated(vehicle_);
+    delete_rotated(station_);
+    delete_rotated(participant_status_);
+    if (subscriber_ != nullptr) participant_->delete_subscriber(subscriber_);
+    if (publisher_ != nullptr) participant_->delete_publisher(publisher_);
+    for (dds::Topic* t : topics_) participant_->delete_topic(t);
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
 
   /// ", secured as NAME" when the participant has a DDS Security identity.
@@ -435,6 +498,11 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
+  /// Creates and deletes the state topics' rotating writers (rotate), one job after another,
+  /// off the thread that publishes: Fast DDS can hold either call up for longer than a run
+  /// gives a tick (docs/vendor-issues.md, "A Fast DDS host silent mid-run"), and a late writer
+  /// only delays a rotation, where a blocked publish stops the run.
+  std::unique_ptr<boost::asio::thread_pool> chores_ = std::make_unique<boost::asio::thread_pool>(1);
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };
