@@ -12,15 +12,11 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include <boost/asio/post.hpp>
-#include <boost/asio/thread_pool.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <future>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -28,6 +24,7 @@
 #include "convert.hpp"
 #include "drops_malformed.hpp"
 #include "participant_setup.hpp"
+#include "writer_chores.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
 #include "yard/transport/topics.hpp"
@@ -80,14 +77,8 @@ struct Endpoint {
   dds::DataWriter* previous = nullptr;
   dds::DataWriter* next = nullptr;
   core::Tick serving_since = 0;  ///< first tick `writer` wrote
-  /// The next writer as the chores thread created it, until rotate takes it (FastBus::chores_).
-  struct Created {
-    std::mutex mutex;
-    dds::DataWriter* writer = nullptr;
-    bool asked = false;  ///< a creation is under way, or done and not taken yet
-  };
-  // Shared with the chore that creates it, which may outlive the endpoint (FastBus::close).
-  std::shared_ptr<Created> created = std::make_shared<Created>();
+  /// The next writer, created off the publishing thread (FastBus::chores_).
+  std::shared_ptr<fastdds::CreatedWriter> created = std::make_shared<fastdds::CreatedWriter>();
 };
 
 class FastBus final : public Bus {
@@ -269,49 +260,16 @@ class FastBus final : public Bus {
     if (e.writer == nullptr) return;                     // not this role's topic: write() says so
     if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
     if (tick - e.serving_since < kWriterTicks - kWriterLeadTicks) return;
-    if (e.next == nullptr && !take_created(e)) return;  // the current one serves on meanwhile
+    if (e.next == nullptr) e.next = chores_.take_or_ask(publisher_, e.topic, e.writer_qos, e.created);
+    if (e.next == nullptr) return;  // the current one serves on meanwhile
     if (tick - e.serving_since < kWriterTicks) return;
     if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
-    if (dds::DataWriter* old = e.previous; old != nullptr) {
-      boost::asio::post(*chores_, [publisher = publisher_, old] { publisher->delete_datawriter(old); });
-    }
+    if (e.previous != nullptr) chores_.delete_later(publisher_, e.previous);
     e.previous = e.writer;
     e.writer = e.next;
     e.next = nullptr;
     e.serving_since = tick;
     std::replace(writers_.begin(), writers_.end(), e.previous, e.writer);
-  }
-
-  /// Takes the next writer into `e.next` once the chores thread has created it, and asks for
-  /// it when nobody has yet (again after a failed creation); true once it is there.
-  template <typename PubSubType>
-  bool take_created(Endpoint<PubSubType>& e) {
-    auto& created = *e.created;
-    std::lock_guard lock(created.mutex);
-    if (created.writer != nullptr) {
-      e.next = std::exchange(created.writer, nullptr);
-      created.asked = false;
-      return true;
-    }
-    if (!created.asked) {
-      created.asked = true;
-      boost::asio::post(*chores_, [publisher = publisher_, topic = e.topic, qos = e.writer_qos, slot = e.created] {
-        dds::DataWriter* writer = publisher->create_datawriter(topic, qos);
-        std::lock_guard done(slot->mutex);
-        slot->writer = writer;
-        slot->asked = writer != nullptr;
-      });
-    }
-    return false;
-  }
-
-  /// Waits until the chores thread has done everything asked of it so far, for at most
-  /// `patience`; true when it has.
-  bool finish_chores(std::chrono::milliseconds patience) {
-    auto done = std::make_shared<std::promise<void>>();
-    auto finished = done->get_future();
-    boost::asio::post(*chores_, [done] { done->set_value(); });
-    return finished.wait_for(patience) == std::future_status::ready;
   }
 
   [[nodiscard]] static std::int64_t matched_readers_of(dds::DataWriter* writer) {
@@ -422,7 +380,7 @@ class FastBus final : public Bus {
 
   void close() {
     if (participant_ == nullptr) return;
-    if (finish_chores(kChoresPatience)) {
+    if (chores_.finish(kChoresPatience)) {
       delete_entities();
     } else {
       // Deleting what a stuck chore works on would wait on it as well. Only the end of a
@@ -432,8 +390,7 @@ class FastBus final : public Bus {
                    "[fastdds] a writer's creation or deletion did not return within %lld s; the participant "
                    "is left to the end of the process\n",
                    static_cast<long long>(kChoresPatience.count()));
-      static_cast<void>(chores_.release());
-      chores_ = std::make_unique<boost::asio::thread_pool>(1);
+      chores_.abandon();
     }
     participant_ = nullptr;
     publisher_ = nullptr;
@@ -498,11 +455,7 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatePubSubType> vehicle_;
   Endpoint<::yard::StationStatusPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  /// Creates and deletes the state topics' rotating writers (rotate), one job after another,
-  /// off the thread that publishes: Fast DDS can hold either call up for longer than a run
-  /// gives a tick (docs/vendor-issues.md, "A Fast DDS host silent mid-run"), and a late writer
-  /// only delays a rotation, where a blocked publish stops the run.
-  std::unique_ptr<boost::asio::thread_pool> chores_ = std::make_unique<boost::asio::thread_pool>(1);
+  fastdds::WriterChores chores_;  ///< creates and deletes the rotating writers (rotate)
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };
