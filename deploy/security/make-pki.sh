@@ -47,14 +47,14 @@ command -v openssl >/dev/null || { echo "make-pki: openssl is not installed (apt
 # What each role writes: the topic table's writers column.
 topics_written() {
   case $1 in
-    world) echo RunConfig Tick Arrival TaskCompletion InspectionFailure VehicleState StationStatus ;;
-    stations) echo StationStatus ParticipantStatus ;;
-    vehicles) echo VehicleState ParticipantStatus ;;
+    world) echo RunConfig Tick Arrival TaskCompletion InspectionFailure VehicleStates StationStatuses ;;
+    stations) echo StationStatuses ParticipantStatus ;;
+    vehicles) echo VehicleStates ParticipantStatus ;;
     monitor) echo ;;
   esac
 }
 topics_read() {  # every role reads every topic (discovery counts on it)
-  echo RunConfig Tick Arrival TaskCompletion InspectionFailure VehicleState StationStatus ParticipantStatus
+  echo RunConfig Tick Arrival TaskCompletion InspectionFailure VehicleStates StationStatuses ParticipantStatus
 }
 role_of() {
   case $1 in world|stations|monitor) echo "$1" ;; host-*) echo vehicles ;; esac

@@ -104,6 +104,7 @@ bool StationHost::step(core::Tick k) {
     last_[i].run_id = inbox_.run().run_id;
     bus_.publish(last_[i]);
   }
+  bus_.flush();
   sent_.record(last_);
   inbox_.forget_before(k);
   presence_->decided(k, inbox_.run().run_id);

@@ -78,6 +78,7 @@ void settle(transport::Bus& a, transport::Bus& b) {
     a.wait(std::chrono::milliseconds(100));
   }
   a.publish(state(1, -1));
+  a.flush();
   await(b, 1, -1);
 }
 
@@ -91,8 +92,10 @@ void BM_OneWayLatency(benchmark::State& st, std::string from, std::string to) {
   for (auto _ : st) {
     const auto start = Clock::now();
     a->publish(state(1, t));
+    a->flush();
     if (!await(*b, 1, t)) st.SkipWithError("ping lost");
     b->publish(state(2, t));
+    b->flush();
     if (!await(*a, 2, t)) st.SkipWithError("pong lost");
     one_way_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count() / 2.0);
     ++t;
@@ -111,6 +114,7 @@ void BM_Throughput(benchmark::State& st, std::string from, std::string to) {
   core::Tick t = 0;
   for (auto _ : st) {
     for (core::VehicleId v = 0; v < kBatch; ++v) a->publish(state(100 + v, t));
+    a->flush();
     std::set<core::VehicleId> seen;
     std::vector<core::VehicleState> got;
     const auto deadline = Clock::now() + std::chrono::seconds(10);
@@ -164,6 +168,7 @@ void BM_TickFanOut340(benchmark::State& st, std::string backend) {
     for (int h = 0; h < kHosts; ++h) {
       for (core::VehicleId v = 0; v < kVehiclesPerHost; ++v)
         hosts[static_cast<std::size_t>(h)]->publish(state(host_vehicle(h, v), t));
+      hosts[static_cast<std::size_t>(h)]->flush();
     }
     std::set<core::VehicleId> seen;
     collect_host_states(*reader, t, Clock::now() + std::chrono::seconds(10), seen);
@@ -195,6 +200,7 @@ int run_fan_out_host(const std::string& backend, int host) {
     for (const auto& tick : ticks) {
       if (tick.final_tick) return 0;
       for (core::VehicleId v = 0; v < kVehiclesPerHost; ++v) bus->publish(state(host_vehicle(host, v), tick.tick));
+      bus->flush();
     }
     if (ticks.empty()) bus->wait(std::chrono::milliseconds(1));
   }

@@ -14,10 +14,23 @@
 
 namespace yard::fuzz {
 
+/// A VehicleStates sample: the states a backend hands on, and the key they came under.
+struct StateBatch {
+  std::uint64_t origin = 0;
+  std::vector<core::VehicleState> states;
+  bool operator==(const StateBatch&) const = default;
+};
+
+/// A StationStatuses sample, likewise.
+struct StationBatch {
+  std::uint64_t origin = 0;
+  std::vector<core::StationStatus> statuses;
+  bool operator==(const StationBatch&) const = default;
+};
+
 /// One alternative per topic of idl/yard.idl, in the order of topic_count.
-using WireMessage =
-    std::variant<core::RunConfig, core::TickMessage, core::Arrival, core::TaskCompletion, core::InspectionFailure,
-                 core::VehicleState, core::StationStatus, core::ParticipantStatus>;
+using WireMessage = std::variant<core::RunConfig, core::TickMessage, core::Arrival, core::TaskCompletion,
+                                 core::InspectionFailure, StateBatch, StationBatch, core::ParticipantStatus>;
 inline constexpr std::size_t kTopicCount = std::variant_size_v<WireMessage>;
 
 /// `body`: XCDR1 little-endian, without the 4-byte encapsulation header. Empty when the

@@ -17,6 +17,17 @@ namespace {
 constexpr std::uint32_t kXcdr1 = 1;
 
 template <typename CType>
+WireMessage message_of(const CType& sample) {
+  return WireMessage{transport::cyclonedds::from_c(sample)};
+}
+WireMessage message_of(const yard_VehicleStates& sample) {
+  return WireMessage{StateBatch{sample.origin, transport::cyclonedds::from_c(sample)}};
+}
+WireMessage message_of(const yard_StationStatuses& sample) {
+  return WireMessage{StationBatch{sample.origin, transport::cyclonedds::from_c(sample)}};
+}
+
+template <typename CType>
 std::optional<WireMessage> decode(const dds_topic_descriptor_t& descriptor, std::span<const std::uint8_t> body) {
   if (body.size() > UINT32_MAX / 2) return std::nullopt;
   const auto size = static_cast<std::uint32_t>(body.size());
@@ -32,7 +43,7 @@ std::optional<WireMessage> decode(const dds_topic_descriptor_t& descriptor, std:
   dds_istream_init(&in, size, buffer.data(), kXcdr1);
   dds_stream_read(&in, reinterpret_cast<char*>(&sample), descriptor.m_ops);
   dds_istream_fini(&in);
-  WireMessage out = transport::cyclonedds::from_c(sample);
+  WireMessage out = message_of(sample);
   dds_stream_free_sample(&sample, descriptor.m_ops);
   return out;
 }
@@ -61,9 +72,9 @@ std::optional<WireMessage> decode_with_cyclonedds(std::size_t topic, std::span<c
     case 4:
       return decode<yard_InspectionFailure>(yard_InspectionFailure_desc, body);
     case 5:
-      return decode<yard_VehicleState>(yard_VehicleState_desc, body);
+      return decode<yard_VehicleStates>(yard_VehicleStates_desc, body);
     case 6:
-      return decode<yard_StationStatus>(yard_StationStatus_desc, body);
+      return decode<yard_StationStatuses>(yard_StationStatuses_desc, body);
     default:
       return decode<yard_ParticipantStatus>(yard_ParticipantStatus_desc, body);
   }
@@ -90,14 +101,16 @@ std::vector<std::uint8_t> encode_with_cyclonedds(const WireMessage& message) {
         } else if constexpr (std::is_same_v<T, core::InspectionFailure>) {
           const auto s = c::to_c(m);
           return encode(yard_InspectionFailure_desc, &s);
-        } else if constexpr (std::is_same_v<T, core::VehicleState>) {
-          std::vector<yard_Cell> cells;
-          const auto s = c::to_c(m, cells);
-          return encode(yard_VehicleState_desc, &s);
-        } else if constexpr (std::is_same_v<T, core::StationStatus>) {
-          std::vector<yard_Occupant> occupants, admitted;
-          const auto s = c::to_c(m, occupants, admitted);
-          return encode(yard_StationStatus_desc, &s);
+        } else if constexpr (std::is_same_v<T, StateBatch>) {
+          std::vector<std::vector<yard_Cell>> cells;
+          std::vector<yard_VehicleState> elements;
+          const auto s = c::to_c(m.origin, m.states, cells, elements);
+          return encode(yard_VehicleStates_desc, &s);
+        } else if constexpr (std::is_same_v<T, StationBatch>) {
+          std::vector<std::vector<yard_Occupant>> occupants, admitted;
+          std::vector<yard_StationStatus> elements;
+          const auto s = c::to_c(m.origin, m.statuses, occupants, admitted, elements);
+          return encode(yard_StationStatuses_desc, &s);
         } else {
           const auto s = c::to_c(m);
           return encode(yard_ParticipantStatus_desc, &s);

@@ -11,6 +11,17 @@
 namespace yard::fuzz {
 namespace {
 
+template <typename Sample>
+WireMessage message_of(const Sample& sample) {
+  return WireMessage{transport::fastdds::from_dds(sample)};
+}
+WireMessage message_of(const ::yard::VehicleStates& sample) {
+  return WireMessage{StateBatch{sample.origin(), transport::fastdds::from_dds(sample)}};
+}
+WireMessage message_of(const ::yard::StationStatuses& sample) {
+  return WireMessage{StationBatch{sample.origin(), transport::fastdds::from_dds(sample)}};
+}
+
 template <typename PubSubType, typename Sample>
 std::optional<WireMessage> decode(std::span<const std::uint8_t> body) {
   if (body.size() > UINT32_MAX / 2) return std::nullopt;
@@ -23,7 +34,7 @@ std::optional<WireMessage> decode(std::span<const std::uint8_t> body) {
   transport::fastdds::DropsMalformed<PubSubType> type;
   Sample sample;
   if (!type.deserialize(&payload, &sample)) return std::nullopt;
-  return WireMessage{transport::fastdds::from_dds(sample)};
+  return message_of(sample);
 }
 
 }  // namespace
@@ -41,9 +52,9 @@ std::optional<WireMessage> decode_with_fastdds(std::size_t topic, std::span<cons
     case 4:
       return decode<::yard::InspectionFailurePubSubType, ::yard::InspectionFailure>(body);
     case 5:
-      return decode<::yard::VehicleStatePubSubType, ::yard::VehicleState>(body);
+      return decode<::yard::VehicleStatesPubSubType, ::yard::VehicleStates>(body);
     case 6:
-      return decode<::yard::StationStatusPubSubType, ::yard::StationStatus>(body);
+      return decode<::yard::StationStatusesPubSubType, ::yard::StationStatuses>(body);
     default:
       return decode<::yard::ParticipantStatusPubSubType, ::yard::ParticipantStatus>(body);
   }

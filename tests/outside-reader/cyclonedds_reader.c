@@ -50,8 +50,7 @@ static void print_inspection_failure(const void* p) {
          (unsigned)s->station, s->tick_number);
 }
 
-static void print_vehicle_state(const void* p) {
-  const yard_VehicleState* s = p;
+static void print_vehicle_state(const yard_VehicleState* s) {
   printf("VehicleState run=%" PRIu64 " v=%" PRIu32 " t=%" PRId32
          " cell=%d,%d status=%u station=%u bay=%d"
          " remaining=%u completed=%u charge=%" PRId32 " assignment=%u path=%" PRIu32,
@@ -63,8 +62,13 @@ static void print_vehicle_state(const void* p) {
   printf(" priority=%" PRId64 " plan=%" PRIu64 "\n", s->priority_micro, s->plan_hash);
 }
 
-static void print_station_status(const void* p) {
-  const yard_StationStatus* s = p;
+/* A batch prints as its states, one line each. */
+static void print_vehicle_states(const void* p) {
+  const yard_VehicleStates* batch = p;
+  for (uint32_t i = 0; i < batch->states._length; ++i) print_vehicle_state(&batch->states._buffer[i]);
+}
+
+static void print_station_status(const yard_StationStatus* s) {
   printf("StationStatus run=%" PRIu64 " s=%u t=%" PRId32 " capacity=%u occupants=", s->run_id, (unsigned)s->station,
          s->tick_number, (unsigned)s->capacity);
   for (uint32_t i = 0; i < s->occupants._length; ++i)
@@ -73,6 +77,11 @@ static void print_station_status(const void* p) {
   for (uint32_t i = 0; i < s->admitted._length; ++i)
     printf("%s%" PRIu32 "@%d", i ? ";" : "", s->admitted._buffer[i].vehicle, s->admitted._buffer[i].bay);
   printf("\n");
+}
+
+static void print_station_statuses(const void* p) {
+  const yard_StationStatuses* batch = p;
+  for (uint32_t i = 0; i < batch->statuses._length; ++i) print_station_status(&batch->statuses._buffer[i]);
 }
 
 static void print_participant_status(const void* p) {
@@ -108,8 +117,8 @@ int main(int argc, char** argv) {
       {"Arrival", &yard_Arrival_desc, 0, print_arrival, 0, 0},
       {"TaskCompletion", &yard_TaskCompletion_desc, 0, print_task_completion, 0, 0},
       {"InspectionFailure", &yard_InspectionFailure_desc, 0, print_inspection_failure, 0, 0},
-      {"VehicleState", &yard_VehicleState_desc, 1, print_vehicle_state, 0, 0},
-      {"StationStatus", &yard_StationStatus_desc, 1, print_station_status, 0, 0},
+      {"VehicleStates", &yard_VehicleStates_desc, 1, print_vehicle_states, 0, 0},
+      {"StationStatuses", &yard_StationStatuses_desc, 1, print_station_statuses, 0, 0},
       {"ParticipantStatus", &yard_ParticipantStatus_desc, 1, print_participant_status, 0, 0},
   };
   const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);

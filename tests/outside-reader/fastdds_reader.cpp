@@ -70,6 +70,11 @@ void print(const yard::VehicleState& s) {
   std::printf(" priority=%" PRId64 " plan=%" PRIu64 "\n", s.priority_micro(), s.plan_hash());
 }
 
+// A batch prints as its states, one line each.
+void print(const yard::VehicleStates& batch) {
+  for (const auto& s : batch.states()) print(s);
+}
+
 void print_occupants(const std::vector<yard::Occupant>& occupants) {
   for (std::size_t i = 0; i < occupants.size(); ++i)
     std::printf("%s%" PRIu32 "@%d", i ? ";" : "", occupants[i].vehicle(), occupants[i].bay());
@@ -82,6 +87,10 @@ void print(const yard::StationStatus& s) {
   std::printf(" admitted=");
   print_occupants(s.admitted());
   std::printf("\n");
+}
+
+void print(const yard::StationStatuses& batch) {
+  for (const auto& s : batch.statuses()) print(s);
 }
 
 void print(const yard::ParticipantStatus& s) {
@@ -162,9 +171,9 @@ int main(int argc, char** argv) {
   topics.push_back(open<yard::InspectionFailure, yard::InspectionFailurePubSubType>(*participant, *subscriber,
                                                                                     "InspectionFailure", false));
   topics.push_back(
-      open<yard::VehicleState, yard::VehicleStatePubSubType>(*participant, *subscriber, "VehicleState", true));
+      open<yard::VehicleStates, yard::VehicleStatesPubSubType>(*participant, *subscriber, "VehicleStates", true));
   topics.push_back(
-      open<yard::StationStatus, yard::StationStatusPubSubType>(*participant, *subscriber, "StationStatus", true));
+      open<yard::StationStatuses, yard::StationStatusesPubSubType>(*participant, *subscriber, "StationStatuses", true));
   topics.push_back(open<yard::ParticipantStatus, yard::ParticipantStatusPubSubType>(*participant, *subscriber,
                                                                                     "ParticipantStatus", true));
   std::fprintf(stderr, "fastdds-reader: reading domain %u\n", unsigned{domain});

@@ -47,6 +47,7 @@ void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId 
   a.publish(vehicle);
   a.publish(station);
   a.publish(participant);
+  a.flush();
   std::vector<core::RunConfig> configs;
   std::vector<core::TickMessage> ticks;
   std::vector<core::Arrival> arrivals;
@@ -126,6 +127,7 @@ TEST_CASE("keyed instances: hundreds of vehicles, none dropped", "[transport]") 
   auto b = test::open(backend);
   constexpr core::VehicleId kVehicles = 500;
   for (core::VehicleId v = 0; v < kVehicles; ++v) a->publish(test::sample_vehicle(v, 3));
+  a->flush();
   std::vector<core::VehicleState> got;
   std::set<core::VehicleId> seen;
   const bool all = receive_until<core::VehicleState>(*b, got, [&](const auto& xs) {
@@ -143,6 +145,7 @@ TEST_CASE("a late joiner gets the transient-local state", "[transport]") {
   a->publish(config);
   for (core::VehicleId v = 0; v < 20; ++v) a->publish(test::sample_vehicle(v));
   for (core::StationId s = 0; s < 3; ++s) a->publish(test::sample_station(s));
+  a->flush();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   auto late = test::open(backend);
   std::vector<core::RunConfig> configs;
@@ -168,6 +171,7 @@ void keep_publishing(transport::Bus& bus, const std::vector<core::VehicleId>& ve
       s.tick = t;
       bus.publish(s);
     }
+    bus.flush();
     bus.take(ignored);
     for (transport::Bus* reader : readers) reader->take(ignored);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -179,6 +183,7 @@ TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transp
   auto a = test::open(backend);
   auto early = test::open(backend);
   for (core::VehicleId v = 0; v < 10; ++v) a->publish(test::sample_vehicle(v));
+  a->flush();
   std::vector<core::VehicleState> seen_early;
   auto ids_of = [](const std::vector<core::VehicleState>& xs) {
     std::set<core::VehicleId> ids;
@@ -218,6 +223,7 @@ TEST_CASE("a late joiner gets the newest state of a vehicle written for 1,000 ti
       s.tick = t;
       a->publish(s);
     }
+    a->flush();
     a->take(ignored);
     early->take(ignored);
     // About a second in all, so that a writer created on the way has time to be discovered.
@@ -273,6 +279,7 @@ TEST_CASE("a path at its bound goes through, one over it is refused", "[transpor
   auto b = test::open(backend);
   const auto at_bound = test::sample_vehicle(7, core::kMaxPathLength);
   a->publish(at_bound);
+  a->flush();
   std::vector<core::VehicleState> got;
   CHECK(receive_until<core::VehicleState>(*b, got, [&](const auto& xs) { return contains(xs, at_bound); }));
   CHECK_THROWS_AS(a->publish(test::sample_vehicle(8, core::kMaxPathLength + 1)), transport::BoundsError);
@@ -285,7 +292,10 @@ TEST_CASE("three participants in one process all see each other", "[transport]")
   const auto backend = test::backend_from_environment();
   std::vector<std::unique_ptr<transport::Bus>> buses;
   for (int i = 0; i < 3; ++i) buses.push_back(test::open(backend));
-  for (core::VehicleId i = 0; i < 3; ++i) buses[i]->publish(test::sample_vehicle(1000 + i));
+  for (core::VehicleId i = 0; i < 3; ++i) {
+    buses[i]->publish(test::sample_vehicle(1000 + i));
+    buses[i]->flush();
+  }
   for (auto& bus : buses) {
     std::vector<core::VehicleState> got;
     CHECK(receive_until<core::VehicleState>(*bus, got, [](const auto& xs) {
@@ -315,6 +325,7 @@ TEST_CASE("participants come and go cleanly", "[transport]") {
   for (int round = 0; round < 4; ++round) {
     auto transient = test::open(backend);
     transient->publish(test::sample_vehicle(static_cast<core::VehicleId>(2000 + round)));
+    transient->flush();
     std::vector<core::VehicleState> got;
     CHECK(receive_until<core::VehicleState>(*steady, got, [&](const auto& xs) {
       return std::any_of(xs.begin(), xs.end(),
@@ -368,6 +379,7 @@ class PeerProcess {
   /// Signals the peer through `bus` and waits up to 30 s for it to exit 0.
   void stop(transport::Bus& bus) {
     bus.publish(test::sample_station(4242 % 1000));
+    bus.flush();
     int status = -1;
     for (int i = 0; i < 300 && waitpid(child_, &status, WNOHANG) == 0; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -414,6 +426,7 @@ TEST_CASE("vehicles retired many at a time, read in another process, leave no st
         s.tick = t;
         a->publish(s);
       }
+      a->flush();
     }
     for (core::VehicleId v = first; v < first + kPerRound; ++v) a->retire_vehicle(v);
   }

@@ -63,7 +63,7 @@ std::set<std::string> published_topics(const fs::path& permissions) {
 
 template <typename T>
 void add_if_written(std::set<std::string>& topics, Role role) {
-  if (yard::transport::kTopic<T>.written_by(role)) topics.insert(yard::transport::kTopic<T>.name);
+  if (yard::transport::kTopic<T>.written_by(role)) topics.insert(yard::transport::kTopic<T>.topic());
 }
 
 std::set<std::string> table_writes(Role role) {
@@ -123,7 +123,7 @@ TEST_CASE("permissions grant each role the writers of the topic table, and every
     std::ifstream in(pki / identity / "permissions.xml");
     std::stringstream text;
     text << in.rdbuf();
-    for (const auto topic : yard::transport::kTopicNames) {
+    for (const auto topic : yard::transport::kDdsTopicNames) {
       CHECK(text.str().find("<topic>" + std::string(topic) + "</topic>") != std::string::npos);
     }
   }

@@ -171,6 +171,7 @@ void World::begin_tick(core::Tick k) {
       bus_.publish(held);
     }
   }
+  bus_.flush();  // the states held for stopped hosts go before the Tick that counts on them
   bus_.publish(tick);
   if (config_.paced) {
     recent_.push_back(sent_);

@@ -26,6 +26,7 @@ set_target_properties(yard_idl_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(yard_transport_fastdds STATIC
   src/convert.cpp
+  src/endpoint_qos.cpp
   src/fastdds_bus.cpp
   src/writer_chores.cpp
   src/participant_setup.cpp

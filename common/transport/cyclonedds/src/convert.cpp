@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace yard::transport::cyclonedds {
@@ -172,6 +173,25 @@ core::VehicleState from_c(const yard_VehicleState& in) {
   return out;
 }
 
+yard_VehicleStates to_c(std::uint64_t origin, const std::vector<core::VehicleState>& states,
+                        std::vector<std::vector<yard_Cell>>& cells, std::vector<yard_VehicleState>& elements) {
+  // Every path's buffer first: growing `cells` afterwards would move them under `elements`.
+  cells.resize(std::max(cells.size(), states.size()));
+  elements.clear();
+  for (std::size_t i = 0; i < states.size(); ++i) elements.push_back(to_c(states[i], cells[i]));
+  yard_VehicleStates out{};
+  out.origin = origin;
+  out.states = borrow<dds_sequence_yard_VehicleState>(elements);
+  return out;
+}
+
+std::vector<core::VehicleState> from_c(const yard_VehicleStates& in) {
+  std::vector<core::VehicleState> out;
+  out.reserve(in.states._length);
+  for (std::uint32_t i = 0; i < in.states._length; ++i) out.push_back(from_c(in.states._buffer[i]));
+  return out;
+}
+
 yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant>& occupants_buffer,
                         std::vector<yard_Occupant>& admitted_buffer) {
   occupants_buffer.clear();
@@ -196,6 +216,28 @@ core::StationStatus from_c(const yard_StationStatus& in) {
   out.occupants = occupants(in.occupants);
   out.admitted = occupants(in.admitted);
   out.run_id = in.run_id;
+  return out;
+}
+
+yard_StationStatuses to_c(std::uint64_t origin, const std::vector<core::StationStatus>& statuses,
+                          std::vector<std::vector<yard_Occupant>>& occupants,
+                          std::vector<std::vector<yard_Occupant>>& admitted,
+                          std::vector<yard_StationStatus>& elements) {
+  // Every buffer first: growing the outer vectors afterwards would move them under `elements`.
+  occupants.resize(std::max(occupants.size(), statuses.size()));
+  admitted.resize(std::max(admitted.size(), statuses.size()));
+  elements.clear();
+  for (std::size_t i = 0; i < statuses.size(); ++i) elements.push_back(to_c(statuses[i], occupants[i], admitted[i]));
+  yard_StationStatuses out{};
+  out.origin = origin;
+  out.statuses = borrow<dds_sequence_yard_StationStatus>(elements);
+  return out;
+}
+
+std::vector<core::StationStatus> from_c(const yard_StationStatuses& in) {
+  std::vector<core::StationStatus> out;
+  out.reserve(in.statuses._length);
+  for (std::uint32_t i = 0; i < in.statuses._length; ++i) out.push_back(from_c(in.statuses._buffer[i]));
   return out;
 }
 

@@ -111,7 +111,6 @@ struct Endpoint {
   TopicQos reader_qos;
   // Publication handle -> sending participant; looked up once per matched writer.
   std::map<dds_instance_handle_t, SenderId> senders;
-  bool written = false;  ///< VehicleState written since the last flush
 };
 
 class CycloneBus final : public Bus {
@@ -141,8 +140,12 @@ class CycloneBus final : public Bus {
       open(arrival_, &yard_Arrival_desc, kTopic<core::Arrival>);
       open(completion_, &yard_TaskCompletion_desc, kTopic<core::TaskCompletion>);
       open(failure_, &yard_InspectionFailure_desc, kTopic<core::InspectionFailure>);
-      open(vehicle_, &yard_VehicleState_desc, kTopic<core::VehicleState>);
-      open(station_, &yard_StationStatus_desc, kTopic<core::StationStatus>);
+      open(vehicle_, &yard_VehicleStates_desc, kTopic<core::VehicleState>);
+      dds_guid_t guid{};
+      if (const dds_return_t rc = dds_get_guid(participant_, &guid); rc < 0)
+        fail("cannot read the participant's GUID", rc);
+      origin_ = sender_from_guid_prefix(guid.v);
+      open(station_, &yard_StationStatuses_desc, kTopic<core::StationStatus>);
       open(participant_status_, &yard_ParticipantStatus_desc, kTopic<core::ParticipantStatus>);
     } catch (...) {
       if (participant_ > 0) dds_delete(participant_);
@@ -181,29 +184,47 @@ class CycloneBus final : public Bus {
   }
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
-    const auto c = cyclonedds::to_c(s, cells_);
-    write(vehicle_, &c);
+    if (vehicle_.writer == 0) refuse(vehicle_);
+    pending_states_.push_back(s);
+    if (pending_states_.size() == kMaxBatchStates) flush_states();
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
-    const auto c = cyclonedds::to_c(s, occupants_, admitted_);
-    write(station_, &c);
+    if (station_.writer == 0) refuse(station_);
+    pending_stations_.push_back(s);
+    if (pending_stations_.size() == kMaxBatchStations) flush_stations();
   }
 
-  void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<yard_RunConfig>(run_config_, out); }
-  void receive(std::vector<Received<core::TickMessage>>& out) override { take_all<yard_Tick>(tick_, out); }
-  void receive(std::vector<Received<core::Arrival>>& out) override { take_all<yard_Arrival>(arrival_, out); }
+  void receive(std::vector<Received<core::RunConfig>>& out) override {
+    flush_writes();
+    take_all<yard_RunConfig>(run_config_, out);
+  }
+  void receive(std::vector<Received<core::TickMessage>>& out) override {
+    flush_writes();
+    take_all<yard_Tick>(tick_, out);
+  }
+  void receive(std::vector<Received<core::Arrival>>& out) override {
+    flush_writes();
+    take_all<yard_Arrival>(arrival_, out);
+  }
   void receive(std::vector<Received<core::TaskCompletion>>& out) override {
+    flush_writes();
     take_all<yard_TaskCompletion>(completion_, out);
   }
   void receive(std::vector<Received<core::InspectionFailure>>& out) override {
+    flush_writes();
     take_all<yard_InspectionFailure>(failure_, out);
   }
-  void receive(std::vector<Received<core::VehicleState>>& out) override { take_all<yard_VehicleState>(vehicle_, out); }
+  void receive(std::vector<Received<core::VehicleState>>& out) override {
+    flush_writes();
+    take_batches<yard_VehicleStates>(vehicle_, out);
+  }
   void receive(std::vector<Received<core::StationStatus>>& out) override {
-    take_all<yard_StationStatus>(station_, out);
+    flush_writes();
+    take_batches<yard_StationStatuses>(station_, out);
   }
   void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
+    flush_writes();
     take_all<yard_ParticipantStatus>(participant_status_, out);
   }
   void publish(const core::ParticipantStatus& s) override {
@@ -211,14 +232,9 @@ class CycloneBus final : public Bus {
     const auto c = cyclonedds::to_c(s);
     write(participant_status_, &c);
   }
-  void retire_vehicle(core::VehicleId vehicle) override {
-    if (vehicle_.writer == 0) return;
-    core::VehicleState key;
-    key.vehicle = vehicle;
-    const auto c = cyclonedds::to_c(key, cells_);
-    // An instance this writer never wrote has nothing to retire; that is not an error.
-    (void)dds_unregister_instance(vehicle_.writer, &c);
-    flush_now(vehicle_);
+  void retire_vehicle(core::VehicleId /*vehicle*/) override {
+    // Nothing to do: the vehicle is in none of this participant's batches from now on, and a
+    // late joiner is handed only the newest kLateJoinerBatches of them.
   }
 
   void flush() override { flush_writes(); }
@@ -295,10 +311,13 @@ class CycloneBus final : public Bus {
   }
 
   void open(Endpoint& e, const dds_topic_descriptor_t* descriptor, const TopicSpec& spec) {
-    const char* name = spec.name;
-    const TopicQos& q = spec.qos;
-    e.name = name;
-    dds_qos_t* qos = make_qos(q);
+    const char* name = spec.topic();
+    e.name = spec.name;
+    dds_qos_t* qos = make_qos(spec.qos);
+    if (spec.batch != nullptr) {
+      dds_qset_durability_service(qos, 0, DDS_HISTORY_KEEP_LAST, kLateJoinerBatches, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+    }
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
     if (e.topic >= 0 && spec.written_by(role_)) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
     e.reader_qos = spec.reader_qos(role_);
@@ -318,29 +337,35 @@ class CycloneBus final : public Bus {
     if (rc < 0) fail("cannot attach a read condition", rc);
   }
 
-  /// Under Internal/WriteBatch a write waits in its writer until flushed. VehicleState waits
-  /// for the host's flush() (one tick's states pack into few datagrams); every other topic
-  /// leaves at once, so a single Tick or status is never held back.
+  /// The states published since the last flush leave as one batch sample a topic (or as many
+  /// as kMaxBatchStates or kMaxBatchStations need). Under Internal/WriteBatch a write waits in
+  /// its writer until flushed, so every write is flushed at once: a single Tick is never held back.
   void flush_writes() {
-    if (vehicle_.written) flush_now(vehicle_);
+    flush_states();
+    flush_stations();
   }
-  static void flush_now(Endpoint& e) {
-    dds_write_flush(e.writer);
-    e.written = false;
+  void flush_states() {
+    if (pending_states_.empty()) return;
+    const auto c = cyclonedds::to_c(origin_, pending_states_, batch_cells_, batch_states_);
+    pending_states_.clear();
+    write(vehicle_, &c);
+  }
+  void flush_stations() {
+    if (pending_stations_.empty()) return;
+    const auto c = cyclonedds::to_c(origin_, pending_stations_, batch_occupants_, batch_admitted_, batch_stations_);
+    pending_stations_.clear();
+    write(station_, &c);
+  }
+
+  [[noreturn]] void refuse(const Endpoint& e) const {
+    throw TransportError("[cyclonedds] a " + std::string(role_name(role_)) + " participant does not publish " + e.name);
   }
 
   void write(Endpoint& e, const void* sample) {
-    if (e.writer == 0) {
-      throw TransportError("[cyclonedds] a " + std::string(role_name(role_)) + " participant does not publish " +
-                           e.name);
-    }
+    if (e.writer == 0) refuse(e);
     const dds_return_t rc = dds_write(e.writer, sample);
     if (rc < 0) fail(std::string("cannot write ") + e.name, rc);
-    if (&e == &vehicle_) {
-      e.written = true;
-    } else {
-      flush_now(e);
-    }
+    dds_write_flush(e.writer);
   }
 
   // The participant GUID of a matched writer; 0 if Cyclone no longer knows it.
@@ -356,24 +381,37 @@ class CycloneBus final : public Bus {
     return sender;
   }
 
-  template <typename C, typename Domain>
-  void take_all(Endpoint& e, std::vector<Received<Domain>>& out) {
-    constexpr std::size_t kBatch = 64;
-    void* samples[kBatch];
-    dds_sample_info_t infos[kBatch];
+  /// Hands every sample waiting at `e` with its sender to `use(const C&, SenderId)`.
+  template <typename C, typename Use>
+  void take_samples(Endpoint& e, Use use) {
+    constexpr std::size_t kLoan = 64;
+    void* samples[kLoan];
+    dds_sample_info_t infos[kLoan];
     while (true) {
       for (auto& s : samples) s = nullptr;
-      const dds_return_t n = dds_take(e.reader, samples, infos, kBatch, kBatch);
+      const dds_return_t n = dds_take(e.reader, samples, infos, kLoan, kLoan);
       if (n < 0) fail("take", n);
       for (dds_return_t i = 0; i < n; ++i) {
-        if (infos[i].valid_data) {
-          out.push_back(
-              {cyclonedds::from_c(*static_cast<const C*>(samples[i])), sender_of(e, infos[i].publication_handle)});
-        }
+        if (infos[i].valid_data) use(*static_cast<const C*>(samples[i]), sender_of(e, infos[i].publication_handle));
       }
       if (n > 0) dds_return_loan(e.reader, samples, n);
-      if (static_cast<std::size_t>(n) < kBatch) break;
+      if (static_cast<std::size_t>(n) < kLoan) break;
     }
+  }
+
+  template <typename C, typename Domain>
+  void take_all(Endpoint& e, std::vector<Received<Domain>>& out) {
+    take_samples<C>(e, [&out](const C& sample, SenderId sender) {
+      out.push_back({cyclonedds::from_c(sample), sender});
+    });
+  }
+
+  /// Every state of every batch received at `e`, with the batch's sender.
+  template <typename CBatch, typename Domain>
+  void take_batches(Endpoint& e, std::vector<Received<Domain>>& out) {
+    take_samples<CBatch>(e, [&out](const CBatch& batch, SenderId sender) {
+      for (auto& state : cyclonedds::from_c(batch)) out.push_back({std::move(state), sender});
+    });
   }
 
   /// ", secured as NAME" when the participant has a DDS Security identity.
@@ -386,9 +424,15 @@ class CycloneBus final : public Bus {
   dds_entity_t participant_ = 0;
   dds_entity_t waitset_ = 0;
   Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;
-  std::vector<yard_Cell> cells_;
+  SenderId origin_ = 0;  ///< this participant's key on the batch topics
+  // Published, not yet flushed (flush_writes), and the scratch space of their batches.
+  std::vector<core::VehicleState> pending_states_;
+  std::vector<core::StationStatus> pending_stations_;
+  std::vector<std::vector<yard_Cell>> batch_cells_;
+  std::vector<yard_VehicleState> batch_states_;
+  std::vector<std::vector<yard_Occupant>> batch_occupants_, batch_admitted_;
+  std::vector<yard_StationStatus> batch_stations_;
   std::vector<std::uint32_t> stale_, stale_stations_;
-  std::vector<yard_Occupant> occupants_, admitted_;
 };
 
 }  // namespace

@@ -196,6 +196,21 @@ core::VehicleState from_dds(const ::yard::VehicleState& in) {
   return out;
 }
 
+::yard::VehicleStates to_dds(std::uint64_t origin, const std::vector<core::VehicleState>& states) {
+  ::yard::VehicleStates out;
+  out.origin(origin);
+  out.states().reserve(states.size());
+  for (const auto& s : states) out.states().push_back(to_dds(s));
+  return out;
+}
+
+std::vector<core::VehicleState> from_dds(const ::yard::VehicleStates& in) {
+  std::vector<core::VehicleState> out;
+  out.reserve(in.states().size());
+  for (const auto& s : in.states()) out.push_back(from_dds(s));
+  return out;
+}
+
 ::yard::StationStatus to_dds(const core::StationStatus& in) {
   ::yard::StationStatus out;
   out.station(in.station);
@@ -215,6 +230,21 @@ core::StationStatus from_dds(const ::yard::StationStatus& in) {
   out.occupants = occupants(in.occupants());
   out.admitted = occupants(in.admitted());
   out.run_id = in.run_id();
+  return out;
+}
+
+::yard::StationStatuses to_dds(std::uint64_t origin, const std::vector<core::StationStatus>& statuses) {
+  ::yard::StationStatuses out;
+  out.origin(origin);
+  out.statuses().reserve(statuses.size());
+  for (const auto& s : statuses) out.statuses().push_back(to_dds(s));
+  return out;
+}
+
+std::vector<core::StationStatus> from_dds(const ::yard::StationStatuses& in) {
+  std::vector<core::StationStatus> out;
+  out.reserve(in.statuses().size());
+  for (const auto& s : in.statuses()) out.push_back(from_dds(s));
   return out;
 }
 

@@ -19,8 +19,14 @@ core::TaskCompletion from_dds(const ::yard::TaskCompletion& in);
 core::InspectionFailure from_dds(const ::yard::InspectionFailure& in);
 ::yard::VehicleState to_dds(const core::VehicleState& in);
 core::VehicleState from_dds(const ::yard::VehicleState& in);
+/// A batch of `states` under `origin`.
+::yard::VehicleStates to_dds(std::uint64_t origin, const std::vector<core::VehicleState>& states);
+std::vector<core::VehicleState> from_dds(const ::yard::VehicleStates& in);
 ::yard::StationStatus to_dds(const core::StationStatus& in);
 core::StationStatus from_dds(const ::yard::StationStatus& in);
+/// A batch of `statuses` under `origin`.
+::yard::StationStatuses to_dds(std::uint64_t origin, const std::vector<core::StationStatus>& statuses);
+std::vector<core::StationStatus> from_dds(const ::yard::StationStatuses& in);
 ::yard::ParticipantStatus to_dds(const core::ParticipantStatus& in);
 core::ParticipantStatus from_dds(const ::yard::ParticipantStatus& in);
 

@@ -20,9 +20,11 @@
 #include <memory>
 #include <mutex>
 #include <utility>
+#include <vector>
 
 #include "convert.hpp"
 #include "drops_malformed.hpp"
+#include "endpoint_qos.hpp"
 #include "participant_setup.hpp"
 #include "writer_chores.hpp"
 #include "yard/transport/bounds.hpp"
@@ -34,21 +36,6 @@ namespace yard::transport {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
-
-template <typename Qos>
-void apply(Qos& qos, const TopicQos& q) {
-  qos.reliability().kind = q.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = q.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = q.depth;
-  qos.resource_limits().max_instances = kMaxInstances;
-  qos.resource_limits().max_samples_per_instance = q.depth;
-  qos.resource_limits().max_samples = kMaxInstances * q.depth;
-  // Data sharing (Fast DDS's shared-memory delivery between processes of one host, on by
-  // default for bounded types) goes around the network: packet loss injected below DDS never
-  // reaches it, and with it medium-yard runs in processes stalled. Every sample goes by UDP.
-  qos.data_sharing().off();
-}
 
 /// How many ticks a state topic's writer serves before a fresh one takes over (see
 /// FastBus::rotate). At least the state topics' depth, so that the current and the previous
@@ -133,6 +120,7 @@ class FastBus final : public Bus {
   }
 
   bool settle(std::chrono::milliseconds timeout) override {
+    flush();
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     bool all = true;
     for (dds::DataWriter* w : writers_) {
@@ -158,31 +146,55 @@ class FastBus final : public Bus {
   void publish(const core::InspectionFailure& s) override { write(failure_, fastdds::to_dds(s)); }
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
-    rotate(vehicle_, s.tick);
-    write(vehicle_, fastdds::to_dds(s));
+    if (vehicle_.writer == nullptr) refuse(vehicle_);
+    pending_states_.push_back(s);
+    if (pending_states_.size() == kMaxBatchStates) flush_batch(vehicle_, pending_states_);
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
-    rotate(station_, s.tick);
-    write(station_, fastdds::to_dds(s));
+    if (station_.writer == nullptr) refuse(station_);
+    pending_stations_.push_back(s);
+    if (pending_stations_.size() == kMaxBatchStations) flush_batch(station_, pending_stations_);
+  }
+  /// The states published since the last flush leave as one batch sample a topic (or as
+  /// many as kMaxBatchStates or kMaxBatchStations need): one datagram per reader, not one per
+  /// vehicle or station and reader.
+  void flush() override {
+    flush_batch(vehicle_, pending_states_);
+    flush_batch(station_, pending_stations_);
   }
 
-  void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
-  void receive(std::vector<Received<core::TickMessage>>& out) override { take_all<::yard::Tick>(tick_, out); }
-  void receive(std::vector<Received<core::Arrival>>& out) override { take_all<::yard::Arrival>(arrival_, out); }
+  // Whoever reads has published what it meant to with it: held-back states leave first.
+  void receive(std::vector<Received<core::RunConfig>>& out) override {
+    flush();
+    take_all<::yard::RunConfig>(run_config_, out);
+  }
+  void receive(std::vector<Received<core::TickMessage>>& out) override {
+    flush();
+    take_all<::yard::Tick>(tick_, out);
+  }
+  void receive(std::vector<Received<core::Arrival>>& out) override {
+    flush();
+    take_all<::yard::Arrival>(arrival_, out);
+  }
   void receive(std::vector<Received<core::TaskCompletion>>& out) override {
+    flush();
     take_all<::yard::TaskCompletion>(completion_, out);
   }
   void receive(std::vector<Received<core::InspectionFailure>>& out) override {
+    flush();
     take_all<::yard::InspectionFailure>(failure_, out);
   }
   void receive(std::vector<Received<core::VehicleState>>& out) override {
-    take_all<::yard::VehicleState>(vehicle_, out);
+    flush();
+    take_batches<::yard::VehicleStates>(vehicle_, out);
   }
   void receive(std::vector<Received<core::StationStatus>>& out) override {
-    take_all<::yard::StationStatus>(station_, out);
+    flush();
+    take_batches<::yard::StationStatuses>(station_, out);
   }
   void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
+    flush();
     take_all<::yard::ParticipantStatus>(participant_status_, out);
   }
   void publish(const core::ParticipantStatus& s) override {
@@ -191,17 +203,15 @@ class FastBus final : public Bus {
     write(participant_status_, fastdds::to_dds(s));
   }
   void retire_vehicle(core::VehicleId /*vehicle*/) override {
-    // Nothing to do: the vehicle's states leave with the writers that hold them, within two
-    // rotations (rotate). Unregistering the instance is what Fast DDS 2.9 cannot be trusted
-    // with: when the readers' acknowledgement of an unregistration removes the instance's
-    // samples (StatefulWriter::check_acked_status), the walk over the history can skip
-    // samples, spin for good holding the writer's mutex, or, on the thread that sends
-    // (asynchronous writers, and synchronous ones whose sample could not go out at once),
-    // wait for a mutex that very thread holds (docs/vendor-issues.md, "Acknowledged
-    // unregistrations corrupt a writer's history").
+    // Nothing to do: the vehicle is in none of this participant's batches from now on, and
+    // the batches that hold it leave the writer's history as newer ones come, or with the
+    // writers rotated out (rotate). No instance is ever unregistered: Fast DDS 2.9 cannot be
+    // trusted with it (docs/vendor-issues.md, "Acknowledged unregistrations corrupt a
+    // writer's history").
   }
 
   bool wait(std::chrono::milliseconds timeout) override {
+    flush();  // a participant sends what it holds back before it waits for anyone's answer
     for (dds::DataReader* r : readers_) {
       if (r->get_unread_count() > 0) return true;
     }
@@ -284,6 +294,7 @@ class FastBus final : public Bus {
     if (participant_ == nullptr) {
       throw TransportError("[fastdds] cannot create a participant on domain " + std::to_string(domain_) + secured_as());
     }
+    origin_ = sender_from_guid_prefix(participant_->guid().guidPrefix.value);
     try {
       publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
       subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -304,28 +315,16 @@ class FastBus final : public Bus {
 
   template <typename PubSubType>
   void open(Endpoint<PubSubType>& e, const TopicSpec& spec) {
-    const char* name = spec.name;
-    const TopicQos& q = spec.qos;
-    e.name = name;
+    const char* name = spec.topic();
+    e.name = spec.name;
     dds::TypeSupport type(new fastdds::DropsMalformed<PubSubType>(&undecodable_));
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw TransportError(std::string("[fastdds] cannot register the type of ") + name);
     }
     e.topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
     if (e.topic == nullptr) throw TransportError(std::string("[fastdds] cannot create topic ") + name);
-    dds::DataWriterQos writer_qos = publisher_->get_default_datawriter_qos();
-    apply(writer_qos, q);
-    // A profile's data_writer <times><heartbeatPeriod> wins, for whoever tunes it for their
-    // network; otherwise Fast DDS's own 3 s default becomes kHeartbeatMilliseconds.
-    auto& heartbeat = writer_qos.reliable_writer_qos().times.heartbeatPeriod;
-    if (heartbeat == dds::DataWriterQos().reliable_writer_qos().times.heartbeatPeriod) {
-      heartbeat = eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(kHeartbeatMilliseconds) * 1'000'000U);
-    }
-    heartbeat_milliseconds_ = heartbeat.seconds * 1000 + static_cast<std::int64_t>(heartbeat.nanosec / 1'000'000U);
-    // Synchronous writers (Fast DDS's default): each sample goes out from the writing thread.
-    // Fast DDS 2.9's asynchronous writers send more datagrams, not fewer, and their sending
-    // thread can deadlock on an acknowledged unregistration (docs/vendor-issues.md).
-    writer_qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+    const dds::DataWriterQos writer_qos = fastdds::writer_qos(*publisher_, spec);
+    heartbeat_milliseconds_ = fastdds::heartbeat_milliseconds(writer_qos);
     e.writer_qos = writer_qos;
     if (spec.written_by(role_)) {
       e.writer = publisher_->create_datawriter(e.topic, writer_qos);
@@ -334,8 +333,7 @@ class FastBus final : public Bus {
       }
       writers_.push_back(e.writer);
     }
-    e.reader_qos = subscriber_->get_default_datareader_qos();
-    apply(e.reader_qos, spec.reader_qos(role_));
+    e.reader_qos = fastdds::reader_qos(*subscriber_, spec, role_);
     topics_.push_back(e.topic);
     open_reader(e);
   }
@@ -358,28 +356,59 @@ class FastBus final : public Bus {
     open_reader(e);
   }
 
+  template <typename PubSubType>
+  [[noreturn]] void refuse(const Endpoint<PubSubType>& e) const {
+    throw TransportError("[fastdds] a " + std::string(role_name(role_)) + " participant does not publish " + e.name);
+  }
+
   template <typename Sample, typename PubSubType>
   void write(Endpoint<PubSubType>& e, Sample sample) {
-    if (e.writer == nullptr) {
-      throw TransportError("[fastdds] a " + std::string(role_name(role_)) + " participant does not publish " + e.name);
-    }
+    if (e.writer == nullptr) refuse(e);
     if (!e.writer->write(&sample)) throw TransportError(std::string("[fastdds] cannot write ") + e.name);
   }
 
-  template <typename Sample, typename PubSubType, typename Domain>
-  void take_all(Endpoint<PubSubType>& e, std::vector<Received<Domain>>& out) {
+  /// Hands every sample waiting at `e` with its sender to `use(const Sample&, SenderId)`.
+  template <typename Sample, typename PubSubType, typename Use>
+  void take_samples(Endpoint<PubSubType>& e, Use use) {
     Sample sample;
     dds::SampleInfo info;
     while (e.reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       // The publication handle is the writer's GUID; its first 12 bytes, the participant's.
-      if (info.valid_data) {
-        out.push_back({fastdds::from_dds(sample), sender_from_guid_prefix(info.publication_handle.value)});
-      }
+      if (info.valid_data) use(sample, sender_from_guid_prefix(info.publication_handle.value));
     }
+  }
+
+  /// Every state of every batch received at `e`, with the batch's sender.
+  template <typename Batch, typename PubSubType, typename Domain>
+  void take_batches(Endpoint<PubSubType>& e, std::vector<Received<Domain>>& out) {
+    take_samples<Batch>(e, [&out](const Batch& batch, SenderId sender) {
+      for (auto& state : fastdds::from_dds(batch)) out.push_back({std::move(state), sender});
+    });
+  }
+
+  template <typename PubSubType, typename Domain>
+  void flush_batch(Endpoint<PubSubType>& e, std::vector<Domain>& pending) {
+    if (pending.empty()) return;
+    rotate(e, pending.front().tick);
+    auto batch = fastdds::to_dds(origin_, pending);
+    pending.clear();
+    write(e, std::move(batch));
+  }
+
+  template <typename Sample, typename PubSubType, typename Domain>
+  void take_all(Endpoint<PubSubType>& e, std::vector<Received<Domain>>& out) {
+    take_samples<Sample>(e, [&out](const Sample& sample, SenderId sender) {
+      out.push_back({fastdds::from_dds(sample), sender});
+    });
   }
 
   void close() {
     if (participant_ == nullptr) return;
+    try {
+      flush();
+    } catch (const TransportError& e) {
+      std::fprintf(stderr, "%s\n", e.what());  // closing goes on: the states are lost either way
+    }
     if (chores_.finish(kChoresPatience)) {
       delete_entities();
     } else {
@@ -452,10 +481,13 @@ class FastBus final : public Bus {
   Endpoint<::yard::ArrivalPubSubType> arrival_;
   Endpoint<::yard::TaskCompletionPubSubType> completion_;
   Endpoint<::yard::InspectionFailurePubSubType> failure_;
-  Endpoint<::yard::VehicleStatePubSubType> vehicle_;
-  Endpoint<::yard::StationStatusPubSubType> station_;
+  Endpoint<::yard::VehicleStatesPubSubType> vehicle_;
+  Endpoint<::yard::StationStatusesPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  fastdds::WriterChores chores_;  ///< creates and deletes the rotating writers (rotate)
+  fastdds::WriterChores chores_;                       ///< creates and deletes the rotating writers (rotate)
+  SenderId origin_ = 0;                                ///< this participant's key on the batch topics
+  std::vector<core::VehicleState> pending_states_;     ///< published, not yet flushed
+  std::vector<core::StationStatus> pending_stations_;  ///< published, not yet flushed
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };

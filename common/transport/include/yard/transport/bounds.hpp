@@ -8,8 +8,18 @@
 
 namespace yard::transport {
 
-inline constexpr std::size_t kMaxOccupants = 1024;  ///< yard::MAX_OCCUPANTS
-inline constexpr std::size_t kMaxName = 64;         ///< yard::MAX_NAME
+inline constexpr std::size_t kMaxOccupants = 1024;   ///< yard::MAX_OCCUPANTS
+inline constexpr std::size_t kMaxName = 64;          ///< yard::MAX_NAME
+inline constexpr std::size_t kMaxVehicleIds = 4096;  ///< yard::MAX_VEHICLES
+/// VehicleStates of one batch sample (yard::MAX_BATCH): a participant that publishes more
+/// between two flushes sends them as several batches.
+inline constexpr std::size_t kMaxBatchStates = 128;
+/// StationStatuses of one batch sample (yard::MAX_STATIONS).
+inline constexpr std::size_t kMaxBatchStations = 64;
+/// Batches per writer a late joiner is handed (Cyclone DDS's durability-service depth; Fast
+/// DDS hands it the writer's whole history): the newest state of every vehicle one
+/// participant can publish in one tick.
+inline constexpr int kLateJoinerBatches = static_cast<int>(kMaxVehicleIds / kMaxBatchStates);
 
 class BoundsError : public std::length_error {
  public:

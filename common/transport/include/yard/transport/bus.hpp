@@ -55,19 +55,21 @@ class Bus {
   virtual void publish(const core::StationStatus& sample) = 0;
   virtual void publish(const core::ParticipantStatus& sample) = 0;
   /// This participant will publish no more VehicleState of `vehicle` (it left the yard long
-  /// enough ago that nobody can still need its last states): its samples leave the writer's
-  /// history, so that no late joiner is handed them and a writer's history spans only the
-  /// vehicles still in the yard. Cyclone DDS and inproc drop them at once (the instance is
-  /// unregistered). Fast DDS drops them with the writers that hold them, which it replaces as
-  /// this participant's states move on: within kTicksAfterRetiring ticks of states written
-  /// at least a millisecond apart (unregistering hangs Fast DDS 2.9; docs/vendor-issues.md). Never
-  /// blocks. (Fast DDS computes GAPs over every hole in a writer's history at each
-  /// heartbeat: with exited vehicles kept for good, a medium-yard run slowed to seconds a tick.)
+  /// enough ago that nobody can still need its last states), so that no late joiner is handed
+  /// them. Inproc drops them at once. The DDS backends send states in batches, one instance
+  /// per participant (flush), so the vehicle is simply in no batch from then on: a late
+  /// joiner gets the newest kLateJoinerBatches batches of each writer (Cyclone DDS), or its
+  /// history of kStateQos.depth batches, from writers replaced every 128 ticks (Fast DDS), so
+  /// within kTicksAfterRetiring ticks of batches written at least a millisecond apart the
+  /// vehicle is in none of them. Never blocks, and never unregisters a DDS instance
+  /// (unregistering hangs Fast DDS 2.9; docs/vendor-issues.md).
   virtual void retire_vehicle(core::VehicleId vehicle) = 0;
-  /// Sends the VehicleState samples publish() held back to pack one tick's states into few
-  /// datagrams (Cyclone DDS under Internal/WriteBatch, which the project's Cyclone profiles
-  /// turn on). Publishers of states call it once they have published a tick's states; wait()
-  /// and the destructor flush as well. Samples of other topics are never held back.
+  /// Sends the VehicleState samples publish() held back since the last flush, as one
+  /// VehicleStates batch sample of up to kMaxBatchStates states (the DDS backends; a tick's
+  /// states then cost a sample per reader, not one per vehicle and reader). Publishers of
+  /// states call it once they have published a tick's states; wait(), every receive(),
+  /// settle(), a full batch and the destructor flush as well. Samples of other topics are
+  /// never held back.
   virtual void flush() {}
 
   /// Appends every sample of the topic received since the last call, with its sender, in

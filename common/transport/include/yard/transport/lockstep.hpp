@@ -273,6 +273,7 @@ class RecentSamples {
   void resend(Bus& bus) const {
     for (const auto& s : previous_) bus.publish(s);
     for (const auto& s : latest_) bus.publish(s);
+    bus.flush();
   }
 
  private:

@@ -33,9 +33,15 @@ constexpr Roles roles_bit(Role r) {
 /// (its own included) before the run starts, whatever its role (World::all_joined); what
 /// roles differ in is what they write.
 struct TopicSpec {
-  const char* name;  ///< the DDS topic name (the IDL type is yard::<name>)
+  const char* name;  ///< the sample's name, as logs and fault options spell it
   TopicQos qos;      ///< writer QoS; readers use reader_qos(role)
   Roles writers;     ///< roles that publish it (Role::any always does)
+  /// The DDS topic, when samples travel in batches of another type (the IDL type is
+  /// yard::<batch>); otherwise the topic is `name`.
+  const char* batch = nullptr;
+
+  /// The DDS topic name (the IDL type is yard::<topic()>).
+  [[nodiscard]] constexpr const char* topic() const { return batch != nullptr ? batch : name; }
 
   [[nodiscard]] constexpr bool written_by(Role r) const { return r == Role::any || (writers & roles_bit(r)) != 0; }
   /// The QoS of this topic's reader in a participant of role `r`.
@@ -62,14 +68,22 @@ inline constexpr TopicSpec kTopic<core::TaskCompletion>{"TaskCompletion", kEvent
 template <>
 inline constexpr TopicSpec kTopic<core::InspectionFailure>{"InspectionFailure", kEventQos, kWorld};
 template <>
-inline constexpr TopicSpec kTopic<core::VehicleState>{"VehicleState", kStateQos, kWorld | roles_bit(Role::vehicles)};
+inline constexpr TopicSpec kTopic<core::VehicleState>{"VehicleState", kStateQos, kWorld | roles_bit(Role::vehicles),
+                                                      "VehicleStates"};
 template <>
-inline constexpr TopicSpec kTopic<core::StationStatus>{"StationStatus", kStateQos, kWorld | roles_bit(Role::stations)};
+inline constexpr TopicSpec kTopic<core::StationStatus>{"StationStatus", kStateQos, kWorld | roles_bit(Role::stations),
+                                                       "StationStatuses"};
 template <>
 inline constexpr TopicSpec kTopic<core::ParticipantStatus>{"ParticipantStatus", kStateQos,
                                                            roles_bit(Role::stations) | roles_bit(Role::vehicles)};
 
-/// Every topic name, in the order of the Bus interface.
+/// Every DDS topic name, in the order of the Bus interface.
+inline constexpr std::array<std::string_view, 8> kDdsTopicNames{
+    kTopic<core::RunConfig>.topic(),      kTopic<core::TickMessage>.topic(),       kTopic<core::Arrival>.topic(),
+    kTopic<core::TaskCompletion>.topic(), kTopic<core::InspectionFailure>.topic(), kTopic<core::VehicleState>.topic(),
+    kTopic<core::StationStatus>.topic(),  kTopic<core::ParticipantStatus>.topic()};
+
+/// Every sample name, in the order of the Bus interface.
 inline constexpr std::array<std::string_view, 8> kTopicNames{
     kTopic<core::RunConfig>.name,      kTopic<core::TickMessage>.name,       kTopic<core::Arrival>.name,
     kTopic<core::TaskCompletion>.name, kTopic<core::InspectionFailure>.name, kTopic<core::VehicleState>.name,
