@@ -195,36 +195,22 @@ class CycloneBus final : public Bus {
     if (pending_stations_.size() == kMaxBatchStations) flush_stations();
   }
 
-  void receive(std::vector<Received<core::RunConfig>>& out) override {
-    flush_writes();
-    take_all<yard_RunConfig>(run_config_, out);
-  }
-  void receive(std::vector<Received<core::TickMessage>>& out) override {
-    flush_writes();
-    take_all<yard_Tick>(tick_, out);
-  }
-  void receive(std::vector<Received<core::Arrival>>& out) override {
-    flush_writes();
-    take_all<yard_Arrival>(arrival_, out);
-  }
+  void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<yard_RunConfig>(run_config_, out); }
+  void receive(std::vector<Received<core::TickMessage>>& out) override { take_all<yard_Tick>(tick_, out); }
+  void receive(std::vector<Received<core::Arrival>>& out) override { take_all<yard_Arrival>(arrival_, out); }
   void receive(std::vector<Received<core::TaskCompletion>>& out) override {
-    flush_writes();
     take_all<yard_TaskCompletion>(completion_, out);
   }
   void receive(std::vector<Received<core::InspectionFailure>>& out) override {
-    flush_writes();
     take_all<yard_InspectionFailure>(failure_, out);
   }
   void receive(std::vector<Received<core::VehicleState>>& out) override {
-    flush_writes();
     take_batches<yard_VehicleStates>(vehicle_, out);
   }
   void receive(std::vector<Received<core::StationStatus>>& out) override {
-    flush_writes();
     take_batches<yard_StationStatuses>(station_, out);
   }
   void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
-    flush_writes();
     take_all<yard_ParticipantStatus>(participant_status_, out);
   }
   void publish(const core::ParticipantStatus& s) override {
@@ -382,8 +368,10 @@ class CycloneBus final : public Bus {
   }
 
   /// Hands every sample waiting at `e` with its sender to `use(const C&, SenderId)`.
+  /// Whoever reads has published what it meant to before: held-back states leave first.
   template <typename C, typename Use>
   void take_samples(Endpoint& e, Use use) {
+    flush_writes();
     constexpr std::size_t kLoan = 64;
     void* samples[kLoan];
     dds_sample_info_t infos[kLoan];

@@ -164,37 +164,22 @@ class FastBus final : public Bus {
     flush_batch(station_, pending_stations_);
   }
 
-  // Whoever reads has published what it meant to with it: held-back states leave first.
-  void receive(std::vector<Received<core::RunConfig>>& out) override {
-    flush();
-    take_all<::yard::RunConfig>(run_config_, out);
-  }
-  void receive(std::vector<Received<core::TickMessage>>& out) override {
-    flush();
-    take_all<::yard::Tick>(tick_, out);
-  }
-  void receive(std::vector<Received<core::Arrival>>& out) override {
-    flush();
-    take_all<::yard::Arrival>(arrival_, out);
-  }
+  void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
+  void receive(std::vector<Received<core::TickMessage>>& out) override { take_all<::yard::Tick>(tick_, out); }
+  void receive(std::vector<Received<core::Arrival>>& out) override { take_all<::yard::Arrival>(arrival_, out); }
   void receive(std::vector<Received<core::TaskCompletion>>& out) override {
-    flush();
     take_all<::yard::TaskCompletion>(completion_, out);
   }
   void receive(std::vector<Received<core::InspectionFailure>>& out) override {
-    flush();
     take_all<::yard::InspectionFailure>(failure_, out);
   }
   void receive(std::vector<Received<core::VehicleState>>& out) override {
-    flush();
     take_batches<::yard::VehicleStates>(vehicle_, out);
   }
   void receive(std::vector<Received<core::StationStatus>>& out) override {
-    flush();
     take_batches<::yard::StationStatuses>(station_, out);
   }
   void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
-    flush();
     take_all<::yard::ParticipantStatus>(participant_status_, out);
   }
   void publish(const core::ParticipantStatus& s) override {
@@ -368,8 +353,10 @@ class FastBus final : public Bus {
   }
 
   /// Hands every sample waiting at `e` with its sender to `use(const Sample&, SenderId)`.
+  /// Whoever reads has published what it meant to before: held-back states leave first.
   template <typename Sample, typename PubSubType, typename Use>
   void take_samples(Endpoint<PubSubType>& e, Use use) {
+    flush();
     Sample sample;
     dds::SampleInfo info;
     while (e.reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
