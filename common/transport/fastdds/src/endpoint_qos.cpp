@@ -23,8 +23,8 @@ void apply(Qos& qos, const TopicQos& q) {
 }
 
 /// A batch's bound (MAX_BATCH states of MAX_PATH cells, MAX_STATIONS statuses of MAX_OCCUPANTS
-/// bays) is hundreds of kilobytes or more, most batches a few: preallocating the bound for
-/// every sample of a history would cost tens of megabytes an endpoint.
+/// bays) is hundreds of kilobytes or more, most batches a few, and Fast DDS's default policy
+/// preallocates payloads at the bound.
 template <typename Qos>
 void size_payloads(Qos& qos, const TopicSpec& spec) {
   if (spec.batch != nullptr)
