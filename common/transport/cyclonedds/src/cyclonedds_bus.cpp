@@ -135,16 +135,16 @@ class CycloneBus final : public Bus {
       dds_delete_qos(qos);
       check(participant_, "cannot create a participant on domain " + std::to_string(domain_) + secured_as());
       waitset_ = check(dds_create_waitset(participant_), "cannot create a waitset");
+      dds_guid_t guid{};
+      if (const dds_return_t rc = dds_get_guid(participant_, &guid); rc < 0)
+        fail("cannot read the participant's GUID", rc);
+      origin_ = sender_from_guid_prefix(guid.v);
       open(run_config_, &yard_RunConfig_desc, kTopic<core::RunConfig>);
       open(tick_, &yard_Tick_desc, kTopic<core::TickMessage>);
       open(arrival_, &yard_Arrival_desc, kTopic<core::Arrival>);
       open(completion_, &yard_TaskCompletion_desc, kTopic<core::TaskCompletion>);
       open(failure_, &yard_InspectionFailure_desc, kTopic<core::InspectionFailure>);
       open(vehicle_, &yard_VehicleStates_desc, kTopic<core::VehicleState>);
-      dds_guid_t guid{};
-      if (const dds_return_t rc = dds_get_guid(participant_, &guid); rc < 0)
-        fail("cannot read the participant's GUID", rc);
-      origin_ = sender_from_guid_prefix(guid.v);
       open(station_, &yard_StationStatuses_desc, kTopic<core::StationStatus>);
       open(participant_status_, &yard_ParticipantStatus_desc, kTopic<core::ParticipantStatus>);
     } catch (...) {
