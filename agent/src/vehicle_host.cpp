@@ -176,7 +176,6 @@ bool VehicleHost::step(core::Tick k) {
     if (!config_.share_plans) ++plan_evaluations_;
     bus_.publish(decided.back());
   }
-  bus_.flush();
   sent_.record(std::move(decided));
   for (const auto& [id, agent] : agents_) {
     if (!agent.exited()) continue;
@@ -193,7 +192,7 @@ bool VehicleHost::step(core::Tick k) {
     leaving_.pop_front();
   }
   inbox_.forget_before(k);
-  presence_->decided(k, inbox_.run().run_id);
+  presence_->decided(k, inbox_.run().run_id);  // the states leave with it, one batch sample (Bus::flush)
   return true;
 }
 

@@ -1,5 +1,6 @@
 # yard::transport: the Bus interface, the in-memory backend and the backend registry.
 add_library(yard_transport STATIC
+  src/batching.cpp
   src/bounds.cpp
   src/fault_bus.cpp
   src/inproc_bus.cpp

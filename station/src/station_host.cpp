@@ -104,10 +104,9 @@ bool StationHost::step(core::Tick k) {
     last_[i].run_id = inbox_.run().run_id;
     bus_.publish(last_[i]);
   }
-  bus_.flush();
   sent_.record(last_);
   inbox_.forget_before(k);
-  presence_->decided(k, inbox_.run().run_id);
+  presence_->decided(k, inbox_.run().run_id);  // the statuses leave with it, one batch sample (Bus::flush)
   return true;
 }
 

@@ -11,20 +11,21 @@
 #include <vector>
 
 #include "yard/core/messages.hpp"
+#include "yard/transport/batching.hpp"
 
 namespace yard::fuzz {
 
-/// A VehicleStates sample: the states a backend hands on, and the key they came under.
+/// A VehicleStates sample: the states and report a backend hands on, and the key they came under.
 struct StateBatch {
   std::uint64_t origin = 0;
-  std::vector<core::VehicleState> states;
+  transport::Batch<core::VehicleState> batch;
   bool operator==(const StateBatch&) const = default;
 };
 
 /// A StationStatuses sample, likewise.
 struct StationBatch {
   std::uint64_t origin = 0;
-  std::vector<core::StationStatus> statuses;
+  transport::Batch<core::StationStatus> batch;
   bool operator==(const StationBatch&) const = default;
 };
 

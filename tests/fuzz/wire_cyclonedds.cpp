@@ -104,12 +104,14 @@ std::vector<std::uint8_t> encode_with_cyclonedds(const WireMessage& message) {
         } else if constexpr (std::is_same_v<T, StateBatch>) {
           std::vector<std::vector<yard_Cell>> cells;
           std::vector<yard_VehicleState> elements;
-          const auto s = c::to_c(m.origin, m.states, cells, elements);
+          std::vector<yard_ParticipantStatus> report;
+          const auto s = c::to_c(m.origin, m.batch, cells, elements, report);
           return encode(yard_VehicleStates_desc, &s);
         } else if constexpr (std::is_same_v<T, StationBatch>) {
           std::vector<std::vector<yard_Occupant>> occupants, admitted;
           std::vector<yard_StationStatus> elements;
-          const auto s = c::to_c(m.origin, m.statuses, occupants, admitted, elements);
+          std::vector<yard_ParticipantStatus> report;
+          const auto s = c::to_c(m.origin, m.batch, occupants, admitted, elements, report);
           return encode(yard_StationStatuses_desc, &s);
         } else {
           const auto s = c::to_c(m);

@@ -62,10 +62,17 @@ static void print_vehicle_state(const yard_VehicleState* s) {
   printf(" priority=%" PRId64 " plan=%" PRIu64 "\n", s->priority_micro, s->plan_hash);
 }
 
-/* A batch prints as its states, one line each. */
+static void print_participant_status(const void* p) {
+  const yard_ParticipantStatus* s = p;
+  printf("ParticipantStatus run=%" PRIu64 " name=%s role=%u first=%" PRIu32 " last=%" PRIu32 " t=%" PRId32 "\n",
+         s->run_id, s->name, (unsigned)s->role, s->first_vehicle, s->last_vehicle, s->tick_number);
+}
+
+/* A batch prints as its states, one line each, then its report. */
 static void print_vehicle_states(const void* p) {
   const yard_VehicleStates* batch = p;
   for (uint32_t i = 0; i < batch->states._length; ++i) print_vehicle_state(&batch->states._buffer[i]);
+  for (uint32_t i = 0; i < batch->report._length; ++i) print_participant_status(&batch->report._buffer[i]);
 }
 
 static void print_station_status(const yard_StationStatus* s) {
@@ -82,12 +89,7 @@ static void print_station_status(const yard_StationStatus* s) {
 static void print_station_statuses(const void* p) {
   const yard_StationStatuses* batch = p;
   for (uint32_t i = 0; i < batch->statuses._length; ++i) print_station_status(&batch->statuses._buffer[i]);
-}
-
-static void print_participant_status(const void* p) {
-  const yard_ParticipantStatus* s = p;
-  printf("ParticipantStatus run=%" PRIu64 " name=%s role=%u first=%" PRIu32 " last=%" PRIu32 " t=%" PRId32 "\n",
-         s->run_id, s->name, (unsigned)s->role, s->first_vehicle, s->last_vehicle, s->tick_number);
+  for (uint32_t i = 0; i < batch->report._length; ++i) print_participant_status(&batch->report._buffer[i]);
 }
 
 struct topic {

@@ -70,9 +70,15 @@ void print(const yard::VehicleState& s) {
   std::printf(" priority=%" PRId64 " plan=%" PRIu64 "\n", s.priority_micro(), s.plan_hash());
 }
 
-// A batch prints as its states, one line each.
+void print(const yard::ParticipantStatus& s) {
+  std::printf("ParticipantStatus run=%" PRIu64 " name=%s role=%u first=%" PRIu32 " last=%" PRIu32 " t=%" PRId32 "\n",
+              s.run_id(), s.name().c_str(), unsigned{s.role()}, s.first_vehicle(), s.last_vehicle(), s.tick_number());
+}
+
+// A batch prints as its states, one line each, then its report.
 void print(const yard::VehicleStates& batch) {
   for (const auto& s : batch.states()) print(s);
+  for (const auto& r : batch.report()) print(r);
 }
 
 void print_occupants(const std::vector<yard::Occupant>& occupants) {
@@ -91,11 +97,7 @@ void print(const yard::StationStatus& s) {
 
 void print(const yard::StationStatuses& batch) {
   for (const auto& s : batch.statuses()) print(s);
-}
-
-void print(const yard::ParticipantStatus& s) {
-  std::printf("ParticipantStatus run=%" PRIu64 " name=%s role=%u first=%" PRIu32 " last=%" PRIu32 " t=%" PRId32 "\n",
-              s.run_id(), s.name().c_str(), unsigned{s.role()}, s.first_vehicle(), s.last_vehicle(), s.tick_number());
+  for (const auto& r : batch.report()) print(r);
 }
 
 // One topic: its reader, and a function that takes and prints what it holds.

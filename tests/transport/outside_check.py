@@ -93,6 +93,9 @@ def check_reader(path, expected, trace):
                 want = (record["cell"], record["status"], record["station"])
                 if got != want:
                     fail(f"{path}: vehicle {vehicle} at tick {tick}: decoded {got}, the trace has {want}")
+            elif topic == "ParticipantStatus" and int(f["t"]) >= 0:
+                # A host's report of a tick it decided. Names hold spaces: the host is its role and range.
+                decoded[(topic, f["role"], f["first"], f["last"], int(f["t"]))] = line
             elif topic == "Arrival":
                 vehicle, tick = int(f["v"]), int(f["t"])
                 lines = vehicle_lines.get(vehicle, [])
@@ -144,7 +147,7 @@ def main():
         for key in sorted(common):
             if first[key] != other[key]:
                 fail(f"the readers decoded {key} differently:\n  {first[key]}\n  {other[key]}")
-        print(f"outside-check: {len(common)} vehicle and station samples decoded alike by both readers")
+        print(f"outside-check: {len(common)} vehicle, station and host samples decoded alike by both readers")
     if failures:
         print(f"outside-check: {len(failures)} disagreement(s)", file=sys.stderr)
         return 1

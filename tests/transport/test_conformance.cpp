@@ -160,6 +160,52 @@ TEST_CASE("a late joiner gets the transient-local state", "[transport]") {
   CHECK(receive_until<core::StationStatus>(*late, stations, [](const auto& xs) { return xs.size() >= 3; }));
 }
 
+/// Takes what `bus` received until `states` holds `count` states and `reports` one, asking for
+/// the reports first or last; false after 15 s.
+bool take_tick(transport::Bus& bus, bool reports_first, std::size_t count,
+               std::vector<transport::Received<core::VehicleState>>& states,
+               std::vector<transport::Received<core::ParticipantStatus>>& reports) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (reports_first) bus.receive(reports);
+    bus.receive(states);
+    if (!reports_first) bus.receive(reports);
+    if (states.size() >= count && !reports.empty()) return true;
+    bus.wait(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+TEST_CASE("a decided tick's status leaves with the tick's states and arrives beside them", "[transport]") {
+  const auto backend = test::backend_from_environment();
+  auto a = test::open(backend);
+  auto b = test::open(backend);
+  REQUIRE(test::match_event_topics(*a, *b));
+  for (const core::Tick t : {5, 6}) {
+    INFO("tick " << t);
+    std::vector<core::VehicleState> sent;
+    for (core::VehicleId v = 0; v < 3; ++v) {
+      sent.push_back(test::sample_vehicle(v));
+      sent.back().tick = t;
+      a->publish(sent.back());
+    }
+    auto report = test::sample_participant(static_cast<std::uint32_t>(t));
+    report.tick = t;
+    a->publish(report);  // no flush: the report sends what is held back
+    std::vector<transport::Received<core::VehicleState>> states;
+    std::vector<transport::Received<core::ParticipantStatus>> reports;
+    REQUIRE(take_tick(*b, t == 5, sent.size(), states, reports));
+    REQUIRE(reports.size() == 1);
+    CHECK(reports.front().sample == report);
+    CHECK(reports.front().sender != 0);
+    REQUIRE(states.size() == sent.size());
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+      CHECK(states[i].sample == sent[i]);
+      CHECK(states[i].sender == reports.front().sender);
+    }
+  }
+}
+
 /// Publishes `vehicles` for kTicksAfterRetiring ticks from `first_tick`, a tick every 2 ms
 /// (time for a writer created on the way to be discovered), taking what `readers` received.
 void keep_publishing(transport::Bus& bus, const std::vector<core::VehicleId>& vehicles, core::Tick first_tick,

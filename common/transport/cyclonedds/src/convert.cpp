@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 namespace yard::transport::cyclonedds {
 namespace {
@@ -28,6 +29,19 @@ std::vector<core::Occupant> occupants(const dds_sequence_yard_Occupant& s) {
   out.reserve(s._length);
   for (std::uint32_t i = 0; i < s._length; ++i) out.push_back({s._buffer[i].vehicle, s._buffer[i].bay});
   return out;
+}
+
+/// A batch's report sequence (0 or 1 element), borrowing `buffer`.
+dds_sequence_yard_ParticipantStatus borrow_report(const std::optional<core::ParticipantStatus>& report,
+                                                  std::vector<yard_ParticipantStatus>& buffer) {
+  buffer.clear();
+  if (report) buffer.push_back(to_c(*report));
+  return borrow<dds_sequence_yard_ParticipantStatus>(buffer);
+}
+
+std::optional<core::ParticipantStatus> report_of(const dds_sequence_yard_ParticipantStatus& s) {
+  if (s._length == 0) return std::nullopt;
+  return from_c(s._buffer[0]);
 }
 
 }  // namespace
@@ -173,8 +187,10 @@ core::VehicleState from_c(const yard_VehicleState& in) {
   return out;
 }
 
-yard_VehicleStates to_c(std::uint64_t origin, const std::vector<core::VehicleState>& states,
-                        std::vector<std::vector<yard_Cell>>& cells, std::vector<yard_VehicleState>& elements) {
+yard_VehicleStates to_c(std::uint64_t origin, const Batch<core::VehicleState>& batch,
+                        std::vector<std::vector<yard_Cell>>& cells, std::vector<yard_VehicleState>& elements,
+                        std::vector<yard_ParticipantStatus>& report) {
+  const auto& states = batch.items;
   // Every path's buffer first: growing `cells` afterwards would move them under `elements`.
   cells.resize(std::max(cells.size(), states.size()));
   elements.clear();
@@ -182,13 +198,15 @@ yard_VehicleStates to_c(std::uint64_t origin, const std::vector<core::VehicleSta
   yard_VehicleStates out{};
   out.origin = origin;
   out.states = borrow<dds_sequence_yard_VehicleState>(elements);
+  out.report = borrow_report(batch.report, report);
   return out;
 }
 
-std::vector<core::VehicleState> from_c(const yard_VehicleStates& in) {
-  std::vector<core::VehicleState> out;
-  out.reserve(in.states._length);
-  for (std::uint32_t i = 0; i < in.states._length; ++i) out.push_back(from_c(in.states._buffer[i]));
+Batch<core::VehicleState> from_c(const yard_VehicleStates& in) {
+  Batch<core::VehicleState> out;
+  out.items.reserve(in.states._length);
+  for (std::uint32_t i = 0; i < in.states._length; ++i) out.items.push_back(from_c(in.states._buffer[i]));
+  out.report = report_of(in.report);
   return out;
 }
 
@@ -219,10 +237,11 @@ core::StationStatus from_c(const yard_StationStatus& in) {
   return out;
 }
 
-yard_StationStatuses to_c(std::uint64_t origin, const std::vector<core::StationStatus>& statuses,
+yard_StationStatuses to_c(std::uint64_t origin, const Batch<core::StationStatus>& batch,
                           std::vector<std::vector<yard_Occupant>>& occupants,
-                          std::vector<std::vector<yard_Occupant>>& admitted,
-                          std::vector<yard_StationStatus>& elements) {
+                          std::vector<std::vector<yard_Occupant>>& admitted, std::vector<yard_StationStatus>& elements,
+                          std::vector<yard_ParticipantStatus>& report) {
+  const auto& statuses = batch.items;
   // Every buffer first: growing the outer vectors afterwards would move them under `elements`.
   occupants.resize(std::max(occupants.size(), statuses.size()));
   admitted.resize(std::max(admitted.size(), statuses.size()));
@@ -231,13 +250,15 @@ yard_StationStatuses to_c(std::uint64_t origin, const std::vector<core::StationS
   yard_StationStatuses out{};
   out.origin = origin;
   out.statuses = borrow<dds_sequence_yard_StationStatus>(elements);
+  out.report = borrow_report(batch.report, report);
   return out;
 }
 
-std::vector<core::StationStatus> from_c(const yard_StationStatuses& in) {
-  std::vector<core::StationStatus> out;
-  out.reserve(in.statuses._length);
-  for (std::uint32_t i = 0; i < in.statuses._length; ++i) out.push_back(from_c(in.statuses._buffer[i]));
+Batch<core::StationStatus> from_c(const yard_StationStatuses& in) {
+  Batch<core::StationStatus> out;
+  out.items.reserve(in.statuses._length);
+  for (std::uint32_t i = 0; i < in.statuses._length; ++i) out.items.push_back(from_c(in.statuses._buffer[i]));
+  out.report = report_of(in.report);
   return out;
 }
 

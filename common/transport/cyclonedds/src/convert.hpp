@@ -4,6 +4,7 @@
 
 #include "yard.h"
 #include "yard/core/messages.hpp"
+#include "yard/transport/batching.hpp"
 
 namespace yard::transport::cyclonedds {
 
@@ -22,20 +23,22 @@ core::InspectionFailure from_c(const yard_InspectionFailure& in);
 /// `cells` is scratch space that must outlive the returned struct.
 yard_VehicleState to_c(const core::VehicleState& in, std::vector<yard_Cell>& cells);
 core::VehicleState from_c(const yard_VehicleState& in);
-/// A batch of `states` under `origin`. `cells` and `elements` are scratch space that must
+/// `batch` under `origin`. `cells`, `elements` and `report` are scratch space that must
 /// outlive the returned struct.
-yard_VehicleStates to_c(std::uint64_t origin, const std::vector<core::VehicleState>& states,
-                        std::vector<std::vector<yard_Cell>>& cells, std::vector<yard_VehicleState>& elements);
-std::vector<core::VehicleState> from_c(const yard_VehicleStates& in);
+yard_VehicleStates to_c(std::uint64_t origin, const Batch<core::VehicleState>& batch,
+                        std::vector<std::vector<yard_Cell>>& cells, std::vector<yard_VehicleState>& elements,
+                        std::vector<yard_ParticipantStatus>& report);
+Batch<core::VehicleState> from_c(const yard_VehicleStates& in);
 yard_StationStatus to_c(const core::StationStatus& in, std::vector<yard_Occupant>& occupants,
                         std::vector<yard_Occupant>& admitted);
 core::StationStatus from_c(const yard_StationStatus& in);
-/// A batch of `statuses` under `origin`. `occupants`, `admitted` and `elements` are scratch
-/// space that must outlive the returned struct.
-yard_StationStatuses to_c(std::uint64_t origin, const std::vector<core::StationStatus>& statuses,
+/// `batch` under `origin`. `occupants`, `admitted`, `elements` and `report` are scratch space
+/// that must outlive the returned struct.
+yard_StationStatuses to_c(std::uint64_t origin, const Batch<core::StationStatus>& batch,
                           std::vector<std::vector<yard_Occupant>>& occupants,
-                          std::vector<std::vector<yard_Occupant>>& admitted, std::vector<yard_StationStatus>& elements);
-std::vector<core::StationStatus> from_c(const yard_StationStatuses& in);
+                          std::vector<std::vector<yard_Occupant>>& admitted, std::vector<yard_StationStatus>& elements,
+                          std::vector<yard_ParticipantStatus>& report);
+Batch<core::StationStatus> from_c(const yard_StationStatuses& in);
 yard_ParticipantStatus to_c(const core::ParticipantStatus& in);
 core::ParticipantStatus from_c(const yard_ParticipantStatus& in);
 

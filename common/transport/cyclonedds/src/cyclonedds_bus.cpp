@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "convert.hpp"
+#include "yard/transport/batching.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
 #include "yard/transport/topics.hpp"
@@ -119,7 +120,8 @@ class CycloneBus final : public Bus {
       : domain_(options.domain_id),
         profile_(options.profile),
         role_(options.role),
-        identity_(options.security.identity) {
+        identity_(options.security.identity),
+        outbox_(options.role) {
     std::string xml;
     if (!options.profile.empty()) {
       std::ifstream in(options.profile);
@@ -185,14 +187,12 @@ class CycloneBus final : public Bus {
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
     if (vehicle_.writer == 0) refuse(vehicle_);
-    pending_states_.push_back(s);
-    if (pending_states_.size() == kMaxBatchStates) flush_states();
+    if (outbox_.hold(s)) flush_states();
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
     if (station_.writer == 0) refuse(station_);
-    pending_stations_.push_back(s);
-    if (pending_stations_.size() == kMaxBatchStations) flush_stations();
+    if (outbox_.hold(s)) flush_stations();
   }
 
   void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<yard_RunConfig>(run_config_, out); }
@@ -205,16 +205,28 @@ class CycloneBus final : public Bus {
     take_all<yard_InspectionFailure>(failure_, out);
   }
   void receive(std::vector<Received<core::VehicleState>>& out) override {
-    take_batches<yard_VehicleStates>(vehicle_, out);
+    take_batches<yard_VehicleStates>(vehicle_);
+    inbox_.hand_over(out);
   }
   void receive(std::vector<Received<core::StationStatus>>& out) override {
-    take_batches<yard_StationStatuses>(station_, out);
+    take_batches<yard_StationStatuses>(station_);
+    inbox_.hand_over(out);
   }
+  /// The joins on the topic, then the reports of every batch taken so far (BatchInbox).
   void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
     take_all<yard_ParticipantStatus>(participant_status_, out);
+    take_batches<yard_VehicleStates>(vehicle_);
+    take_batches<yard_StationStatuses>(station_);
+    inbox_.hand_over(out);
   }
+  /// A decided tick's status ends the tick: it leaves at once, inside the batch of the
+  /// states held back (Outbox). A join goes on its own topic.
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
+    if (outbox_.hold(s)) {
+      flush_writes();
+      return;
+    }
     const auto c = cyclonedds::to_c(s);
     write(participant_status_, &c);
   }
@@ -232,6 +244,7 @@ class CycloneBus final : public Bus {
       e->senders.clear();
       open_reader(*e);
     }
+    inbox_.clear();
     return true;
   }
 
@@ -249,6 +262,7 @@ class CycloneBus final : public Bus {
   bool wait(std::chrono::milliseconds timeout) override {
     // A participant sends what it holds back before it waits for anyone's answer.
     flush_writes();
+    if (!inbox_.empty()) return true;
     const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
     if (n < 0) fail("waitset", n);
     return n > 0;
@@ -331,15 +345,15 @@ class CycloneBus final : public Bus {
     flush_stations();
   }
   void flush_states() {
-    if (pending_states_.empty()) return;
-    const auto c = cyclonedds::to_c(origin_, pending_states_, batch_cells_, batch_states_);
-    pending_states_.clear();
+    const auto batch = outbox_.take_vehicle_batch();
+    if (!batch) return;
+    const auto c = cyclonedds::to_c(origin_, *batch, batch_cells_, batch_states_, batch_report_);
     write(vehicle_, &c);
   }
   void flush_stations() {
-    if (pending_stations_.empty()) return;
-    const auto c = cyclonedds::to_c(origin_, pending_stations_, batch_occupants_, batch_admitted_, batch_stations_);
-    pending_stations_.clear();
+    const auto batch = outbox_.take_station_batch();
+    if (!batch) return;
+    const auto c = cyclonedds::to_c(origin_, *batch, batch_occupants_, batch_admitted_, batch_stations_, batch_report_);
     write(station_, &c);
   }
 
@@ -394,12 +408,11 @@ class CycloneBus final : public Bus {
     });
   }
 
-  /// Every state of every batch received at `e`, with the batch's sender.
-  template <typename CBatch, typename Domain>
-  void take_batches(Endpoint& e, std::vector<Received<Domain>>& out) {
-    take_samples<CBatch>(e, [&out](const CBatch& batch, SenderId sender) {
-      for (auto& state : cyclonedds::from_c(batch)) out.push_back({std::move(state), sender});
-    });
+  /// Every batch received at `e`, with its sender, into inbox_.
+  template <typename CBatch>
+  void take_batches(Endpoint& e) {
+    take_samples<CBatch>(
+        e, [this](const CBatch& batch, SenderId sender) { inbox_.add(cyclonedds::from_c(batch), sender); });
   }
 
   /// ", secured as NAME" when the participant has a DDS Security identity.
@@ -413,13 +426,14 @@ class CycloneBus final : public Bus {
   dds_entity_t waitset_ = 0;
   Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;
   SenderId origin_ = 0;  ///< this participant's key on the batch topics
-  // Published, not yet flushed (flush_writes), and the scratch space of their batches.
-  std::vector<core::VehicleState> pending_states_;
-  std::vector<core::StationStatus> pending_stations_;
+  Outbox outbox_;        ///< published, not yet flushed (flush_writes)
+  BatchInbox inbox_;     ///< taken from batches, not yet received
+  // The scratch space of the batches sent.
   std::vector<std::vector<yard_Cell>> batch_cells_;
   std::vector<yard_VehicleState> batch_states_;
   std::vector<std::vector<yard_Occupant>> batch_occupants_, batch_admitted_;
   std::vector<yard_StationStatus> batch_stations_;
+  std::vector<yard_ParticipantStatus> batch_report_;
   std::vector<std::uint32_t> stale_, stale_stations_;
 };
 

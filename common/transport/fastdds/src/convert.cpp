@@ -196,18 +196,20 @@ core::VehicleState from_dds(const ::yard::VehicleState& in) {
   return out;
 }
 
-::yard::VehicleStates to_dds(std::uint64_t origin, const std::vector<core::VehicleState>& states) {
+::yard::VehicleStates to_dds(std::uint64_t origin, const Batch<core::VehicleState>& batch) {
   ::yard::VehicleStates out;
   out.origin(origin);
-  out.states().reserve(states.size());
-  for (const auto& s : states) out.states().push_back(to_dds(s));
+  out.states().reserve(batch.items.size());
+  for (const auto& s : batch.items) out.states().push_back(to_dds(s));
+  if (batch.report) out.report().push_back(to_dds(*batch.report));
   return out;
 }
 
-std::vector<core::VehicleState> from_dds(const ::yard::VehicleStates& in) {
-  std::vector<core::VehicleState> out;
-  out.reserve(in.states().size());
-  for (const auto& s : in.states()) out.push_back(from_dds(s));
+Batch<core::VehicleState> from_dds(const ::yard::VehicleStates& in) {
+  Batch<core::VehicleState> out;
+  out.items.reserve(in.states().size());
+  for (const auto& s : in.states()) out.items.push_back(from_dds(s));
+  if (!in.report().empty()) out.report = from_dds(in.report().front());
   return out;
 }
 
@@ -233,18 +235,20 @@ core::StationStatus from_dds(const ::yard::StationStatus& in) {
   return out;
 }
 
-::yard::StationStatuses to_dds(std::uint64_t origin, const std::vector<core::StationStatus>& statuses) {
+::yard::StationStatuses to_dds(std::uint64_t origin, const Batch<core::StationStatus>& batch) {
   ::yard::StationStatuses out;
   out.origin(origin);
-  out.statuses().reserve(statuses.size());
-  for (const auto& s : statuses) out.statuses().push_back(to_dds(s));
+  out.statuses().reserve(batch.items.size());
+  for (const auto& s : batch.items) out.statuses().push_back(to_dds(s));
+  if (batch.report) out.report().push_back(to_dds(*batch.report));
   return out;
 }
 
-std::vector<core::StationStatus> from_dds(const ::yard::StationStatuses& in) {
-  std::vector<core::StationStatus> out;
-  out.reserve(in.statuses().size());
-  for (const auto& s : in.statuses()) out.push_back(from_dds(s));
+Batch<core::StationStatus> from_dds(const ::yard::StationStatuses& in) {
+  Batch<core::StationStatus> out;
+  out.items.reserve(in.statuses().size());
+  for (const auto& s : in.statuses()) out.items.push_back(from_dds(s));
+  if (!in.report().empty()) out.report = from_dds(in.report().front());
   return out;
 }
 

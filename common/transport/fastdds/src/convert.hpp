@@ -4,6 +4,7 @@
 
 #include "yard.h"
 #include "yard/core/messages.hpp"
+#include "yard/transport/batching.hpp"
 
 namespace yard::transport::fastdds {
 
@@ -19,14 +20,14 @@ core::TaskCompletion from_dds(const ::yard::TaskCompletion& in);
 core::InspectionFailure from_dds(const ::yard::InspectionFailure& in);
 ::yard::VehicleState to_dds(const core::VehicleState& in);
 core::VehicleState from_dds(const ::yard::VehicleState& in);
-/// A batch of `states` under `origin`.
-::yard::VehicleStates to_dds(std::uint64_t origin, const std::vector<core::VehicleState>& states);
-std::vector<core::VehicleState> from_dds(const ::yard::VehicleStates& in);
+/// `batch` under `origin`.
+::yard::VehicleStates to_dds(std::uint64_t origin, const Batch<core::VehicleState>& batch);
+Batch<core::VehicleState> from_dds(const ::yard::VehicleStates& in);
 ::yard::StationStatus to_dds(const core::StationStatus& in);
 core::StationStatus from_dds(const ::yard::StationStatus& in);
-/// A batch of `statuses` under `origin`.
-::yard::StationStatuses to_dds(std::uint64_t origin, const std::vector<core::StationStatus>& statuses);
-std::vector<core::StationStatus> from_dds(const ::yard::StationStatuses& in);
+/// `batch` under `origin`.
+::yard::StationStatuses to_dds(std::uint64_t origin, const Batch<core::StationStatus>& batch);
+Batch<core::StationStatus> from_dds(const ::yard::StationStatuses& in);
 ::yard::ParticipantStatus to_dds(const core::ParticipantStatus& in);
 core::ParticipantStatus from_dds(const ::yard::ParticipantStatus& in);
 

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "endpoint_qos.hpp"
 #include "participant_setup.hpp"
 #include "writer_chores.hpp"
+#include "yard/transport/batching.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
 #include "yard/transport/topics.hpp"
@@ -74,7 +76,8 @@ class FastBus final : public Bus {
       : domain_(options.domain_id),
         profile_(options.profile),
         role_(options.role),
-        identity_(options.security.identity) {
+        identity_(options.security.identity),
+        outbox_(options.role) {
     fastdds_setup::log_to_stderr();
     auto* factory = dds::DomainParticipantFactory::get_instance();
     if (!profile_.empty()) fastdds_setup::load_profile(profile_);
@@ -108,6 +111,7 @@ class FastBus final : public Bus {
 
   bool renew_readers() override {
     readers_.clear();
+    inbox_.clear();
     reopen_reader(run_config_);
     reopen_reader(tick_);
     reopen_reader(arrival_);
@@ -147,21 +151,19 @@ class FastBus final : public Bus {
   void publish(const core::VehicleState& s) override {
     check_bounds(s);
     if (vehicle_.writer == nullptr) refuse(vehicle_);
-    pending_states_.push_back(s);
-    if (pending_states_.size() == kMaxBatchStates) flush_batch(vehicle_, pending_states_);
+    if (outbox_.hold(s)) flush_batch(vehicle_, outbox_.take_vehicle_batch());
   }
   void publish(const core::StationStatus& s) override {
     check_bounds(s);
     if (station_.writer == nullptr) refuse(station_);
-    pending_stations_.push_back(s);
-    if (pending_stations_.size() == kMaxBatchStations) flush_batch(station_, pending_stations_);
+    if (outbox_.hold(s)) flush_batch(station_, outbox_.take_station_batch());
   }
   /// The states published since the last flush leave as one batch sample a topic (or as
   /// many as kMaxBatchStates or kMaxBatchStations need): one datagram per reader, not one per
   /// vehicle or station and reader.
   void flush() override {
-    flush_batch(vehicle_, pending_states_);
-    flush_batch(station_, pending_stations_);
+    flush_batch(vehicle_, outbox_.take_vehicle_batch());
+    flush_batch(station_, outbox_.take_station_batch());
   }
 
   void receive(std::vector<Received<core::RunConfig>>& out) override { take_all<::yard::RunConfig>(run_config_, out); }
@@ -174,16 +176,28 @@ class FastBus final : public Bus {
     take_all<::yard::InspectionFailure>(failure_, out);
   }
   void receive(std::vector<Received<core::VehicleState>>& out) override {
-    take_batches<::yard::VehicleStates>(vehicle_, out);
+    take_batches<::yard::VehicleStates>(vehicle_);
+    inbox_.hand_over(out);
   }
   void receive(std::vector<Received<core::StationStatus>>& out) override {
-    take_batches<::yard::StationStatuses>(station_, out);
+    take_batches<::yard::StationStatuses>(station_);
+    inbox_.hand_over(out);
   }
+  /// The joins on the topic, then the reports of every batch taken so far (BatchInbox).
   void receive(std::vector<Received<core::ParticipantStatus>>& out) override {
     take_all<::yard::ParticipantStatus>(participant_status_, out);
+    take_batches<::yard::VehicleStates>(vehicle_);
+    take_batches<::yard::StationStatuses>(station_);
+    inbox_.hand_over(out);
   }
+  /// A decided tick's status ends the tick: it leaves at once, inside the batch of the
+  /// states held back (Outbox). A join goes on its own topic.
   void publish(const core::ParticipantStatus& s) override {
     check_bounds(s);
+    if (outbox_.hold(s)) {
+      flush();
+      return;
+    }
     rotate(participant_status_, s.tick);
     write(participant_status_, fastdds::to_dds(s));
   }
@@ -197,6 +211,7 @@ class FastBus final : public Bus {
 
   bool wait(std::chrono::milliseconds timeout) override {
     flush();  // a participant sends what it holds back before it waits for anyone's answer
+    if (!inbox_.empty()) return true;
     for (dds::DataReader* r : readers_) {
       if (r->get_unread_count() > 0) return true;
     }
@@ -365,21 +380,18 @@ class FastBus final : public Bus {
     }
   }
 
-  /// Every state of every batch received at `e`, with the batch's sender.
-  template <typename Batch, typename PubSubType, typename Domain>
-  void take_batches(Endpoint<PubSubType>& e, std::vector<Received<Domain>>& out) {
-    take_samples<Batch>(e, [&out](const Batch& batch, SenderId sender) {
-      for (auto& state : fastdds::from_dds(batch)) out.push_back({std::move(state), sender});
-    });
+  /// Every batch received at `e`, with its sender, into inbox_.
+  template <typename DdsBatch, typename PubSubType>
+  void take_batches(Endpoint<PubSubType>& e) {
+    take_samples<DdsBatch>(
+        e, [this](const DdsBatch& batch, SenderId sender) { inbox_.add(fastdds::from_dds(batch), sender); });
   }
 
-  template <typename PubSubType, typename Domain>
-  void flush_batch(Endpoint<PubSubType>& e, std::vector<Domain>& pending) {
-    if (pending.empty()) return;
-    rotate(e, pending.front().tick);
-    auto batch = fastdds::to_dds(origin_, pending);
-    pending.clear();
-    write(e, std::move(batch));
+  template <typename PubSubType, typename Item>
+  void flush_batch(Endpoint<PubSubType>& e, const std::optional<Batch<Item>>& batch) {
+    if (!batch) return;
+    rotate(e, batch->tick());
+    write(e, fastdds::to_dds(origin_, *batch));
   }
 
   template <typename Sample, typename PubSubType, typename Domain>
@@ -423,6 +435,7 @@ class FastBus final : public Bus {
     forget(vehicle_);
     forget(station_);
     forget(participant_status_);
+    inbox_.clear();
   }
 
   // Readers and writers go before their topics, topics before the participant.
@@ -471,10 +484,10 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatesPubSubType> vehicle_;
   Endpoint<::yard::StationStatusesPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  fastdds::WriterChores chores_;                       ///< creates and deletes the rotating writers (rotate)
-  SenderId origin_ = 0;                                ///< this participant's key on the batch topics
-  std::vector<core::VehicleState> pending_states_;     ///< published, not yet flushed
-  std::vector<core::StationStatus> pending_stations_;  ///< published, not yet flushed
+  fastdds::WriterChores chores_;  ///< creates and deletes the rotating writers (rotate)
+  SenderId origin_ = 0;           ///< this participant's key on the batch topics
+  Outbox outbox_;                 ///< published, not yet flushed
+  BatchInbox inbox_;              ///< taken from batches, not yet received
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };

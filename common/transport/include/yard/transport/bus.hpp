@@ -64,12 +64,16 @@ class Bus {
   /// vehicle is in none of them. Never blocks, and never unregisters a DDS instance
   /// (unregistering hangs Fast DDS 2.9; docs/vendor-issues.md).
   virtual void retire_vehicle(core::VehicleId vehicle) = 0;
-  /// Sends the VehicleState samples publish() held back since the last flush, as one
-  /// VehicleStates batch sample of up to kMaxBatchStates states (the DDS backends; a tick's
-  /// states then cost a sample per reader, not one per vehicle and reader). Publishers of
-  /// states call it once they have published a tick's states; wait(), every receive(),
-  /// settle(), a full batch and the destructor flush as well. Samples of other topics are
-  /// never held back.
+  /// Sends the VehicleState and StationStatus samples publish() held back since the last
+  /// flush, as one batch sample a topic (VehicleStates of up to kMaxBatchStates states,
+  /// StationStatuses of up to kMaxBatchStations statuses; the DDS backends), so that a tick's
+  /// states cost a sample per reader, not one per vehicle and reader. A host's ParticipantStatus
+  /// of a tick it decided (tick >= 0) is the report of its batch: publishing it flushes, and it
+  /// travels inside the batch of its role's topic (yard/transport/batching.hpp), where
+  /// receive(ParticipantStatus) finds it as it finds one sent on its own topic; a host's tick is
+  /// then one sample per reader. Publishers of states call flush once they have published a
+  /// tick's states unless a report follows; wait(), every receive(), settle(), a full batch and
+  /// the destructor flush as well. Samples of other topics are never held back.
   virtual void flush() {}
 
   /// Appends every sample of the topic received since the last call, with its sender, in
