@@ -26,10 +26,12 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"; pkill -P $$ 2>/dev/null || true' EXIT
 export YARD_BIN=$build
 "$src/deploy/security/make-pki.sh" "$dir/pki" --hosts 3 >/dev/null
-# The small yard's arrival rate over 150 minutes and the drain (7,534 ticks); Fast DDS, 8 ms a
-# secured tick here, gets the same rate over 100 minutes without the drain (2,683 ticks).
+# The small yard's arrival rate over 150 minutes and the drain (7,534 ticks). The other secured
+# Fast DDS yards get the same rate over 100 minutes without the drain (2,683 ticks, about 7 s at
+# 2.6 ms a secured tick here); one with intruders must outlast the monitor's 10 s of hearing
+# less than the run before it joins again (transport::DiscoveryWatch), so it runs the whole.
 scenario=(--yard small --demand 30 --window 150 --seed 5 --policy orchestrated)
-case $case_name in *-fastdds) scenario=(--yard small --demand 20 --window 100 --no-drain --seed 5 --policy orchestrated) ;; esac
+case $case_name in equal-fastdds | rejoin-fastdds) scenario=(--yard small --demand 20 --window 100 --no-drain --seed 5 --policy orchestrated) ;; esac
 in_process() { "$build/yardsim/yardsim" run "${scenario[@]}" --trace "$dir/in.jsonl" --json >/dev/null; }
 secured_run() {  # VENDOR [run-local options]: the secured run's trace in dds.jsonl
   local vendor=$1
