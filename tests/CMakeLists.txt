@@ -315,6 +315,12 @@ add_test(NAME "sweep: sharded, a shard killed and resumed, merged equals the who
 set_tests_properties("sweep: sharded, a shard killed and resumed, merged equals the whole grid" PROPERTIES
   TIMEOUT 600 LABELS "sweep;processes")
 
+# The bound on the fastest drain (tests/bench/drain_bound.py) over real runs, and a trace that
+# beats it refused.
+add_test(NAME "drain bound: above real runs, a doctored trace refused"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/drain-bound.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("drain bound: above real runs, a doctored trace refused" PROPERTIES TIMEOUT 120 LABELS "quick")
+
 # The capacity planner from the command line, and its forecast against simulated runs.
 add_test(NAME "plan: forecasts, refusals and a cell against simulation"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/plan.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
