@@ -66,6 +66,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Curses REQUIRED)
 
 add_subdirectory(common/core)
+add_subdirectory(common/thread_id)
 add_subdirectory(common/config)
 add_subdirectory(common/transport)
 # DDS backends are plugin modules (yard/transport/plugin.hpp): in the build tree and installed

@@ -7,7 +7,7 @@ target_include_directories(yard_agent PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(yard_agent PUBLIC yard::core yard::transport PRIVATE yard_warnings)
 
 add_executable(yard-agent src/main.cpp)
-target_link_libraries(yard-agent PRIVATE yard::agent yard::config yard::process yard_warnings)
+target_link_libraries(yard-agent PRIVATE yard::thread_id_cache yard::agent yard::config yard::process yard_warnings)
 install(TARGETS yard-agent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # yardmesh::agent: what a vehicle's own software links to embed its agent. One shared library

@@ -7,5 +7,5 @@ target_include_directories(yard_station PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(yard_station PUBLIC yard::core yard::transport PRIVATE yard_warnings)
 
 add_executable(yard-station src/main.cpp)
-target_link_libraries(yard-station PRIVATE yard::station yard::config yard::process yard_warnings)
+target_link_libraries(yard-station PRIVATE yard::thread_id_cache yard::station yard::config yard::process yard_warnings)
 install(TARGETS yard-station RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

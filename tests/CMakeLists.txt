@@ -40,12 +40,13 @@ add_executable(yard_tests
   sim/test_stale_peers.cpp
   sim/test_stale_stations.cpp
   sim/test_validation.cpp
+  thread_id/test_thread_id_cache.cpp
   transport/test_lockstep.cpp
   transport/test_security.cpp
   view/test_live_feed.cpp
   view/test_timeline.cpp
 )
-target_link_libraries(yard_tests PRIVATE yard::core yard::config yard::planner yard::sim yard::agent yard::station yard::view yard_test_support yard_catch yard_warnings)
+target_link_libraries(yard_tests PRIVATE yard::thread_id_cache yard::core yard::config yard::planner yard::sim yard::agent yard::station yard::view yard_test_support yard_catch yard_warnings)
 target_compile_definitions(yard_tests PRIVATE YARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Labels (docs/testing.md): "unit" and "quick" make deploy/test.sh --quick; "slow" cases stay out of the

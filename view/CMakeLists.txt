@@ -27,6 +27,6 @@ target_link_libraries(yard_view
   PRIVATE yard::sim ${CURSES_LIBRARIES} yard_warnings)
 
 add_executable(yard-view src/main.cpp)
-target_link_libraries(yard-view PRIVATE yard::view yard::sim yard::config yard::process yard::transport CLI11::CLI11
+target_link_libraries(yard-view PRIVATE yard::thread_id_cache yard::view yard::sim yard::config yard::process yard::transport CLI11::CLI11
                       spdlog::spdlog yard_warnings)
 install(TARGETS yard-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

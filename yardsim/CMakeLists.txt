@@ -20,7 +20,7 @@ target_link_libraries(yard_sim
   PRIVATE yard::agent yard::station yard::config yard::transports Threads::Threads yard_warnings)
 
 add_executable(yardsim src/main.cpp src/sizing_commands.cpp)
-target_link_libraries(yardsim PRIVATE yard::sim yard::planner yard::config yard::process yard::transport yard::transports CLI11::CLI11 yard_warnings)
+target_link_libraries(yardsim PRIVATE yard::thread_id_cache yard::sim yard::planner yard::config yard::process yard::transport yard::transports CLI11::CLI11 yard_warnings)
 install(TARGETS yardsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/yards/ DESTINATION ${CMAKE_INSTALL_DATADIR}/yardmesh/yards FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/dds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/yardmesh/dds FILES_MATCHING PATTERN "*.xml")
