@@ -232,7 +232,7 @@ endif()
 # a mixed secured yard refused, and secured under 10 % UDP loss (tests/transport/secure.sh).
 if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   foreach(secure_case IN ITEMS equal-cyclonedds equal-fastdds intruders-cyclonedds intruders-fastdds mixed lossy-cyclonedds
-                               rejoin-fastdds)
+                               rejoin-fastdds world-rejoin-fastdds)
     add_test(NAME "secure: ${secure_case}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/secure.sh
                      ${secure_case} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

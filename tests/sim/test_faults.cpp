@@ -135,6 +135,52 @@ TEST_CASE("a fault plan out of range is refused, naming the field", "[transport]
   plan = {};
   plan.delay_ticks = -1;
   CHECK(refused(plan, "delay"));
+  plan = {};
+  plan.cut_stations_at = -2;
+  CHECK(refused(plan, "cut stations at"));
+}
+
+TEST_CASE("a participant cut off from the stations host hears nothing of it, and the rest as before",
+          "[transport][faults]") {
+  transport::FaultPlan plan;
+  plan.cut_stations_at = 3;
+  auto network = transport::InprocNetwork::create({});
+  auto sender = network->join();
+  auto receiver = transport::with_faults(network->join(), plan, "world");
+  std::vector<core::TickMessage> ticks;
+  std::vector<core::StationStatus> statuses;
+  std::vector<core::ParticipantStatus> reports;
+  std::vector<core::VehicleState> states;
+  auto tick_then_send = [&](core::Tick t) {
+    sender->publish(core::TickMessage{t, 0, 0, 0, 0, false, 0, {}, {}});
+    receiver->take(ticks);
+    core::StationStatus station;
+    station.tick = t;
+    sender->publish(station);
+    core::ParticipantStatus stations_host{"stations", core::ParticipantRole::stations, 0, 0, t, 0, 1, 1};
+    core::ParticipantStatus vehicles_host{"vehicles 0-9", core::ParticipantRole::vehicles, 0, 9, t, 0, 1, 1};
+    sender->publish(stations_host);
+    sender->publish(vehicles_host);
+    core::VehicleState v;
+    v.tick = t;
+    sender->publish(v);
+    receiver->take(statuses);
+    receiver->take(reports);
+    receiver->take(states);
+  };
+  for (core::Tick t = 0; t < 3; ++t) tick_then_send(t);
+  CHECK(statuses.size() == 3);
+  CHECK(reports.size() == 6);
+  (void)receiver->renew_readers();  // new readers do not end the cut
+  for (core::Tick t = 3; t < 6; ++t) tick_then_send(t);
+  CHECK(statuses.size() == 3);
+  REQUIRE(reports.size() == 9);
+  for (std::size_t i = 6; i < reports.size(); ++i) CHECK(reports[i].role == core::ParticipantRole::vehicles);
+  CHECK(states.size() == 6);
+  CHECK_FALSE(receiver->rejoin());  // an in-memory participant never rejoins, so the cut stays
+  tick_then_send(6);
+  CHECK(statuses.size() == 3);
+  CHECK(transport::fault_counts(*receiver).dropped == 8);
 }
 
 TEST_CASE("under dropped, doubled, reordered and delayed messages the trace is the fault-free one", "[sim][faults]") {

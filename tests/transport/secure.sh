@@ -20,6 +20,9 @@
 #   rejoin-fastdds      host 0 starts alone and, matched by nobody for 10 s, joins the domain
 #                       again with its GUID (transport::DiscoveryWatch); the others start then,
 #                       and the run equals in-process
+#   world-rejoin-fastdds  yardsim hears nothing from the stations host from tick 40 until it
+#                       joins the domain again (--cut-stations-at): it renews its readers twice in vain,
+#                       rejoins, publishes RunConfig anew, and the run equals in-process
 set -euo pipefail
 case_name=$1 build=$2 src=$3
 dir=$(mktemp -d)
@@ -31,7 +34,7 @@ export YARD_BIN=$build
 # 2.6 ms a secured tick here); one with intruders must outlast the monitor's 10 s of hearing
 # less than the run before it joins again (transport::DiscoveryWatch), so it runs the whole.
 scenario=(--yard small --demand 30 --window 150 --seed 5 --policy orchestrated)
-case $case_name in equal-fastdds | rejoin-fastdds) scenario=(--yard small --demand 20 --window 100 --no-drain --seed 5 --policy orchestrated) ;; esac
+case $case_name in equal-fastdds | rejoin-fastdds | world-rejoin-fastdds) scenario=(--yard small --demand 20 --window 100 --no-drain --seed 5 --policy orchestrated) ;; esac
 in_process() { "$build/yardsim/yardsim" run "${scenario[@]}" --trace "$dir/in.jsonl" --json >/dev/null; }
 secured_run() {  # VENDOR [run-local options]: the secured run's trace in dds.jsonl
   local vendor=$1
@@ -175,6 +178,16 @@ PY
       >/dev/null 2>"$dir/yardsim.err" || { tail -n 5 "$dir"/*.log "$dir/yardsim.err"; exit 1; }
     cmp "$dir/in.jsonl" "$dir/dds.jsonl"
     echo "host 0 joined the domain again, and the run over fastdds is identical"
+    ;;
+  world-rejoin-fastdds)
+    in_process
+    secured_run fastdds --faults-of yardsim "--cut-stations-at 40"
+    cmp "$dir/in.jsonl" "$dir/dds.jsonl"
+    grep -c "opened its readers again" "$dir/logs/yardsim.log" | grep -qx 2 ||
+      { echo "yardsim did not renew its readers twice:" >&2; cat "$dir/logs/yardsim.log" >&2; exit 1; }
+    grep "tick 40 .*joined the domain again" "$dir/logs/yardsim.log" ||
+      { echo "yardsim did not join the domain again:" >&2; cat "$dir/logs/yardsim.log" >&2; exit 1; }
+    echo "yardsim joined the domain again after two renewals in vain, and the run over fastdds is identical"
     ;;
   lossy-cyclonedds)
     nft add table inet yard_chaos

@@ -370,6 +370,53 @@ TEST_CASE("a participant stuck on one tick while its peers are past it renews it
   CHECK(host.rejoined == 0);
 }
 
+TEST_CASE("a watch told to rejoin joins the domain again after two renewals in vain", "[transport][lockstep]") {
+  constexpr std::chrono::seconds kStuck{5};
+  LonelyBus world;
+  transport::StallWatch watch(kStuck, 2);
+  CHECK_FALSE(watch.check(world, 0, true, t0));
+  CHECK(watch.check(world, 0, true, t0 + kStuck));
+  CHECK(watch.check(world, 0, true, t0 + 2 * kStuck));
+  CHECK(world.renewed == 2);
+  CHECK(world.rejoined == 0);
+  CHECK_FALSE(watch.rejoined_last());
+  SECTION("still stuck: it rejoins, then renews twice again before the next rejoin") {
+    CHECK(watch.check(world, 0, true, t0 + 3 * kStuck));
+    CHECK(world.rejoined == 1);
+    CHECK(world.renewed == 2);
+    CHECK(watch.rejoined_last());
+    CHECK(watch.rejoins() == 1);
+    CHECK(watch.note().find("joined the domain again, its readers renewed in vain before (1 time)") !=
+          std::string::npos);
+    CHECK(watch.check(world, 0, true, t0 + 4 * kStuck));
+    CHECK_FALSE(watch.rejoined_last());
+    CHECK(watch.check(world, 0, true, t0 + 5 * kStuck));
+    CHECK(watch.check(world, 0, true, t0 + 6 * kStuck));
+    CHECK(world.rejoined == 2);
+    CHECK(world.renewed == 4);
+  }
+  SECTION("a tick that moves on starts the count over; a bus that cannot rejoin renews") {
+    CHECK_FALSE(watch.check(world, 1, true, t0 + 2 * kStuck));
+    CHECK(watch.check(world, 1, true, t0 + 3 * kStuck));
+    CHECK(watch.check(world, 1, true, t0 + 4 * kStuck));
+    CHECK(world.rejoined == 0);
+    CHECK(world.renewed == 4);
+    world.can_rejoin = false;
+    CHECK(watch.check(world, 1, true, t0 + 5 * kStuck));
+    CHECK(world.rejoined == 0);
+    CHECK(world.renewed == 5);
+    CHECK_FALSE(watch.rejoined_last());
+  }
+  SECTION("a watch made without it never rejoins") {
+    LonelyBus host;
+    transport::StallWatch renew_only(kStuck);
+    CHECK_FALSE(renew_only.check(host, 7, true, t0));
+    for (int i = 1; i <= 4; ++i) CHECK(renew_only.check(host, 7, true, t0 + i * kStuck));
+    CHECK(host.rejoined == 0);
+    CHECK(host.renewed == 4);
+  }
+}
+
 TEST_CASE("a tick that is slow but moves on, or that nobody has got past, renews nothing", "[transport][lockstep]") {
   constexpr std::chrono::seconds kStuck{5};
   LonelyBus host;

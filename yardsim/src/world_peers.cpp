@@ -102,7 +102,10 @@ bool World::renew_readers_if_outrun() {
   if (config_.participants == 0 || config_.paced) return false;
   const core::Tick t = oldest_open_tick();
   const bool outrun = !complete(t) && inbox_.hosts_done(t) > 0;
-  return stall_watch_.check(bus_, t, outrun);
+  if (!stall_watch_.check(bus_, t, outrun)) return false;
+  // A participant that joined again has written nothing: RunConfig is for readers yet to come.
+  if (stall_watch_.rejoined_last()) bus_.publish(run_config());
+  return true;
 }
 
 std::string World::missing_states(core::Tick k) const {

@@ -69,6 +69,11 @@ void add_fault_options(CLI::App& app, transport::FaultPlan& faults) {
                  "from this tick on, no VehicleState arrives until the participant opens its readers again")
       ->group(group)
       ->check(CLI::NonNegativeNumber);
+  app.add_option(
+         "--cut-stations-at", faults.cut_stations_at,
+         "from this tick on, nothing from the stations host arrives until the participant joins the domain again")
+      ->group(group)
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--fault-seed", faults.seed, "seed of the fault draws")->group(group)->capture_default_str();
 }
 

@@ -68,7 +68,11 @@ class FaultBus final : public Bus {
   [[nodiscard]] std::size_t matched_readers() const override { return inner_->matched_readers(); }
   [[nodiscard]] std::size_t matched_writers() const override { return inner_->matched_writers(); }
   [[nodiscard]] std::uint64_t undecodable_samples() const override { return inner_->undecodable_samples(); }
-  bool rejoin() override { return inner_->rejoin(); }
+  bool rejoin() override {
+    if (!inner_->rejoin()) return false;
+    if (cutting()) cut_lifted_ = true;
+    return true;
+  }
   bool renew_readers() override {
     if (!inner_->renew_readers()) return false;
     if (stalling()) stall_lifted_ = true;
@@ -112,7 +116,7 @@ class FaultBus final : public Bus {
     const bool stalled = std::is_same_v<T, core::VehicleState> && stalling();
     for (auto& sample : fresh) {
       ++counts.received;
-      if (stalled || draw() < drop_share) {
+      if (stalled || cut_off(sample.sample) || draw() < drop_share) {
         ++counts.dropped;
         continue;
       }
@@ -144,6 +148,19 @@ class FaultBus final : public Bus {
     return plan_.stall_states_at >= 0 && newest_tick_ >= plan_.stall_states_at && !stall_lifted_;
   }
 
+  template <typename T>
+  [[nodiscard]] bool cut_off([[maybe_unused]] const T& sample) const {
+    if constexpr (std::is_same_v<T, core::StationStatus>) return cutting();
+    if constexpr (std::is_same_v<T, core::ParticipantStatus>) {
+      return sample.role == core::ParticipantRole::stations && cutting();
+    }
+    return false;
+  }
+
+  [[nodiscard]] bool cutting() const {
+    return plan_.cut_stations_at >= 0 && newest_tick_ >= plan_.cut_stations_at && !cut_lifted_;
+  }
+
   [[nodiscard]] bool releasable() const {
     bool any = false;
     std::apply(
@@ -162,6 +179,7 @@ class FaultBus final : public Bus {
   std::mt19937_64 random_;
   core::Tick newest_tick_ = -1;
   bool stall_lifted_ = false;  ///< see FaultPlan::stall_states_at
+  bool cut_lifted_ = false;    ///< see FaultPlan::cut_stations_at
   std::tuple<std::deque<Held<core::RunConfig>>, std::deque<Held<core::TickMessage>>, std::deque<Held<core::Arrival>>,
              std::deque<Held<core::TaskCompletion>>, std::deque<Held<core::InspectionFailure>>,
              std::deque<Held<core::VehicleState>>, std::deque<Held<core::StationStatus>>,
@@ -173,7 +191,7 @@ class FaultBus final : public Bus {
 
 bool FaultPlan::any() const {
   return drop > 0.0 || duplicate > 0.0 || reorder > 0.0 || (delay_ticks > 0 && delay_share > 0.0) ||
-         stall_states_at >= 0 ||
+         stall_states_at >= 0 || cut_stations_at >= 0 ||
          std::any_of(drop_by_topic.begin(), drop_by_topic.end(), [](const auto& e) { return e.second > 0.0; });
 }
 
@@ -193,6 +211,10 @@ std::string FaultPlan::describe() const {
   if (delay_ticks > 0) text += ", delay " + percent(delay_share) + " by " + std::to_string(delay_ticks) + " ticks";
   if (stall_states_at >= 0) {
     text += ", VehicleState stalled from tick " + std::to_string(stall_states_at) + " until the readers are renewed";
+  }
+  if (cut_stations_at >= 0) {
+    text += ", the stations host cut off from tick " + std::to_string(cut_stations_at) +
+            " until the participant joins the domain again";
   }
   return text + ", seed " + std::to_string(seed);
 }
@@ -221,6 +243,9 @@ void validate(const FaultPlan& plan) {
   if (plan.delay_ticks < 0) throw std::invalid_argument("delay: " + std::to_string(plan.delay_ticks) + " ticks < 0");
   if (plan.stall_states_at < -1) {
     throw std::invalid_argument("stall states at: tick " + std::to_string(plan.stall_states_at) + " < 0");
+  }
+  if (plan.cut_stations_at < -1) {
+    throw std::invalid_argument("cut stations at: tick " + std::to_string(plan.cut_stations_at) + " < 0");
   }
   if (plan.delay_share > 0.0 && plan.delay_ticks == 0) {
     throw std::invalid_argument("delay share: " + percent(plan.delay_share) + " of samples delayed by 0 ticks");

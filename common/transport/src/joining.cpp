@@ -45,6 +45,7 @@ bool DiscoveryWatch::rejoin_if_short_for_long(Bus& bus, std::optional<Shortfall>
 
 bool StallWatch::check(Bus& bus, core::Tick waiting_for, bool outrun, Clock::time_point now) {
   if (!outrun || waiting_for != tick_) {
+    if (waiting_for != tick_) renewals_in_a_row_ = 0;
     tick_ = waiting_for;
     stuck_since_ = outrun ? std::optional(now) : std::nullopt;
     return false;
@@ -52,15 +53,26 @@ bool StallWatch::check(Bus& bus, core::Tick waiting_for, bool outrun, Clock::tim
   if (!stuck_since_) stuck_since_ = now;
   if (now - *stuck_since_ < after_) return false;
   stuck_since_ = now;
+  if (renewals_before_rejoin_ && renewals_in_a_row_ >= *renewals_before_rejoin_ && bus.rejoin()) {
+    renewals_in_a_row_ = 0;
+    ++rejoins_;
+    rejoined_last_ = true;
+    return true;
+  }
   if (!bus.renew_readers()) return false;
+  ++renewals_in_a_row_;
   ++renewals_;
+  rejoined_last_ = false;
   return true;
 }
 
 std::string StallWatch::note() const {
+  const int times = rejoined_last_ ? rejoins_ : renewals_;
   return "tick " + std::to_string(tick_) + " waited " + std::to_string(after_.count() / 1000) +
-         " s for samples that other participants had already decided it from: opened its readers again (" +
-         std::to_string(renewals_) + (renewals_ == 1 ? " time)" : " times)");
+         " s for samples that other participants had already decided it from: " +
+         (rejoined_last_ ? "joined the domain again, its readers renewed in vain before ("
+                         : "opened its readers again (") +
+         std::to_string(times) + (times == 1 ? " time)" : " times)");
 }
 
 std::string DiscoveryWatch::note() const {

@@ -136,8 +136,10 @@ class World {
   std::size_t resend_to_hosts_behind();
   /// Lockstep runs with hosts in other processes, while the oldest open tick stalls: renews
   /// the world's readers once it has waited transport::StallWatch::kAfter while some host
-  /// already decided it, which no host does before the world's samples of it went out.
-  /// Call at the resend interval; true when it renewed just now (renewal_note says so).
+  /// already decided it, which no host does before the world's samples of it went out; after
+  /// two renewals in vain the world joins the domain again where the backend can, and
+  /// publishes RunConfig anew. Call at the resend interval, which sends the open ticks' events
+  /// again; true when it renewed or rejoined just now (renewal_note says which).
   bool renew_readers_if_outrun();
   [[nodiscard]] std::string renewal_note() const { return stall_watch_.note(); }
   /// Waits up to `timeout` for every reader to acknowledge the world's samples (Bus::settle),
@@ -209,7 +211,10 @@ class World {
     int resends;
   };
   std::map<std::string, LastLook> last_looks_;
-  transport::StallWatch stall_watch_;
+  /// Two renewals that did not move the tick, then the world joins the domain again: its own
+  /// state of one host may be what broke (docs/vendor-issues.md, "A host the world no longer
+  /// hears after a secured rejoin").
+  transport::StallWatch stall_watch_{transport::StallWatch::kAfter, 2};
   std::uint64_t run_id_ = 0;
   core::Tick processed_ = -1;  // ground truth is done up to here
   struct TaskEnd {

@@ -27,6 +27,11 @@ struct FaultPlan {
   /// participant renews its readers (Bus::renew_readers), once: a reader whose stream stopped
   /// for good, which resends cannot repair. -1: none.
   core::Tick stall_states_at = -1;
+  /// From the first Tick at or after this one seen (>= 0), nothing from the stations host
+  /// arrives (no StationStatus, no ParticipantStatus of role stations) until the participant
+  /// joins the domain again (Bus::rejoin), once: a participant whose own view of one peer
+  /// broke for good, which neither resends nor new readers mend. -1: none.
+  core::Tick cut_stations_at = -1;
   std::uint64_t seed = 1;  ///< with the participant's label, decides which samples
 
   [[nodiscard]] bool any() const;

@@ -191,7 +191,10 @@ class DiscoveryWatch {
 /// (docs/vendor-issues.md). After `after` on one tick, it renews the bus's readers
 /// (Bus::renew_readers): state topics come again from transient-local history, the events
 /// from the resends everyone stalled makes. Every `after` again while the same tick stays
-/// stuck; a tick that moves on starts the wait over. Not thread-safe.
+/// stuck; a tick that moves on starts the wait over. A watch made with `renewals_before_rejoin`
+/// leaves the domain and joins it again instead (Bus::rejoin) once that many renewals in a row
+/// have not moved the tick, where the backend can: a participant whose own view of a peer has
+/// gone bad (kept keys of a peer that joined again) new readers cannot mend. Not thread-safe.
 class StallWatch {
  public:
   using Clock = std::chrono::steady_clock;
@@ -199,20 +202,32 @@ class StallWatch {
   /// the 30 s a run gives one tick.
   static constexpr std::chrono::milliseconds kAfter{5'000};
 
-  explicit StallWatch(std::chrono::milliseconds after = kAfter) : after_(after) {}
+  explicit StallWatch(std::chrono::milliseconds after = kAfter,
+                      std::optional<int> renewals_before_rejoin = std::nullopt)
+      : after_(after), renewals_before_rejoin_(renewals_before_rejoin) {}
   /// Call while tick `waiting_for` waits, with whether peers have got past what it needs
-  /// (`outrun`); true when it renewed the readers of `bus` just now. `now` for tests.
+  /// (`outrun`); true when it renewed the readers of `bus`, or rejoined, just now. `now` for
+  /// tests.
   bool check(Bus& bus, core::Tick waiting_for, bool outrun, Clock::time_point now = Clock::now());
   /// How many times it renewed the readers.
   [[nodiscard]] int renewals() const { return renewals_; }
-  /// One line for the log on the last renewal.
+  /// How many times it rejoined the domain.
+  [[nodiscard]] int rejoins() const { return rejoins_; }
+  /// Whether the last time check() returned true it rejoined (else it renewed the readers):
+  /// a participant that rejoined has written nothing yet.
+  [[nodiscard]] bool rejoined_last() const { return rejoined_last_; }
+  /// One line for the log on the last renewal or rejoin.
   [[nodiscard]] std::string note() const;
 
  private:
   std::chrono::milliseconds after_;
+  std::optional<int> renewals_before_rejoin_;
   core::Tick tick_ = -1;  ///< the tick the wait is for
   std::optional<Clock::time_point> stuck_since_;
+  int renewals_in_a_row_ = 0;  ///< renewals since the tick last moved or the bus rejoined
   int renewals_ = 0;
+  int rejoins_ = 0;
+  bool rejoined_last_ = false;
 };
 
 /// What a station or vehicle-agent host tells the world on ParticipantStatus: that it joined
