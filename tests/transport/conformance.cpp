@@ -150,4 +150,34 @@ bool match_event_topics(transport::Bus& from, transport::Bus& to) {
   return false;
 }
 
+bool take_tick(transport::Bus& bus, bool reports_first, std::size_t count,
+               std::vector<transport::Received<core::VehicleState>>& states,
+               std::vector<transport::Received<core::ParticipantStatus>>& reports) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (reports_first) bus.receive(reports);
+    bus.receive(states);
+    if (!reports_first) bus.receive(reports);
+    if (states.size() >= count && !reports.empty()) return true;
+    bus.wait(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+void keep_publishing(transport::Bus& bus, const std::vector<core::VehicleId>& vehicles, core::Tick first_tick,
+                     const std::vector<transport::Bus*>& readers) {
+  std::vector<core::VehicleState> ignored;
+  for (core::Tick t = first_tick; t < first_tick + transport::kTicksAfterRetiring; ++t) {
+    for (const core::VehicleId v : vehicles) {
+      auto s = sample_vehicle(v);
+      s.tick = t;
+      bus.publish(s);
+    }
+    bus.flush();
+    bus.take(ignored);
+    for (transport::Bus* reader : readers) reader->take(ignored);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
 }  // namespace yard::test

@@ -48,4 +48,16 @@ bool receive_until(transport::Bus& bus, std::vector<T>& out, const std::function
 /// that volatile topics are matched before a test sends what it checks. Drains both sides.
 bool match_event_topics(transport::Bus& from, transport::Bus& to);
 
+/// Takes what `bus` received until `states` holds `count` states and `reports` one, asking for
+/// the reports first or last; false after 15 s.
+bool take_tick(transport::Bus& bus, bool reports_first, std::size_t count,
+               std::vector<transport::Received<core::VehicleState>>& states,
+               std::vector<transport::Received<core::ParticipantStatus>>& reports);
+
+/// Publishes `vehicles` for transport::kTicksAfterRetiring ticks from `first_tick`, a tick
+/// every 2 ms (time for a writer created on the way to be discovered), taking what `readers`
+/// received.
+void keep_publishing(transport::Bus& bus, const std::vector<core::VehicleId>& vehicles, core::Tick first_tick,
+                     const std::vector<transport::Bus*>& readers);
+
 }  // namespace yard::test

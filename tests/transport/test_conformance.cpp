@@ -160,22 +160,6 @@ TEST_CASE("a late joiner gets the transient-local state", "[transport]") {
   CHECK(receive_until<core::StationStatus>(*late, stations, [](const auto& xs) { return xs.size() >= 3; }));
 }
 
-/// Takes what `bus` received until `states` holds `count` states and `reports` one, asking for
-/// the reports first or last; false after 15 s.
-bool take_tick(transport::Bus& bus, bool reports_first, std::size_t count,
-               std::vector<transport::Received<core::VehicleState>>& states,
-               std::vector<transport::Received<core::ParticipantStatus>>& reports) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (reports_first) bus.receive(reports);
-    bus.receive(states);
-    if (!reports_first) bus.receive(reports);
-    if (states.size() >= count && !reports.empty()) return true;
-    bus.wait(std::chrono::milliseconds(50));
-  }
-  return false;
-}
-
 TEST_CASE("a decided tick's status leaves with the tick's states and arrives beside them", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);
@@ -194,7 +178,7 @@ TEST_CASE("a decided tick's status leaves with the tick's states and arrives bes
     a->publish(report);  // no flush: the report sends what is held back
     std::vector<transport::Received<core::VehicleState>> states;
     std::vector<transport::Received<core::ParticipantStatus>> reports;
-    REQUIRE(take_tick(*b, t == 5, sent.size(), states, reports));
+    REQUIRE(test::take_tick(*b, t == 5, sent.size(), states, reports));
     REQUIRE(reports.size() == 1);
     CHECK(reports.front().sample == report);
     CHECK(reports.front().sender != 0);
@@ -203,24 +187,6 @@ TEST_CASE("a decided tick's status leaves with the tick's states and arrives bes
       CHECK(states[i].sample == sent[i]);
       CHECK(states[i].sender == reports.front().sender);
     }
-  }
-}
-
-/// Publishes `vehicles` for kTicksAfterRetiring ticks from `first_tick`, a tick every 2 ms
-/// (time for a writer created on the way to be discovered), taking what `readers` received.
-void keep_publishing(transport::Bus& bus, const std::vector<core::VehicleId>& vehicles, core::Tick first_tick,
-                     const std::vector<transport::Bus*>& readers) {
-  std::vector<core::VehicleState> ignored;
-  for (core::Tick t = first_tick; t < first_tick + transport::kTicksAfterRetiring; ++t) {
-    for (const core::VehicleId v : vehicles) {
-      auto s = test::sample_vehicle(v);
-      s.tick = t;
-      bus.publish(s);
-    }
-    bus.flush();
-    bus.take(ignored);
-    for (transport::Bus* reader : readers) reader->take(ignored);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 
@@ -241,7 +207,7 @@ TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transp
   for (core::VehicleId v = 0; v < 5; ++v) a->retire_vehicle(v);
   // The yard moves on: Fast DDS lets a retired vehicle's states go with its writers, which
   // are replaced as the ticks go by (FastBus::rotate).
-  keep_publishing(*a, {5, 6, 7, 8, 9}, 5001, {early.get()});
+  test::keep_publishing(*a, {5, 6, 7, 8, 9}, 5001, {early.get()});
   auto late = test::open(backend);
   std::vector<core::VehicleState> seen_late;
   CHECK(receive_until<core::VehicleState>(*late, seen_late, [&](const auto& xs) {
@@ -476,7 +442,7 @@ TEST_CASE("vehicles retired many at a time, read in another process, leave no st
     }
     for (core::VehicleId v = first; v < first + kPerRound; ++v) a->retire_vehicle(v);
   }
-  keep_publishing(*a, {7}, 70, {});
+  test::keep_publishing(*a, {7}, 70, {});
   auto idle = [&a](std::chrono::milliseconds how_long, transport::Bus* also) {
     std::vector<core::VehicleState> ignored;
     const auto deadline = std::chrono::steady_clock::now() + how_long;

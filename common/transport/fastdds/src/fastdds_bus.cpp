@@ -39,19 +39,11 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 
-/// How many ticks a state topic's writer serves before a fresh one takes over (see
-/// FastBus::rotate). At least the state topics' depth, so that the current and the previous
-/// writer together always hold the last kStateQos.depth ticks of every key for late joiners.
-constexpr core::Tick kWriterTicks = 128;
-static_assert(kWriterTicks >= kStateQos.depth);
-/// How many ticks before it takes over the next writer is created. A writer counts as matched
-/// once it has discovered the readers, but a reader takes the writer's samples only once it has
-/// discovered the writer in turn; samples sent before that wait for the next heartbeat's repair.
-constexpr core::Tick kWriterLeadTicks = kWriterTicks / 2;
 /// How long closing a participant waits for its writers' creations and deletions (FastBus::chores_).
 constexpr std::chrono::seconds kChoresPatience{10};
 // A retired vehicle's states leave with the writer rotated out after the one that wrote them.
-static_assert(2 * kWriterTicks < kTicksAfterRetiring);
+static_assert(2 * fastdds::kWriterTicks < kTicksAfterRetiring);
+static_assert(fastdds::kWriterTicks >= kStateQos.depth);
 
 /// One topic with its writer and reader. A state topic also has the writer it replaced
 /// (kept until the next rotation, for its history) and the one about to replace it.
@@ -222,7 +214,9 @@ class FastBus final : public Bus {
   }
 
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
-  [[nodiscard]] std::size_t matched_readers() const override { return least_over(writers_, matched_readers_of); }
+  [[nodiscard]] std::size_t matched_readers() const override {
+    return least_over(writers_, fastdds::matched_readers_of);
+  }
   [[nodiscard]] std::size_t matched_writers() const override {
     return least_over(readers_, [](dds::DataReader* r) -> std::int64_t {
       dds::SubscriptionMatchedStatus status;
@@ -267,24 +261,8 @@ class FastBus final : public Bus {
   /// deleted with whatever it left, the states of the vehicles retired meanwhile included (retire_vehicle).
   template <typename PubSubType>
   void rotate(Endpoint<PubSubType>& e, core::Tick tick) {
-    if (e.writer == nullptr) return;                     // not this role's topic: write() says so
-    if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
-    if (tick - e.serving_since < kWriterTicks - kWriterLeadTicks) return;
-    if (e.next == nullptr) e.next = chores_.take_or_ask(publisher_, e.topic, e.writer_qos, e.created);
-    if (e.next == nullptr) return;  // the current one serves on meanwhile
-    if (tick - e.serving_since < kWriterTicks) return;
-    if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return;
-    if (e.previous != nullptr) chores_.delete_later(publisher_, e.previous);
-    e.previous = e.writer;
-    e.writer = e.next;
-    e.next = nullptr;
-    e.serving_since = tick;
-    std::replace(writers_.begin(), writers_.end(), e.previous, e.writer);
-  }
-
-  [[nodiscard]] static std::int64_t matched_readers_of(dds::DataWriter* writer) {
-    dds::PublicationMatchedStatus status;
-    return writer->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
+    if (fastdds::rotate_writer(e, tick, chores_, publisher_))
+      std::replace(writers_.begin(), writers_.end(), e.previous, e.writer);
   }
 
   /// Creates the participant and every endpoint of its role.

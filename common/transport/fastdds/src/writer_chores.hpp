@@ -11,9 +11,13 @@
 
 #include <boost/asio/thread_pool.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <mutex>
+
+#include "yard/core/units.hpp"
 
 namespace yard::transport::fastdds {
 
@@ -43,5 +47,55 @@ class WriterChores {
  private:
   std::unique_ptr<boost::asio::thread_pool> pool_ = std::make_unique<boost::asio::thread_pool>(1);
 };
+
+/// How many ticks a state topic's writer serves before a fresh one takes over (see
+/// FastBus::rotate). At least the state topics' depth, so that the current and the previous
+/// writer together always hold the last kStateQos.depth ticks of every key for late joiners.
+inline constexpr core::Tick kWriterTicks = 128;
+/// How many ticks before it takes over the next writer is created. A writer counts as matched
+/// once it has discovered the readers, but a reader takes the writer's samples only once it has
+/// discovered the writer in turn; samples sent before that wait for the next heartbeat's repair.
+inline constexpr core::Tick kWriterLeadTicks = kWriterTicks / 2;
+/// Readers matched to `writer`; -1 when the query fails.
+inline std::int64_t matched_readers_of(eprosima::fastdds::dds::DataWriter* writer) {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  return writer->get_publication_matched_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK
+             ? -1
+             : status.current_count;
+}
+
+/// One step of a state topic's writer rotation at `tick`, for an endpoint `e` with `writer`,
+/// `previous`, `next`, `serving_since`, `created`, `topic` and `writer_qos`; true when `e.next`
+/// took over (`e.previous` is then the writer it replaced).
+///
+/// Fast DDS 2.9 leaves single samples behind in a keyed writer's history: a state of a
+/// vehicle still in the yard, thousands of ticks older than the 64 its instance keeps, and
+/// filed under the right instance (a late joiner sees its key), so keep-last never replaces
+/// it. Every heartbeat then announces each sequence number written since as a GAP, and every
+/// reader handles those one by one with a system call each: the cost grows with the run
+/// until the readers' receive threads fall behind, their socket buffers overflow and ticks
+/// stall (docs/vendor-issues.md, "GAPs handled one sequence number at a time"). A fresh
+/// writer has a fresh history, so a state topic's writer is replaced every kWriterTicks
+/// ticks: the next one is created kWriterLeadTicks ahead and takes over once it has matched
+/// as many readers as the current one (its first samples must not wait for discovery); the
+/// one it replaces stays for kWriterTicks more, so that late joiners still get the last 64
+/// ticks, and is then deleted with whatever it left, the states of the vehicles retired
+/// meanwhile included.
+template <typename Endpoint>
+bool rotate_writer(Endpoint& e, core::Tick tick, WriterChores& chores, eprosima::fastdds::dds::Publisher* publisher) {
+  if (e.writer == nullptr) return false;               // not this role's topic: write() says so
+  if (tick < e.serving_since) e.serving_since = tick;  // a resend of an earlier tick
+  if (tick - e.serving_since < kWriterTicks - kWriterLeadTicks) return false;
+  if (e.next == nullptr) e.next = chores.take_or_ask(publisher, e.topic, e.writer_qos, e.created);
+  if (e.next == nullptr) return false;  // the current one serves on meanwhile
+  if (tick - e.serving_since < kWriterTicks) return false;
+  if (matched_readers_of(e.next) < matched_readers_of(e.writer)) return false;
+  if (e.previous != nullptr) chores.delete_later(publisher, e.previous);
+  e.previous = e.writer;
+  e.writer = e.next;
+  e.next = nullptr;
+  e.serving_since = tick;
+  return true;
+}
 
 }  // namespace yard::transport::fastdds
