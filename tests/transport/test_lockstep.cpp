@@ -380,7 +380,7 @@ TEST_CASE("a watch told to rejoin joins the domain again after two renewals in v
   CHECK(world.renewed == 2);
   CHECK(world.rejoined == 0);
   CHECK_FALSE(watch.rejoined_last());
-  SECTION("still stuck: it rejoins, then renews twice again before the next rejoin") {
+  SECTION("still stuck: it rejoins, and a stall on that tick or the next rejoins again at once") {
     CHECK(watch.check(world, 0, true, t0 + 3 * kStuck));
     CHECK(world.rejoined == 1);
     CHECK(world.renewed == 2);
@@ -389,11 +389,21 @@ TEST_CASE("a watch told to rejoin joins the domain again after two renewals in v
     CHECK(watch.note().find("joined the domain again, its readers renewed in vain before (1 time)") !=
           std::string::npos);
     CHECK(watch.check(world, 0, true, t0 + 4 * kStuck));
-    CHECK_FALSE(watch.rejoined_last());
-    CHECK(watch.check(world, 0, true, t0 + 5 * kStuck));
-    CHECK(watch.check(world, 0, true, t0 + 6 * kStuck));
+    CHECK(watch.rejoined_last());
     CHECK(world.rejoined == 2);
-    CHECK(world.renewed == 4);
+    CHECK_FALSE(watch.check(world, 1, true, t0 + 4 * kStuck));
+    CHECK(watch.check(world, 1, true, t0 + 5 * kStuck));
+    CHECK(watch.rejoined_last());
+    CHECK(world.rejoined == 3);
+    CHECK(world.renewed == 2);
+    SECTION("two ticks on, a stall renews twice first again") {
+      CHECK_FALSE(watch.check(world, 3, true, t0 + 5 * kStuck));
+      CHECK(watch.check(world, 3, true, t0 + 6 * kStuck));
+      CHECK(watch.check(world, 3, true, t0 + 7 * kStuck));
+      CHECK(world.renewed == 4);
+      CHECK(watch.check(world, 3, true, t0 + 8 * kStuck));
+      CHECK(world.rejoined == 4);
+    }
   }
   SECTION("a tick that moves on starts the count over; a bus that cannot rejoin renews") {
     CHECK_FALSE(watch.check(world, 1, true, t0 + 2 * kStuck));

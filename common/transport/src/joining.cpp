@@ -53,8 +53,12 @@ bool StallWatch::check(Bus& bus, core::Tick waiting_for, bool outrun, Clock::tim
   if (!stuck_since_) stuck_since_ = now;
   if (now - *stuck_since_ < after_) return false;
   stuck_since_ = now;
-  if (renewals_before_rejoin_ && renewals_in_a_row_ >= *renewals_before_rejoin_ && bus.rejoin()) {
+  // A stall on the tick a rejoin was for, or on the next, is the new participant's own
+  // matching falling short with some peer: renewing readers does not reach that.
+  const bool just_rejoined = rejoined_at_ >= 0 && tick_ <= rejoined_at_ + 1;
+  if (renewals_before_rejoin_ && (renewals_in_a_row_ >= *renewals_before_rejoin_ || just_rejoined) && bus.rejoin()) {
     renewals_in_a_row_ = 0;
+    rejoined_at_ = tick_;
     ++rejoins_;
     rejoined_last_ = true;
     return true;

@@ -137,8 +137,9 @@ class World {
   /// Lockstep runs with hosts in other processes, while the oldest open tick stalls: renews
   /// the world's readers once it has waited transport::StallWatch::kAfter while some host
   /// already decided it, which no host does before the world's samples of it went out; after
-  /// two renewals in vain the world joins the domain again where the backend can, and
-  /// publishes RunConfig anew. Call at the resend interval, which sends the open ticks' events
+  /// two renewals in vain the world joins the domain again where the backend can (at once
+  /// when the stall is on the tick of its last rejoin or the next), and publishes RunConfig
+  /// anew. Call at the resend interval, which sends the open ticks' events
   /// again; true when it renewed or rejoined just now (renewal_note says which).
   bool renew_readers_if_outrun();
   [[nodiscard]] std::string renewal_note() const { return stall_watch_.note(); }

@@ -194,7 +194,10 @@ class DiscoveryWatch {
 /// stuck; a tick that moves on starts the wait over. A watch made with `renewals_before_rejoin`
 /// leaves the domain and joins it again instead (Bus::rejoin) once that many renewals in a row
 /// have not moved the tick, where the backend can: a participant whose own view of a peer has
-/// gone bad (kept keys of a peer that joined again) new readers cannot mend. Not thread-safe.
+/// gone bad (kept keys of a peer that joined again) new readers cannot mend. A stall on the
+/// tick a rejoin was for, or on the next, rejoins again at once: the new participant's own
+/// authentication with some peer has fallen short, which Fast DDS 2.9 can leave too
+/// (docs/vendor-issues.md). Not thread-safe.
 class StallWatch {
  public:
   using Clock = std::chrono::steady_clock;
@@ -224,7 +227,8 @@ class StallWatch {
   std::optional<int> renewals_before_rejoin_;
   core::Tick tick_ = -1;  ///< the tick the wait is for
   std::optional<Clock::time_point> stuck_since_;
-  int renewals_in_a_row_ = 0;  ///< renewals since the tick last moved or the bus rejoined
+  int renewals_in_a_row_ = 0;    ///< renewals since the tick last moved or the bus rejoined
+  core::Tick rejoined_at_ = -1;  ///< the tick the last rejoin was for, -1 before any
   int renewals_ = 0;
   int rejoins_ = 0;
   bool rejoined_last_ = false;
