@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <deque>
 #include <optional>
@@ -67,9 +68,9 @@ struct PeakOrder {
 class NeedQueue {
  public:
   NeedQueue(std::vector<double> need_pmf, std::size_t old_after_steps)
-      : pmf_(std::move(need_pmf)), old_after_(old_after_steps), taken_(pmf_.size(), 0.0) {}
+      : pmf_(std::move(need_pmf)), old_after_(old_after_steps), taken_(pmf_.size(), 0.0), ascending_(bin_indices()) {}
   NeedQueue(std::vector<double> need_pmf, PeakOrder peak)
-      : pmf_(std::move(need_pmf)), peak_(peak), taken_(pmf_.size(), 0.0) {}
+      : pmf_(std::move(need_pmf)), peak_(peak), taken_(pmf_.size(), 0.0), ascending_(bin_indices()) {}
 
   void join(std::size_t n, double vehicles) {
     if (vehicles <= 0.0) return;
@@ -94,6 +95,7 @@ class NeedQueue {
       left -= take_share(cohorts_[young], std::min(1.0, left / cohorts_[young].total));
     }
     while (young < cohorts_.size() && cohorts_[young].joined + old_after_ <= n) ++young;
+    if (left > kNegligible) left -= take_best_of_whole(ascending_, left, young);
     for (std::size_t j = 0; j < pmf_.size() && left > kNegligible; ++j) left -= take_from_bin(j, left, young);
     while (!cohorts_.empty() && cohorts_.front().total <= kNegligible) cohorts_.pop_front();
     return taken_;
@@ -114,12 +116,41 @@ class NeedQueue {
     for (std::size_t j = pmf_.size(); j-- > 0;) {
       if (n + j + 1 + peak_->after_steps > peak_->window_end_step) bins.push_back(j);
     }
-    double left = vehicles;
+    double left = vehicles - take_best_of_whole(bins, vehicles, 0);
     for (std::size_t j : bins) {
       if (left <= kNegligible) break;
       left -= take_from_bin(j, left, 0);
     }
     return taken_;
+  }
+
+  /// A bay that frees takes the first in the order of the m whole vehicles queued, not the
+  /// first sliver of the queue's mass as a fluid would: bin j gives the chance that the best
+  /// of m draws falls in it, (1 − F_before)^m − (1 − F_through)^m, with F the queue's share up to
+  /// it in the order. `vehicles` taken together are m / vehicles draws each. Returns how many
+  /// it took (short of `vehicles` where a bin ran out; the caller takes the rest in order).
+  double take_best_of_whole(const std::vector<std::size_t>& bins, double vehicles, std::size_t first) {
+    double total = 0.0;
+    for (std::size_t j : bins) total += mass_of(j, first);
+    if (total <= vehicles + kNegligible) return 0.0;
+    const double draws = std::max(1.0, total / std::max(1.0, vehicles));
+    double before = 0.0;
+    double took = 0.0;
+    for (std::size_t j : bins) {
+      const double mass = mass_of(j, first);
+      if (mass <= 0.0) continue;
+      const double through = std::min(1.0, before + mass / total);
+      const double chance = std::pow(1.0 - before, draws) - std::pow(1.0 - through, draws);
+      before = through;
+      if (chance > 0.0) took += take_from_bin(j, vehicles * chance, first);
+    }
+    return took;
+  }
+
+  double mass_of(std::size_t j, std::size_t first) const {
+    double mass = 0.0;
+    for (std::size_t c = first; c < cohorts_.size(); ++c) mass += cohorts_[c].by_need[j];
+    return mass;
   }
 
   /// Takes up to `left` vehicles of need bin j from cohorts `first` on, the same share of
@@ -155,6 +186,13 @@ class NeedQueue {
   std::optional<PeakOrder> peak_;
   std::deque<Cohort> cohorts_;
   std::vector<double> taken_;
+  std::vector<std::size_t> ascending_;  ///< every need bin, shortest first
+
+  [[nodiscard]] std::vector<std::size_t> bin_indices() const {
+    std::vector<std::size_t> bins(pmf_.size());
+    for (std::size_t j = 0; j < bins.size(); ++j) bins[j] = j;
+    return bins;
+  }
 };
 
 /// One kind's pool of bays in the fluid: vehicles working, done but still in a bay, waiting
@@ -180,6 +218,9 @@ struct Pool {
 struct Stream {
   Route route;
   std::array<Pool, 4> pools{};
+  /// The pool its vehicles join first. The stream that takes the bottleneck after its first
+  /// kind joins at the bottleneck (1), from the yard's order's first pool.
+  std::size_t entry = 0;
   [[nodiscard]] std::size_t index_of(core::StationKind kind) const {
     return static_cast<std::size_t>(std::find(route.order.begin(), route.order.end(), kind) - route.order.begin());
   }
@@ -189,6 +230,12 @@ struct Stream {
 /// then loading.
 inline std::array<core::StationKind, 4> early_order(const std::array<core::StationKind, 4>& order) {
   return {order[2], order[0], order[1], order[3]};
+}
+
+/// The adaptive policy's bottleneck taken early after the first kind: the first kind, the
+/// bottleneck, the second kind, then loading.
+inline std::array<core::StationKind, 4> early_after_first_order(const std::array<core::StationKind, 4>& order) {
+  return {order[0], order[2], order[1], order[3]};
 }
 
 }  // namespace yard::planner::fluid

@@ -28,6 +28,12 @@ using fluid::Stream;
 using fluid::task_time;
 using fluid::TaskTime;
 
+/// Where vehicles that take a free bay come from, in the order they get it.
+enum class Source {
+  parking,   ///< waiting in parking: in the yard the longest, first in Eq. 1's order
+  upstream,  ///< done in the previous kind's bays, or outside
+};
+
 /// How a policy lets vehicles in and where they wait for a bay.
 enum class Rules {
   admit_all,      ///< everyone enters at once; waiting vehicles use parking, even past its size
@@ -62,6 +68,9 @@ class FluidYard {
     if (request.policy == core::PolicyKind::adaptive) {
       // The early stream: vehicles that took the bottleneck ahead of their order (design.md).
       streams_.push_back(stream_of(yard, early_order(order), steps));
+      // And the vehicles done at the first kind that took it before the second.
+      streams_.push_back(stream_of(yard, fluid::early_after_first_order(order), steps));
+      streams_.back().entry = 1;
       if (order[2] == StationKind::charging) {
         Pool& charging = streams_[0].pools[2];
         const auto after =
@@ -288,15 +297,18 @@ class FluidYard {
   /// vehicles in their order go before the early ones (design.md, rule 2); at the other
   /// kinds, when the bottleneck is charging, the early ones go first: charged already, they
   /// top Eq. 1's battery term (at loading, where everyone is charged, the same order fits
-  /// the simulation better than the other one). Within a stream waiting in parking goes first, then the
-  /// vehicles done in the previous kind's bays (or outside, for a stream's first kind).
+  /// the simulation better than the other one). Vehicles waiting in parking go first, over
+  /// every stream (in the yard the longest, they top Eq. 1's overtime term), then the vehicles
+  /// done in the previous kind's bays (or outside, for a stream's first kind).
   void move_holding_bays(std::size_t n) {
     const auto& order = streams_[0].route.order;
     for (std::size_t r = order.size(); r-- > 0;) {
       const bool early_first = r != 2 && order[2] == StationKind::charging;
-      for (std::size_t k = 0; k < streams_.size(); ++k) {
-        const std::size_t s = early_first ? streams_.size() - 1 - k : k;
-        move_into(n, s, streams_[s].index_of(order[r]));
+      for (const Source source : {Source::parking, Source::upstream}) {
+        for (std::size_t k = 0; k < streams_.size(); ++k) {
+          const std::size_t s = early_first ? streams_.size() - 1 - k : k;
+          move_into(n, s, streams_[s].index_of(order[r]), source);
+        }
       }
     }
     // A done vehicle whose next kind is full gives its bay up for parking when someone waits.
@@ -306,9 +318,9 @@ class FluidYard {
         auto& next = stream.pools[i + 1];
         const double someone_waits = waiting_for(stream.route.order[i]);
         if (next.ready <= kNegligible || someone_waits <= kNegligible) continue;
-        // The places kept for the early stream's vehicles in the bottleneck are theirs alone.
-        const bool keeps_a_place = &stream != &streams_[0] && i == 0;
-        const double kept = keeps_a_place ? 0.0 : kept_parking();
+        // The places kept for the early streams' vehicles in the bottleneck are theirs alone.
+        const bool keeps_a_place = &stream != &streams_[0] && stream.route.order[i] == bottleneck();
+        const double kept = keeps_a_place ? 0.0 : kept_parking() + claimable_early();
         const double parking_room = std::max(0.0, parking_ - waiting_inside() - kept);
         const double parked = std::min({next.ready, parking_room, someone_waits});
         p.done -= parked;
@@ -318,32 +330,66 @@ class FluidYard {
     }
   }
 
-  /// Counts places of pool i of stream s and sends their vehicles on their way. A stream's
-  /// first pool takes from outside: the arrivals that may take a bay, which the early stream
-  /// shares, an early vehicle only while parking has a place to keep for it.
-  void move_into(std::size_t n, std::size_t s, std::size_t i) {
+  /// Counts places of pool i of stream s for the vehicles from `source` and sends them on
+  /// their way. A stream's entry pool takes from the yard's order: its first pool from
+  /// outside (the arrivals that may take a bay, which the early stream shares), the later
+  /// entry of the stream early after the first kind from the vehicles done at that kind; an
+  /// early vehicle enters only while parking has a place to keep for it.
+  void move_into(std::size_t n, std::size_t s, std::size_t i, Source source) {
     Stream& stream = streams_[s];
+    if (i < stream.entry) return;
     Pool& p = stream.pools[i];
     double room = std::max(0.0, p.capacity - occupied(stream.route.order[i]));
-    const double from_parking = std::min(room, p.waiting);
-    p.waiting -= from_parking;
-    room -= from_parking;
-    double& ready = i == 0 ? streams_[0].pools[0].ready : p.ready;
-    double& upstream = i == 0 ? outside_ : stream.pools[i - 1].done;
-    if (s > 0 && i == 0) room = std::min(room, std::max(0.0, parking_ - waiting_inside() - kept_parking()));
+    if (source == Source::parking) {
+      const double from_parking = std::min(room, p.waiting);
+      p.waiting -= from_parking;
+      send(n, p, from_parking);
+      return;
+    }
+    // A stream's entry takes from the yard's order: its first pool from outside, a later one
+    // from the vehicles done at the pool before it.
+    const bool joins = i == stream.entry;
+    double& ready = joins ? streams_[0].pools[i].ready : p.ready;
+    double& upstream = i == 0 ? outside_ : joins ? streams_[0].pools[i - 1].done : stream.pools[i - 1].done;
+    if (s > 0 && joins) room = std::min(room, std::max(0.0, parking_ - waiting_inside() - kept_parking()));
     const double from_upstream = std::min(room, ready);
     ready -= from_upstream;
     upstream -= from_upstream;
+    // Those leave the queue they were in for the yard's order's next pool.
+    Pool& left = streams_[0].pools[i];
+    if (s > 0 && joins && i > 0 && left.by_need && from_upstream > 0.0) left.by_need->take(n, from_upstream);
     if (i == 0) admitted_ += from_upstream;
-    const double moving = from_parking + from_upstream;
+    send(n, p, from_upstream);
+  }
+
+  /// Counts a bay of pool p for `moving` vehicles and schedules their arrival there.
+  void send(std::size_t n, Pool& p, double moving) {
     p.incoming += moving;
     const auto reach = n + static_cast<std::size_t>(p.steps_in);
     schedule(p.arrivals, reach, moving);
     if (p.by_need && moving > 0.0) schedule_ends(p, reach, p.by_need->take(n, moving));
   }
 
-  /// Parking places kept for the early stream's vehicles while they are in the bottleneck.
-  double kept_parking() const { return streams_.size() > 1 ? streams_[1].pools[0].occupied() : 0.0; }
+  /// Parking places kept for the early streams' vehicles while they are in the bottleneck.
+  double kept_parking() const {
+    double kept = 0.0;
+    for (std::size_t s = 1; s < streams_.size(); ++s)
+      kept += streams_[s].pools[streams_[s].index_of(bottleneck())].occupied();
+    return kept;
+  }
+
+  StationKind bottleneck() const { return streams_[0].route.order[2]; }
+
+  /// Free bottleneck bays that vehicles may take early, each with a parking place kept: the
+  /// policy counts those claims before a done vehicle's move to parking (design.md, rule 2),
+  /// so parking that a bottleneck bay freed goes to them first.
+  double claimable_early() const {
+    if (streams_.size() < 2) return 0.0;
+    const double room = std::max(0.0, yard_capacity(bottleneck()) - occupied(bottleneck()));
+    return std::min(room, streams_[0].pools[0].ready + streams_[0].pools[1].ready);
+  }
+
+  double yard_capacity(StationKind kind) const { return streams_[0].pools[streams_[0].index_of(kind)].capacity; }
 
   /// Bays of `kind` taken or counted, over every stream.
   double occupied(StationKind kind) const {
@@ -367,7 +413,7 @@ class FluidYard {
   double rate_per_step_;
   std::size_t window_steps_;
   double failure_rate_;
-  std::vector<Stream> streams_;  ///< the yard's order; under adaptive also the early stream
+  std::vector<Stream> streams_;  ///< the yard's order; under adaptive also the two early streams
   std::vector<double> exits_;
   double outside_ = 0.0;
   double admitted_ = 0.0;

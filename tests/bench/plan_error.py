@@ -3,14 +3,16 @@
 `yardsim plan` for the same yard, demand and policy, and the error of its window and drain
 throughput against the simulated means. Prints a Markdown table and the largest errors.
 
-  tests/bench/plan_error.py [--yardsim build/yardsim/yardsim] [--min-runs N] [--by-load] OUT/summary.csv [...]
+  tests/bench/plan_error.py [--yardsim build/yardsim/yardsim] [--yard-dir DIR] [--min-runs N] [--by-load]
+                            OUT/summary.csv [...]
 
 --by-load prints, instead of a row a cell, the mean and largest error by policy and load
 (arrival rate over the bound: under 0.7, 0.7 to 1.1, above 1.1); --min-runs leaves out
 cells with fewer successful runs (their means are a selection).
 
-Yards named generated-N are written again with `yardsim yard generate --seed N` (the
-experiment's generated:N yards use the generator's defaults). A cell whose runs all failed
+A yard with a file DIR/NAME.yaml under --yard-dir is read from it; other yards named
+generated-N are written again with `yardsim yard generate --seed N` (the experiment's
+generated:N yards use the generator's defaults). A cell whose runs all failed
 has no simulated mean and is listed without errors.
 """
 import argparse
@@ -22,7 +24,9 @@ import sys
 import tempfile
 
 
-def yard_argument(yardsim, name, scratch):
+def yard_argument(yardsim, name, scratch, yard_dir=None):
+    if yard_dir and os.path.exists(os.path.join(yard_dir, name + ".yaml")):
+        return os.path.join(yard_dir, name + ".yaml")
     if not name.startswith("generated-"):
         return name
     path = os.path.join(scratch, name + ".yaml")
@@ -45,6 +49,7 @@ def error(predicted, simulated):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--yardsim", default="build/yardsim/yardsim")
+    parser.add_argument("--yard-dir", help="yard files named after their yards (NAME.yaml), used first")
     parser.add_argument("--min-runs", type=int, default=1)
     parser.add_argument("--by-load", action="store_true")
     parser.add_argument("summaries", nargs="+")
@@ -64,7 +69,7 @@ def main():
             runs, failures = int(r["runs"]), int(r["failures"]) + int(r["gridlocks"])
             if runs - failures < args.min_runs:
                 continue
-            p = forecast(args.yardsim, yard_argument(args.yardsim, r["yard"], scratch), r["demand"], r["policy"])
+            p = forecast(args.yardsim, yard_argument(args.yardsim, r["yard"], scratch, args.yard_dir), r["demand"], r["policy"])
             band = "under 0.7" if p["load"] < 0.7 else ("0.7 to 1.1" if p["load"] <= 1.1 else "above 1.1")
             errors = bands.setdefault((r["policy"], band), {"window": [], "drain": []})
             cell = f"{r['yard']} {r['demand']} {r['policy']}"
