@@ -93,6 +93,30 @@ TEST_CASE("gate metering keeps an overloaded yard from failing", "[sim][outcome]
   CHECK(test::check_trace(trace).violation_count == 0);
 }
 
+TEST_CASE("adaptive completes when more vehicles fail inspection than parking holds", "[sim][outcome]") {
+  // The corridor yard has 2 parking and 2 inspection bays: a third failed vehicle waits in
+  // its inspection bay for the rest of the run, and the yard goes on with the other one.
+  const auto yard = test::corridor_yard();
+  sim::RunOptions options;
+  options.world.demand = 20;
+  options.world.policy = core::PolicyKind::adaptive;
+  options.world.inspection_failure_rate = 0.15;
+  int overflowing = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    options.world.seed = seed;
+    std::stringstream trace;
+    options.trace = &trace;
+    const auto s = sim::run_in_process(yard, options);
+    if (s.failed_inspections != 3) continue;
+    INFO("seed " << seed);
+    ++overflowing;
+    CHECK(s.result == sim::RunResult::completed);
+    CHECK(s.exited + s.failed_inspections == s.arrivals);
+    CHECK(test::check_trace(trace).violation_count == 0);
+  }
+  CHECK(overflowing > 0);
+}
+
 TEST_CASE("policy names round-trip", "[sim][outcome]") {
   for (auto p : {core::PolicyKind::isolated, core::PolicyKind::orchestrated, core::PolicyKind::orchestrated_metered}) {
     CHECK(core::policy_from_string(core::to_string(p)) == p);

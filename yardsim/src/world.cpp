@@ -10,6 +10,17 @@
 #include "yard/sim/random.hpp"
 
 namespace yard::sim {
+namespace {
+
+/// Whether a vehicle still counts for the end of the run. One that failed inspection is out
+/// of the circuit once it is off the road: parked for good, or waiting in its inspection bay
+/// for a parking bay that vehicles failed before it may hold for the rest of the run.
+bool still_in_circuit(const core::VehicleState& v) {
+  if (v.status == core::VehicleStatus::failed_inspection) return false;
+  return !(v.failed_inspection && core::is_inside(v));
+}
+
+}  // namespace
 
 void check_task_times(const TaskTimeChoices& c) {
   if (!(c.charge_max_minutes >= 1.0)) {
@@ -420,9 +431,7 @@ bool World::end_one_tick(core::Tick k) {
   }
   const bool all_arrived = next_arrival_ == schedule_.size() && k >= config_.window_ticks - 1;
   bool anyone_left = false;
-  for (const auto& v : vehicles_) {
-    anyone_left = anyone_left || (v.active && v.last.status != core::VehicleStatus::failed_inspection);
-  }
+  for (const auto& v : vehicles_) anyone_left = anyone_left || (v.active && still_in_circuit(v.last));
   if (!over_ && all_arrived && !anyone_left) over_ = true;
   if (!over_ && !config_.drain && k >= config_.window_ticks - 1) over_ = true;
   // A drain that still lets vehicles out is slow, not stuck: only one in which nobody has
