@@ -98,4 +98,46 @@ double stationary_wait_minutes(int bays, double inflow_per_minute, const TaskTim
   return waiting_share / (bays * service_rate - inflow_per_minute) * (1.0 + time.squared_cv) / 2.0;
 }
 
+Stream stream_of(const core::Yard& yard, const std::array<core::StationKind, 4>& order, std::size_t steps) {
+  Stream stream{route_of(yard, order)};
+  for (std::size_t i = 0; i < stream.pools.size(); ++i) {
+    Pool& p = stream.pools[i];
+    p.capacity = yard.capacity_of(order[i]);
+    p.time = task_time(order[i]);
+    p.steps_in = stream.route.steps_in[i];
+    p.ends.assign(steps + 1, 0.0);
+    p.arrivals.assign(steps + 1, 0.0);
+    p.eligible.assign(steps + 1, 0.0);
+  }
+  return stream;
+}
+
+void order_by_need(const core::Yard& yard, Stream& stream) {
+  auto& pools = stream.pools;
+  double upstream_minutes = 0.0;
+  for (std::size_t i = 0; i < pools.size(); ++i) {
+    upstream_minutes += pools[i].steps_in * kStepMinutes;
+    if (stream.route.order[i] == core::StationKind::charging) {
+      const double circuit_minutes = core::seconds_from_ticks(yard.expected_circuit_travel_ticks()) / 60.0 + 110.0;
+      const double old_after = std::max(0.0, circuit_minutes - upstream_minutes) / kStepMinutes;
+      pools[i].by_need.emplace(pools[i].time.pmf, static_cast<std::size_t>(old_after));
+      return;
+    }
+    upstream_minutes += pools[i].time.mean_minutes;
+  }
+}
+
+double drivable_cells(const core::Yard& yard) {
+  int cells = 0;
+  for (int i = 0; i < yard.cell_count(); ++i) cells += yard.drivable(yard.cell(i)) ? 1 : 0;
+  return cells;
+}
+
+void RiskMeter::add(double waiting, double parking, double arrival_rate, double service_rate, double squared_cv) {
+  if (waiting <= 0.5) return;
+  variance += (arrival_rate + service_rate * squared_cv) * kStepMinutes;
+  const double z = (waiting - parking - 0.5) / std::sqrt(variance);
+  risk = std::max(risk, normal_cdf(z));
+}
+
 }  // namespace yard::planner::fluid

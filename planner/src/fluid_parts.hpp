@@ -226,6 +226,27 @@ struct Stream {
   }
 };
 
+/// A stream round `order` with each pool's bays, task time and drive in, and event arrays
+/// for `steps` steps.
+Stream stream_of(const core::Yard& yard, const std::array<core::StationKind, 4>& order, std::size_t steps);
+
+/// Orders the charging pool of `stream` by Eq. 1 (NeedQueue). A vehicle joins it after the
+/// kinds before charging, so it is past the mean circuit time that much later.
+void order_by_need(const core::Yard& yard, Stream& stream);
+
+/// Drivable cells of the yard: the road an isolated vehicle circles on when its stations are
+/// full.
+double drivable_cells(const core::Yard& yard);
+
+/// The Gaussian approximation behind failure_risk: the waiting count's variance grows while
+/// vehicles wait, by arrivals (Poisson) and by the bottleneck's departures (the task time's
+/// squared coefficient of variation), per minute.
+struct RiskMeter {
+  double variance = 0.0;
+  double risk = 0.0;
+  void add(double waiting, double parking, double arrival_rate, double service_rate, double squared_cv);
+};
+
 /// The adaptive policy's bottleneck taken early: its third kind first, then the other two,
 /// then loading.
 inline std::array<core::StationKind, 4> early_order(const std::array<core::StationKind, 4>& order) {

@@ -19,14 +19,9 @@ using fluid::early_order;
 using fluid::kDrained;
 using fluid::kNegligible;
 using fluid::kStepMinutes;
-using fluid::NeedQueue;
-using fluid::normal_cdf;
 using fluid::Pool;
-using fluid::Route;
-using fluid::route_of;
 using fluid::Stream;
 using fluid::task_time;
-using fluid::TaskTime;
 
 /// Where vehicles that take a free bay come from, in the order they get it.
 enum class Source {
@@ -64,12 +59,12 @@ class FluidYard {
         failure_rate_(request.inspection_failure_rate),
         exits_(steps + 1, 0.0) {
     const auto order = core::adaptive_task_order(yard);
-    streams_.push_back(stream_of(yard, order, steps));
+    streams_.push_back(fluid::stream_of(yard, order, steps));
     if (request.policy == core::PolicyKind::adaptive) {
       // The early stream: vehicles that took the bottleneck ahead of their order (design.md).
-      streams_.push_back(stream_of(yard, early_order(order), steps));
+      streams_.push_back(fluid::stream_of(yard, early_order(order), steps));
       // And the vehicles done at the first kind that took it before the second.
-      streams_.push_back(stream_of(yard, fluid::early_after_first_order(order), steps));
+      streams_.push_back(fluid::stream_of(yard, fluid::early_after_first_order(order), steps));
       streams_.back().entry = 1;
       if (order[2] == StationKind::charging) {
         Pool& charging = streams_[0].pools[2];
@@ -79,7 +74,7 @@ class FluidYard {
         return;
       }
     }
-    if (request.policy != core::PolicyKind::isolated) order_charging_by_need(yard);
+    if (request.policy != core::PolicyKind::isolated) fluid::order_by_need(yard, streams_[0]);
   }
 
   /// Advances the fluid by one step; returns the vehicles that left the yard in it.
@@ -116,38 +111,6 @@ class FluidYard {
   double in_yard() const { return admitted_ - exited_ - failed_; }
 
  private:
-  static Stream stream_of(const core::Yard& yard, const std::array<StationKind, 4>& order, std::size_t steps) {
-    Stream stream{route_of(yard, order)};
-    for (std::size_t i = 0; i < stream.pools.size(); ++i) {
-      Pool& p = stream.pools[i];
-      p.capacity = yard.capacity_of(order[i]);
-      p.time = task_time(order[i]);
-      p.steps_in = stream.route.steps_in[i];
-      p.ends.assign(steps + 1, 0.0);
-      p.arrivals.assign(steps + 1, 0.0);
-      p.eligible.assign(steps + 1, 0.0);
-    }
-    return stream;
-  }
-
-  /// The charging pool's queue in Eq. 1's order. A vehicle joins it after the kinds before
-  /// charging, so it is past the mean circuit time that much later.
-  void order_charging_by_need(const core::Yard& yard) {
-    auto& pools = streams_[0].pools;
-    const auto& route = streams_[0].route;
-    double upstream_minutes = 0.0;
-    for (std::size_t i = 0; i < pools.size(); ++i) {
-      upstream_minutes += pools[i].steps_in * kStepMinutes;
-      if (route.order[i] == StationKind::charging) {
-        const double circuit_minutes = core::seconds_from_ticks(yard.expected_circuit_travel_ticks()) / 60.0 + 110.0;
-        const double old_after = std::max(0.0, circuit_minutes - upstream_minutes) / kStepMinutes;
-        pools[i].by_need.emplace(pools[i].time.pmf, static_cast<std::size_t>(old_after));
-        return;
-      }
-      upstream_minutes += pools[i].time.mean_minutes;
-    }
-  }
-
   void finish_tasks(std::size_t n) {
     for (auto& stream : streams_) finish_tasks(n, stream);
   }
@@ -443,26 +406,6 @@ std::size_t step_limit(const PlanRequest& r, double bound_per_hour) {
   return static_cast<std::size_t>(minutes / kStepMinutes) + 1;
 }
 
-/// The Gaussian approximation behind failure_risk: the waiting count's variance grows while
-/// vehicles wait, by arrivals (Poisson) and by the bottleneck's departures (the task time's
-/// squared coefficient of variation), per minute.
-struct RiskMeter {
-  double variance = 0.0;
-  double risk = 0.0;
-  void add(double waiting, double parking, double arrival_rate, double service_rate, double squared_cv) {
-    if (waiting <= 0.5) return;
-    variance += (arrival_rate + service_rate * squared_cv) * kStepMinutes;
-    const double z = (waiting - parking - 0.5) / std::sqrt(variance);
-    risk = std::max(risk, normal_cdf(z));
-  }
-};
-
-double drivable_cells(const core::Yard& yard) {
-  int cells = 0;
-  for (int i = 0; i < yard.cell_count(); ++i) cells += yard.drivable(yard.cell(i)) ? 1 : 0;
-  return cells;
-}
-
 }  // namespace
 
 PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
@@ -481,9 +424,10 @@ PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
   const double parking = yard.capacity_of(StationKind::parking);
   // An isolated vehicle that finds its stations full drives another lap, and the entrance
   // yields to vehicles on the road: its waiting room is parking and the road itself.
-  const double waiting_room = request.policy == core::PolicyKind::isolated ? parking + drivable_cells(yard) : parking;
+  const double waiting_room =
+      request.policy == core::PolicyKind::isolated ? parking + fluid::drivable_cells(yard) : parking;
   const double bottleneck_cv2 = task_time(f.bottleneck).squared_cv;
-  RiskMeter risk;
+  fluid::RiskMeter risk;
   std::array<double, core::kStationKindCount> bay_minutes{};
   double last_exit_minutes = 0.0;
   std::size_t n = 0;
