@@ -1,4 +1,8 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
 
 #include "../support/test_yards.hpp"
 
@@ -111,4 +115,24 @@ TEST_CASE("yard geometry: one-way moves and distances", "[config][yard]") {
   CHECK(yard.distance_to_gate(0, yard.index(yard.entrance())) < core::kUnreachable);
   CHECK(yard.hash() == test::preset("small").hash());
   CHECK(yard.hash() != test::preset("medium").hash());
+}
+
+TEST_CASE("a folder named like a preset does not hide the preset", "[config][yard]") {
+  namespace fs = std::filesystem;
+  const fs::path before = fs::current_path();
+  const fs::path dir = fs::temp_directory_path() / ("yard-resolve-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "small");
+  fs::current_path(dir);
+  std::string resolved;
+  try {
+    resolved = config::resolve_yard_path("small");
+  } catch (...) {
+    fs::current_path(before);
+    fs::remove_all(dir);
+    throw;
+  }
+  fs::current_path(before);
+  fs::remove_all(dir);
+  CHECK(resolved != "small");
+  CHECK(config::load_yard_file(resolved).name() == "small");
 }

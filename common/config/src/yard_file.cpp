@@ -122,7 +122,8 @@ core::Yard load_yard_file(const std::string& path) {
 
 std::string resolve_yard_path(const std::string& name_or_path) {
   namespace fs = std::filesystem;
-  if (fs::exists(name_or_path)) return name_or_path;
+  // A folder named like a preset (say `small/` holding results) is no yard file.
+  if (fs::exists(name_or_path) && !fs::is_directory(name_or_path)) return name_or_path;
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("YARD_PRESET_DIR")) dirs.emplace_back(env);
   dirs.emplace_back(YARD_SOURCE_PRESET_DIR);

@@ -29,7 +29,8 @@ core::YardSpec yard_spec(const core::Yard& yard);
 std::string yard_text(const core::YardSpec& spec);
 
 /// Resolves a yard argument: an existing file path, or a preset name (small, medium, large)
-/// looked up in the preset directories (YARD_PRESET_DIR, the source tree, the install).
+/// looked up in the preset directories (YARD_PRESET_DIR, the source tree, the install). A
+/// directory is never taken for a file, so a folder named like a preset does not hide it.
 std::string resolve_yard_path(const std::string& name_or_path);
 
 }  // namespace yard::config
