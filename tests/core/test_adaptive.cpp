@@ -135,12 +135,14 @@ namespace {
 
 /// Generated yards of seeds 1..count, one-way and two-way alike, each at 1.5 times what its
 /// bottleneck serves in the window (overloaded) and at its bound, over `seeds` seeds.
-void check_generated(std::uint64_t count, std::uint64_t seeds) {
+/// `parking_bays` sets the bays of the parking station (0: drawn).
+void check_generated(std::uint64_t count, std::uint64_t seeds, int parking_bays = 0) {
   for (std::uint64_t g = 1; g <= count; ++g) {
     for (bool one_way : {true, false}) {
       config::GeneratorOptions generator;
       generator.seed = g;
       generator.one_way = one_way;
+      generator.capacity[static_cast<std::size_t>(core::StationKind::parking)] = parking_bays;
       const auto yard = config::generate_yard(generator, "generated-" + std::to_string(g));
       const double window_hours = core::seconds_from_ticks(core::kWindowTicks) / 3600.0;
       const double bound = core::bound_per_hour(yard, core::bottleneck_kind(yard)) * window_hours;
@@ -157,10 +159,12 @@ void check_generated(std::uint64_t count, std::uint64_t seeds) {
 TEST_CASE("adaptive never fails on generated yards, one-way and two-way, at and above their bound",
           "[sim][adaptive][slow]") {
   check_generated(4, 2);
+  check_generated(4, 2, 2);
 }
 
 TEST_CASE("adaptive never fails on many generated yards", "[sim][adaptive][full]") {
   check_generated(50, 4);
+  check_generated(30, 4, 2);
 }
 
 TEST_CASE("adaptive: vehicles that fail inspection find parking while every place is kept", "[sim][adaptive]") {
@@ -171,4 +175,15 @@ TEST_CASE("adaptive: vehicles that fail inspection find parking while every plac
     generator.seed = g;
     check_completes(config::generate_yard(generator, "generated-" + std::to_string(g)), 90, 29);
   }
+}
+
+TEST_CASE("adaptive: a circle of waits through vehicles that failed inspection moves at once", "[sim][adaptive]") {
+  // Generated yard 2, two-way, 2 parking bays, at demand 89, seed 4: two vehicles fail
+  // inspection and wait in both inspection bays for parking, while both parking bays hold
+  // vehicles that made way from charging and wait for inspection.
+  config::GeneratorOptions generator;
+  generator.seed = 2;
+  generator.one_way = false;
+  generator.capacity[static_cast<std::size_t>(core::StationKind::parking)] = 2;
+  check_completes(config::generate_yard(generator, "generated-2"), 89, 4);
 }

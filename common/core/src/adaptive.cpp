@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include "yard/core/assignment.hpp"
 #include "yard/core/bay_schedule.hpp"
@@ -83,6 +84,7 @@ class AdaptivePlanner {
     const std::vector<std::size_t> movers = by_priority(Role::mover);
     claim_places(movers);
     for (std::size_t i : movers) plan_move(i);
+    move_circles_of_waits(movers);
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
       if (roles_[i] == Role::follow || roles_[i] == Role::stale) result_.next[i] = decide_unplanned(i);
     }
@@ -451,6 +453,134 @@ class AdaptivePlanner {
     }
     w.assignment = kNoStation;
     result_.next[i] = advance_vehicle(yard_, s_, w, kOffRoad);
+  }
+
+  /// Vehicles that wait in their places can wait on each other in a circle, each for the kind
+  /// of the next one's place: the one wait against the task order is that of a vehicle that
+  /// failed inspection, which needs parking for good while parking holds vehicles waiting for
+  /// inspection or a kind before it. Such a circle moves at once, each vehicle into the place
+  /// the next one leaves, when every one of them has a path that leaves its place before its
+  /// follower arrives there; otherwise all of them stay.
+  void move_circles_of_waits(const std::vector<std::size_t>& movers) {
+    std::vector<std::size_t> waiting;
+    for (std::size_t i : movers) {
+      const auto& v = vehicles_[i];
+      if (claim_[i] == kNoStation && is_inside(v) && v.station < yard_.stations().size() && next_kind(v)) {
+        waiting.push_back(i);
+      }
+    }
+    if (!kinds_wait_in_circle(waiting)) return;
+    std::vector<bool> moved(vehicles_.size(), false);
+    for (std::size_t start : waiting) {
+      if (moved[start]) continue;
+      const std::vector<std::size_t> circle = circle_of_waits(start, waiting, moved);
+      if (circle.empty() || !move_circle(circle)) continue;
+      for (std::size_t i : circle) moved[i] = true;
+    }
+  }
+
+  [[nodiscard]] StationKind kind_of_place(std::size_t i) const { return yard_.station(vehicles_[i].station).kind; }
+
+  /// Whether the kinds of the places held and the kinds waited for close a circle: a quick
+  /// test over five kinds, so that the search among vehicles runs only when it can succeed.
+  [[nodiscard]] bool kinds_wait_in_circle(const std::vector<std::size_t>& waiting) const {
+    constexpr auto kinds = static_cast<std::size_t>(kStationKindCount);
+    std::array<std::uint8_t, kinds> waits_for{};  // bit per kind waited for, by kind held
+    for (std::size_t i : waiting) {
+      waits_for[static_cast<std::size_t>(kind_of_place(i))] |=
+          static_cast<std::uint8_t>(1U << static_cast<unsigned>(*next_kind(vehicles_[i])));
+    }
+    for (std::size_t from = 0; from < kinds; ++from) {
+      std::uint8_t reached = waits_for[from];
+      for (std::size_t step = 0; step < kinds; ++step) {
+        for (std::size_t k = 0; k < kinds; ++k) {
+          if ((reached >> k) & 1U) reached |= waits_for[k];
+        }
+      }
+      if ((reached >> from) & 1U) return true;
+    }
+    return false;
+  }
+
+  /// The shortest circle of waits through `start` among the vehicles of `waiting` not yet
+  /// moved, `start` first, each vehicle followed by one whose place is of the kind it waits
+  /// for (`start` when it can close the circle, else the first such in `waiting`'s order);
+  /// empty when there is none. Each kind's vehicles join the search once, when a vehicle
+  /// first waits for that kind, so a search costs one pass over `waiting` a kind.
+  [[nodiscard]] std::vector<std::size_t> circle_of_waits(std::size_t start, const std::vector<std::size_t>& waiting,
+                                                         const std::vector<bool>& moved) const {
+    constexpr std::size_t kUnseen = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> came_from(vehicles_.size(), kUnseen);
+    std::array<bool, static_cast<std::size_t>(kStationKindCount)> kind_searched{};
+    std::vector<std::size_t> frontier{start};
+    came_from[start] = start;
+    for (std::size_t head = 0; head < frontier.size(); ++head) {
+      const std::size_t v = frontier[head];
+      const StationKind wanted = *next_kind(vehicles_[v]);
+      if (v != start && wanted == kind_of_place(start)) {
+        std::vector<std::size_t> circle;
+        for (std::size_t at = v; at != start; at = came_from[at]) circle.push_back(at);
+        circle.push_back(start);
+        std::reverse(circle.begin(), circle.end());
+        return circle;
+      }
+      if (std::exchange(kind_searched[static_cast<std::size_t>(wanted)], true)) continue;
+      for (std::size_t u : waiting) {
+        if (moved[u] || came_from[u] != kUnseen || kind_of_place(u) != wanted) continue;
+        came_from[u] = v;
+        frontier.push_back(u);
+      }
+    }
+    return {};
+  }
+
+  /// Plans every vehicle of `circle` into the place of the one after it (the last into the
+  /// first's), trying each vehicle as the first planned; keeps the first set of paths that
+  /// all arrive and leave in time, else puts the reservation table back.
+  bool move_circle(const std::vector<std::size_t>& circle) {
+    const std::size_t n = circle.size();
+    const ReservationTable before = *scratch_.table;
+    std::vector<PathPlan> plans(n);
+    for (std::size_t first = 0; first < n; ++first) {
+      bool reached = true;
+      for (std::size_t step = 0; step < n && reached; ++step) {
+        const std::size_t at = (first + step) % n;
+        const PathQuery q = query_for(vehicles_[circle[at]], vehicles_[circle[(at + 1) % n]].station);
+        plans[at] = scratch_.astar->plan(yard_, q, *scratch_.table);
+        result_.expansions += plans[at].expansions;
+        reached = plans[at].reached;
+        if (reached) SpaceTimeAStar::reserve(q, plans[at], *scratch_.table);
+      }
+      if (reached && each_leaves_before_followed(plans)) {
+        for (std::size_t at = 0; at < n; ++at) {
+          const std::size_t i = circle[at];
+          VehicleState w = vehicles_[i];
+          w.path.clear();
+          w.plan_blocked = false;
+          w.assignment = vehicles_[circle[(at + 1) % n]].station;
+          result_.next[i] = take_plan(i, w, plans[at]);
+        }
+        return true;
+      }
+      *scratch_.table = before;
+    }
+    return false;
+  }
+
+  /// A station admits by the states of the tick before, so each vehicle of a circle must be
+  /// out of its place at least one tick before the one taking it is inside.
+  [[nodiscard]] static bool each_leaves_before_followed(const std::vector<PathPlan>& plans) {
+    const auto first_on_road = [](const PathPlan& p) {
+      return std::find_if(p.cells.begin(), p.cells.end(), [](int c) { return c >= 0; }) - p.cells.begin();
+    };
+    const auto first_inside = [&](const PathPlan& p) {
+      const auto road = p.cells.begin() + first_on_road(p);
+      return std::find_if(road, p.cells.end(), [](int c) { return c < 0; }) - p.cells.begin();
+    };
+    for (std::size_t at = 0; at < plans.size(); ++at) {
+      if (first_on_road(plans[(at + 1) % plans.size()]) >= first_inside(plans[at])) return false;
+    }
+    return true;
   }
 
   VehicleState decide_unplanned(std::size_t i) const {

@@ -3,7 +3,8 @@
 /// with rules that keep a yard running at any demand and its bottleneck busy (docs/design.md,
 /// "The adaptive policy", gives the argument):
 ///  - tasks in one order per yard (charging, inspection and cleaning loosest bound first,
-///    loading last), so that vehicles holding bays can never wait on each other in a circle;
+///    loading last), so that vehicles holding bays wait on each other in a circle only through
+///    a vehicle that failed inspection;
 ///  - the one step against the order: a free bay of the tightest kind (the order's third) may
 ///    be taken early while a parking place is kept for the vehicle to step back to, so that
 ///    the bottleneck starts with the first arrivals; when that kind is charging its bays go to
@@ -15,7 +16,9 @@
 ///    where it is, holding its bay; a vehicle on the road therefore always has somewhere to go;
 ///  - vehicles on the road keep the paths they committed to, which every later plan avoids,
 ///    so that none of them is ever blocked; a done vehicle whose next kind is full moves to
-///    parking when someone waits for its bay.
+///    parking when someone waits for its bay;
+///  - vehicles that wait in their places for each other in a circle move at once, each into
+///    the place the next one leaves, when paths for all of them exist.
 /// plan_adaptive_tick is a pure function of its inputs, like plan_tick.
 
 #include <array>
