@@ -4,6 +4,7 @@ add_library(yard_core STATIC
   src/adaptive.cpp
   src/assignment.cpp
   src/bay_schedule.cpp
+  src/circles_of_waits.cpp
   src/isolated.cpp
   src/motion.cpp
   src/orchestrated.cpp
@@ -11,6 +12,7 @@ add_library(yard_core STATIC
   src/snapshot.cpp
   src/space_time_astar.cpp
   src/station_rules.cpp
+  src/task_order.cpp
   src/yard.cpp
 )
 add_library(yard::core ALIAS yard_core)

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <utility>
 
+#include "circles_of_waits.hpp"
 #include "yard/core/assignment.hpp"
 #include "yard/core/bay_schedule.hpp"
 #include "yard/core/motion.hpp"
@@ -11,29 +11,6 @@
 #include "yard/core/station_rules.hpp"
 
 namespace yard::core {
-
-std::array<StationKind, 4> adaptive_task_order(const Yard& yard) {
-  std::array<StationKind, 3> first{StationKind::charging, StationKind::inspection, StationKind::cleaning};
-  // The loosest kinds come first: the vehicles waiting for the tightest one then wait in the
-  // bays before it and in parking, close to it, and after it only loading is left, so the
-  // yard empties soon after its last bottleneck task. Rates are compared by cross-multiplied
-  // integers, so that no rounding can order two kinds differently on two machines.
-  auto looser = [&](StationKind a, StationKind b) {
-    const auto minutes = [](StationKind k) { return static_cast<long>(mean_service_minutes(k)); };
-    const long rate_a = yard.capacity_of(a) * minutes(b);
-    const long rate_b = yard.capacity_of(b) * minutes(a);
-    return rate_a > rate_b || (rate_a == rate_b && a < b);
-  };
-  std::sort(first.begin(), first.end(), looser);
-  return {first[0], first[1], first[2], StationKind::loading};
-}
-
-std::optional<StationKind> next_task_kind(const std::array<StationKind, 4>& order, TaskMask remaining) {
-  for (StationKind kind : order) {
-    if ((remaining & task_bit(kind)) != 0) return kind;
-  }
-  return std::nullopt;
-}
 
 namespace {
 
@@ -192,30 +169,9 @@ class AdaptivePlanner {
       } else if (roles_[i] == Role::road) {
         table.hold(yard_.index(v.cell), k_ - 1, v.vehicle);
       } else if (roles_[i] == Role::follow) {
-        reserve_committed(v);
+        reserve_committed_path(yard_, v, k_, *scratch_.table);
       }
     }
-  }
-
-  /// Reserves the rest of a committed path: every road cell at its tick, the last road cell
-  /// one tick more when the path leaves the road there (a gate or the exit), and a hold at the
-  /// end of a path that ends on the road.
-  void reserve_committed(const VehicleState& v) {
-    auto& table = *scratch_.table;
-    int last = is_on_road(v) ? yard_.index(v.cell) : -1;
-    if (last >= 0) table.reserve(last, k_ - 1, v.vehicle);
-    Tick t = k_;
-    for (const Cell& c : v.path) {
-      if (c.on_grid()) {
-        last = yard_.index(c);
-        table.reserve(last, t, v.vehicle);
-      } else if (last >= 0) {
-        table.reserve(last, t, v.vehicle);
-        return;
-      }
-      ++t;
-    }
-    if (last >= 0) table.hold(last, t - 1, v.vehicle);
   }
 
   [[nodiscard]] std::vector<std::size_t> by_priority(Role role) {
@@ -455,132 +411,44 @@ class AdaptivePlanner {
     result_.next[i] = advance_vehicle(yard_, s_, w, kOffRoad);
   }
 
-  /// Vehicles that wait in their places can wait on each other in a circle, each for the kind
-  /// of the next one's place: the one wait against the task order is that of a vehicle that
-  /// failed inspection, which needs parking for good while parking holds vehicles waiting for
-  /// inspection or a kind before it. Such a circle moves at once, each vehicle into the place
-  /// the next one leaves, when every one of them has a path that leaves its place before its
-  /// follower arrives there; otherwise all of them stay.
+  /// Rule 6: vehicles that found no place and wait where they are, each for the kind of the
+  /// next one's place, move at once, each into the place the next one leaves
+  /// (circles_of_waits.hpp); places stay counted as they were.
   void move_circles_of_waits(const std::vector<std::size_t>& movers) {
-    std::vector<std::size_t> waiting;
+    std::vector<std::size_t> ids;
+    std::vector<WaitingVehicle> waiting;
     for (std::size_t i : movers) {
       const auto& v = vehicles_[i];
-      if (claim_[i] == kNoStation && is_inside(v) && v.station < yard_.stations().size() && next_kind(v)) {
-        waiting.push_back(i);
+      if (claim_[i] != kNoStation || !is_inside(v) || v.station >= yard_.stations().size()) continue;
+      if (const auto kind = next_kind(v)) {
+        ids.push_back(i);
+        waiting.push_back({yard_.station(v.station).kind, *kind});
       }
     }
-    if (!kinds_wait_in_circle(waiting)) return;
-    std::vector<bool> moved(vehicles_.size(), false);
-    for (std::size_t start : waiting) {
-      if (moved[start]) continue;
-      const std::vector<std::size_t> circle = circle_of_waits(start, waiting, moved);
-      if (circle.empty() || !move_circle(circle)) continue;
-      for (std::size_t i : circle) moved[i] = true;
-    }
+    for_each_circle_of_waits(waiting, [&](const std::vector<std::size_t>& circle) {
+      std::vector<std::size_t> members;
+      std::vector<PathQuery> queries;
+      for (std::size_t at = 0; at < circle.size(); ++at) {
+        members.push_back(ids[circle[at]]);
+        queries.push_back(query_for(vehicles_[members.back()], next_place(ids, circle, at)));
+      }
+      const auto plans = plan_circle(yard_, queries, *scratch_.astar, *scratch_.table, result_.expansions);
+      if (!plans) return false;
+      for (std::size_t at = 0; at < circle.size(); ++at) {
+        VehicleState w = vehicles_[members[at]];
+        w.path.clear();
+        w.plan_blocked = false;
+        w.assignment = next_place(ids, circle, at);
+        result_.next[members[at]] = take_plan(members[at], w, (*plans)[at]);
+      }
+      return true;
+    });
   }
 
-  [[nodiscard]] StationKind kind_of_place(std::size_t i) const { return yard_.station(vehicles_[i].station).kind; }
-
-  /// Whether the kinds of the places held and the kinds waited for close a circle: a quick
-  /// test over five kinds, so that the search among vehicles runs only when it can succeed.
-  [[nodiscard]] bool kinds_wait_in_circle(const std::vector<std::size_t>& waiting) const {
-    constexpr auto kinds = static_cast<std::size_t>(kStationKindCount);
-    std::array<std::uint8_t, kinds> waits_for{};  // bit per kind waited for, by kind held
-    for (std::size_t i : waiting) {
-      waits_for[static_cast<std::size_t>(kind_of_place(i))] |=
-          static_cast<std::uint8_t>(1U << static_cast<unsigned>(*next_kind(vehicles_[i])));
-    }
-    for (std::size_t from = 0; from < kinds; ++from) {
-      std::uint8_t reached = waits_for[from];
-      for (std::size_t step = 0; step < kinds; ++step) {
-        for (std::size_t k = 0; k < kinds; ++k) {
-          if ((reached >> k) & 1U) reached |= waits_for[k];
-        }
-      }
-      if ((reached >> from) & 1U) return true;
-    }
-    return false;
-  }
-
-  /// The shortest circle of waits through `start` among the vehicles of `waiting` not yet
-  /// moved, `start` first, each vehicle followed by one whose place is of the kind it waits
-  /// for (`start` when it can close the circle, else the first such in `waiting`'s order);
-  /// empty when there is none. Each kind's vehicles join the search once, when a vehicle
-  /// first waits for that kind, so a search costs one pass over `waiting` a kind.
-  [[nodiscard]] std::vector<std::size_t> circle_of_waits(std::size_t start, const std::vector<std::size_t>& waiting,
-                                                         const std::vector<bool>& moved) const {
-    constexpr std::size_t kUnseen = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> came_from(vehicles_.size(), kUnseen);
-    std::array<bool, static_cast<std::size_t>(kStationKindCount)> kind_searched{};
-    std::vector<std::size_t> frontier{start};
-    came_from[start] = start;
-    for (std::size_t head = 0; head < frontier.size(); ++head) {
-      const std::size_t v = frontier[head];
-      const StationKind wanted = *next_kind(vehicles_[v]);
-      if (v != start && wanted == kind_of_place(start)) {
-        std::vector<std::size_t> circle;
-        for (std::size_t at = v; at != start; at = came_from[at]) circle.push_back(at);
-        circle.push_back(start);
-        std::reverse(circle.begin(), circle.end());
-        return circle;
-      }
-      if (std::exchange(kind_searched[static_cast<std::size_t>(wanted)], true)) continue;
-      for (std::size_t u : waiting) {
-        if (moved[u] || came_from[u] != kUnseen || kind_of_place(u) != wanted) continue;
-        came_from[u] = v;
-        frontier.push_back(u);
-      }
-    }
-    return {};
-  }
-
-  /// Plans every vehicle of `circle` into the place of the one after it (the last into the
-  /// first's), trying each vehicle as the first planned; keeps the first set of paths that
-  /// all arrive and leave in time, else puts the reservation table back.
-  bool move_circle(const std::vector<std::size_t>& circle) {
-    const std::size_t n = circle.size();
-    const ReservationTable before = *scratch_.table;
-    std::vector<PathPlan> plans(n);
-    for (std::size_t first = 0; first < n; ++first) {
-      bool reached = true;
-      for (std::size_t step = 0; step < n && reached; ++step) {
-        const std::size_t at = (first + step) % n;
-        const PathQuery q = query_for(vehicles_[circle[at]], vehicles_[circle[(at + 1) % n]].station);
-        plans[at] = scratch_.astar->plan(yard_, q, *scratch_.table);
-        result_.expansions += plans[at].expansions;
-        reached = plans[at].reached;
-        if (reached) SpaceTimeAStar::reserve(q, plans[at], *scratch_.table);
-      }
-      if (reached && each_leaves_before_followed(plans)) {
-        for (std::size_t at = 0; at < n; ++at) {
-          const std::size_t i = circle[at];
-          VehicleState w = vehicles_[i];
-          w.path.clear();
-          w.plan_blocked = false;
-          w.assignment = vehicles_[circle[(at + 1) % n]].station;
-          result_.next[i] = take_plan(i, w, plans[at]);
-        }
-        return true;
-      }
-      *scratch_.table = before;
-    }
-    return false;
-  }
-
-  /// A station admits by the states of the tick before, so each vehicle of a circle must be
-  /// out of its place at least one tick before the one taking it is inside.
-  [[nodiscard]] static bool each_leaves_before_followed(const std::vector<PathPlan>& plans) {
-    const auto first_on_road = [](const PathPlan& p) {
-      return std::find_if(p.cells.begin(), p.cells.end(), [](int c) { return c >= 0; }) - p.cells.begin();
-    };
-    const auto first_inside = [&](const PathPlan& p) {
-      const auto road = p.cells.begin() + first_on_road(p);
-      return std::find_if(road, p.cells.end(), [](int c) { return c < 0; }) - p.cells.begin();
-    };
-    for (std::size_t at = 0; at < plans.size(); ++at) {
-      if (first_on_road(plans[(at + 1) % plans.size()]) >= first_inside(plans[at])) return false;
-    }
-    return true;
+  /// The place of the vehicle after the one at `at` of `circle` (the first after the last).
+  [[nodiscard]] StationId next_place(const std::vector<std::size_t>& ids, const std::vector<std::size_t>& circle,
+                                     std::size_t at) const {
+    return vehicles_[ids[circle[(at + 1) % circle.size()]]].station;
   }
 
   VehicleState decide_unplanned(std::size_t i) const {

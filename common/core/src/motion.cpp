@@ -101,4 +101,21 @@ VehicleState take_planned_path(const Yard& yard, const Snapshot& s, const Vehicl
   return out;
 }
 
+void reserve_committed_path(const Yard& yard, const VehicleState& vehicle, Tick tick, ReservationTable& table) {
+  int last = is_on_road(vehicle) ? yard.index(vehicle.cell) : -1;
+  if (last >= 0) table.reserve(last, tick - 1, vehicle.vehicle);
+  Tick t = tick;
+  for (const Cell& c : vehicle.path) {
+    if (c.on_grid()) {
+      last = yard.index(c);
+      table.reserve(last, t, vehicle.vehicle);
+    } else if (last >= 0) {
+      table.reserve(last, t, vehicle.vehicle);
+      return;
+    }
+    ++t;
+  }
+  if (last >= 0) table.hold(last, t - 1, vehicle.vehicle);
+}
+
 }  // namespace yard::core

@@ -31,6 +31,12 @@ VehicleState take_planned_path(const Yard& yard, const Snapshot& snapshot, const
 /// gate, and withdraws the request otherwise; `request_since` records when it was first made.
 void update_entry_request(const Yard& yard, VehicleState& vehicle, Tick tick);
 
+/// Reserves in `table` the rest of `vehicle`'s committed path as planned for tick `tick` on:
+/// its road cell at tick-1, every road cell at its tick, the last road cell one tick more when
+/// the path leaves the road there (a gate or the exit), and a hold at the end of a path that
+/// ends on the road.
+void reserve_committed_path(const Yard& yard, const VehicleState& vehicle, Tick tick, ReservationTable& table);
+
 /// True when `vehicle` is at its station's gate and listed as admitted: it enters this tick.
 bool entering_now(const Snapshot& snapshot, const VehicleState& vehicle);
 
