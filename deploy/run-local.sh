@@ -11,10 +11,10 @@
 #                       [--faults-of yardsim|stations|host-I "..."] [--per-vehicle N]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --per-vehicle N gives each of vehicles 0..N-1 a yard-agent process of its own (yard-agent
-# --vehicle V, as on vehicle computers; identity vehicle-V when secured) and the --hosts K
-# hosts (default 1; 0 when N covers every arrival, or the run waits for a claim on the rest)
-# the ids from N on between them; every process is a DDS participant, and discovery
-# grows with the square of them.
+# --vehicle V, as on vehicle computers), started YARD_JOIN_LEAD ticks (default 40) before
+# its arrival and ending two ticks after it left (yardsim run --open-roster), so that as many
+# run at once as vehicles are in the yard; the --hosts K hosts (default 0 when N covers every
+# arrival, else 1) serve the ids from N on between them. Every process is a DDS participant.
 # --faults passes fault-injection options (yardsim run --help) to every process; --faults-of
 # NAME passes more to one process alone (repeatable), e.g. --faults-of host-1 "--stall-states-at 40".
 # --pace F paces ticks at F x real time; --slow "SHARE MS" makes agent host 0 stall MS ms after
@@ -86,9 +86,18 @@ if ((hosts == 0 && per_vehicle == 0)); then
   echo "run-local: --hosts 0 leaves the vehicles nobody to serve; give --per-vehicle N for every arrival" >&2
   exit 2
 fi
+arrivals=()  # with --per-vehicle: "VEHICLE TICK" of each arrival, in order
 if ((per_vehicle > 0)); then
-  [ -z "$hosts_given" ] && hosts=1
+  mapfile -t arrivals < <("$bin/yardsim/yardsim" run --yard "$yard" --demand "$demand" --seed "$seed" \
+    "${window[@]}" --print-arrivals)
+  if [ -z "$hosts_given" ]; then ((per_vehicle >= ${#arrivals[@]})) && hosts=0 || hosts=1; fi
   patience=(--join-timeout 600 --idle-timeout 600)
+  lead=${YARD_JOIN_LEAD:-40}
+  [[ $lead =~ ^[0-9]+$ ]] || { echo "run-local: YARD_JOIN_LEAD is a number of ticks" >&2; exit 2; }
+fi
+if ((hosts == 0 && per_vehicle < ${#arrivals[@]})); then
+  echo "run-local: --hosts 0 leaves vehicles ${per_vehicle}-$((${#arrivals[@]} - 1)) nobody to serve" >&2
+  exit 2
 fi
 if ((per_vehicle > 0)) && [ -n "${YARD_DDS_SECURITY:-}" ]; then
   echo "run-local: --per-vehicle with --security needs identities vehicle-0 ... (make-pki.sh makes host-I only)" >&2
@@ -124,6 +133,26 @@ profile_of() {
 # docs/vendor-issues.md); starting one process every 0.5 s makes that rarer.
 stagger() { if [ -n "${YARD_DDS_SECURITY:-}" ] && [ "$vendor" = fastdds ]; then sleep 0.5; fi; }
 own_faults() { read -r -a own <<<"${faults_of[$1]:-}"; }  # NAME: its --faults-of options in own
+# While yardsim runs, starts the agent of each vehicle below --per-vehicle once the tick about
+# to open (yardsim --progress) is within $lead ticks of its arrival; yardsim waits for a late
+# one, so the lead only saves waiting. Each agent ends by itself after its vehicle left.
+launch_vehicles() {
+  local next=0 now vehicle tick
+  while kill -0 "$world" 2>/dev/null; do
+    { read -r now <"$logs/progress"; } 2>/dev/null || now=0
+    while ((next < ${#arrivals[@]})); do
+      read -r vehicle tick <<<"${arrivals[next]}"
+      ((vehicle >= per_vehicle)) && { next=$((next + 1)); continue; }
+      ((tick <= now + lead)) || break
+      "$bin/agent/yard-agent" --yard "$yard" --vehicle "$vehicle" --policy "$policy" --seed "$seed" \
+        --transport "$(vendor_of 0)" --profile "$(profile_of "$(vendor_of 0)")" --domain "$domain" "${faults[@]}" \
+        "${patience[@]}" >"$logs/vehicle-$vehicle.log" 2>&1 &
+      pids+=($!)
+      next=$((next + 1))
+    done
+    sleep 0.05
+  done
+}
 v=$(vendor_of 0)
 own_faults stations
 "$bin/station/yard-station" --yard "$yard" --all --transport "$v" --profile "$(profile_of "$v")" --domain "$domain" "${faults[@]}" \
@@ -138,12 +167,6 @@ serves() {
   local chunk=$(( (1000000 + hosts - 1) / hosts ))
   echo "--host-range $((per_vehicle + $1 * chunk))-$((per_vehicle + ($1 + 1) * chunk - 1))"
 }
-for ((i = 0; i < per_vehicle; i++)); do
-  "$bin/agent/yard-agent" --yard "$yard" --vehicle "$i" --policy "$policy" --seed "$seed" --transport "$(vendor_of 0)" \
-    --profile "$(profile_of "$(vendor_of 0)")" --domain "$domain" "${faults[@]}" "${patience[@]}" \
-    >"$logs/vehicle-$i.log" 2>&1 &
-  pids+=($!)
-done
 for ((i = 0; i < hosts; i++)); do
   v=$(vendor_of "$i")
   late=()
@@ -157,16 +180,25 @@ for ((i = 0; i < hosts; i++)); do
 done
 v=$(vendor_of 0)
 args=(run --yard "$yard" --demand "$demand" --policy "$policy" --seed "$seed" --transport "$v"
-      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + per_vehicle + 1))
+      --profile "$(profile_of "$v")" --domain "$domain" --external $((hosts + 1))
       --tick-timeout "${YARD_TICK_TIMEOUT:-30}" "${faults[@]}" "${drain[@]}" "${window[@]}" "${model[@]}")
 own_faults yardsim
 args+=("${own[@]}")
 [ -n "$trace" ] && args+=(--trace "$trace")
 [ -n "$json" ] && args+=("$json")
 [ -n "$pace" ] && args+=(--pace "$pace" --stop-after "${YARD_STOP_AFTER:-5}")
-((per_vehicle > 0)) && args+=(--start-timeout 600)
+((per_vehicle > 0)) && args+=(--start-timeout 600 --open-roster --progress "$logs/progress")
 status=0
-"$bin/yardsim/yardsim" "${args[@]}" 2>"$logs/yardsim.log" || status=$?
+if ((per_vehicle == 0)); then
+  "$bin/yardsim/yardsim" "${args[@]}" 2>"$logs/yardsim.log" || status=$?
+else
+  "$bin/yardsim/yardsim" "${args[@]}" >"$logs/yardsim.out" 2>"$logs/yardsim.log" &
+  world=$!
+  pids+=("$world")
+  launch_vehicles
+  wait "$world" || status=$?
+  cat "$logs/yardsim.out"
+fi
 if ((status != 0)); then
   echo "run-local: yardsim failed (exit $status); logs in $logs:" >&2
   tail -n 5 "$logs"/*.log >&2

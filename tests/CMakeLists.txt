@@ -200,7 +200,7 @@ if(YARD_WITH_CYCLONEDDS AND YARD_WITH_FASTDDS)
   add_test(NAME "processes: per-vehicle"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transport/netns-run.sh ${CMAKE_CURRENT_SOURCE_DIR}/transport/processes.sh
                    per-vehicle ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties("processes: per-vehicle" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes;full")
+  set_tests_properties("processes: per-vehicle" PROPERTIES ENVIRONMENT "${vendor_asan}" TIMEOUT 600 LABELS "transport;processes")
   # Fast DDS repairs a lost datagram only after a heartbeat, so it takes minutes where Cyclone
   # takes seconds (deploy/dds/fastdds-lossy.xml): in the full set.
   add_test(NAME "processes: lossy-fastdds"

@@ -122,6 +122,9 @@ bool VehicleHost::step(core::Tick k) {
     // is under way (this host restarted): its events may have gone out before this host
     // matched, so the first whole tick is the next one.
     start_ = *first == 0 ? 0 : *first + 1;
+    // With an open roster yardsim opens the tick of an arrival only once its vehicle's host has
+    // decided the tick before: the ticks a newcomer skipped count as decided.
+    if (*start_ > 0 && inbox_.run().open_roster) presence_->decided(*first, inbox_.run().run_id);
     if (k < *start_) return true;
   }
   if (!inbox_.ready_for(k, yard_.stations().size())) {
@@ -131,6 +134,14 @@ bool VehicleHost::step(core::Tick k) {
     if (k == *start_ && k > 0 && inbox_.tick(k + 1)) {
       inbox_.forget_before(k);
       start_ = k + 1;
+      return true;
+    }
+    // Nobody waits for an open-roster host without a vehicle in the yard, and a newcomer's
+    // first Ticks may have gone out before it matched: it skips what the run has left behind.
+    // Its own vehicle's arrival is not among those ticks, since yardsim opens that one only
+    // once this host has decided the tick before.
+    if (inbox_.run().open_roster && agents_.empty() && inbox_.newest_tick().value_or(k) > k) {
+      inbox_.forget_before(k);
       return true;
     }
     report_waiting(k);
@@ -144,9 +155,12 @@ bool VehicleHost::step(core::Tick k) {
   const core::Snapshot snapshot = inbox_.snapshot(yard_, k);
   // Taking over mid-run, this host's view may differ from everyone else's in the vehicles it
   // recovers; it moves nothing for that one tick, which is always safe (a new arrival stays
-  // outside, a recovered vehicle is stale and held anyway).
-  const bool taking_over = k == *start_ && k > 0;
-  if (*start_ > 0) take_over(snapshot, taking_over);
+  // outside, a recovered vehicle is stale and held anyway). A newcomer to an open roster
+  // (lockstep, so nobody is stale) recovers nothing and sees what everyone sees.
+  const bool first_tick = k == *start_ && k > 0;
+  const std::size_t recovered_before = recovered_;
+  if (*start_ > 0) take_over(snapshot, first_tick);
+  const bool taking_over = first_tick && (!inbox_.run().open_roster || recovered_ > recovered_before);
   for (const auto& a : snapshot.arrivals) {
     if (!serves(a.vehicle)) continue;
     if (taking_over)
@@ -181,6 +195,7 @@ bool VehicleHost::step(core::Tick k) {
     if (!agent.exited()) continue;
     last_exited_ = agent.state();
     leaving_.emplace_back(k, id);
+    last_exit_tick_ = k;
   }
   std::erase_if(agents_, [](const auto& entry) { return entry.second.exited(); });
   // Soon after it left, nobody needs a vehicle's last states any more: every peer decided the
@@ -193,7 +208,16 @@ bool VehicleHost::step(core::Tick k) {
   }
   inbox_.forget_before(k);
   presence_->decided(k, inbox_.run().run_id);  // the states leave with it, one batch sample (Bus::flush)
+  if (inbox_.run().open_roster && every_vehicle_left(k)) finished_ = true;
   return true;
+}
+
+bool VehicleHost::every_vehicle_left(core::Tick k) const {
+  if (!agents_.empty()) return false;
+  const core::VehicleId capacity = inbox_.run().vehicle_capacity;
+  const std::uint64_t ids = config_.first >= capacity ? 0 : std::min(config_.last, capacity - 1) - config_.first + 1;
+  // Everyone decided the tick after the last exit from its state once Tick exit+2 opened.
+  return served_.size() >= ids && k >= last_exit_tick_ + 2;
 }
 
 void VehicleHost::resend() {

@@ -39,6 +39,7 @@ core::RunConfig sample_run_config() {
   c.paced = true;
   c.policy_hash = 0x5a5a0f0f3c3cc3c3ULL;
   c.model = core::Model::paper;
+  c.open_roster = true;
   return c;
 }
 

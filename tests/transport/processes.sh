@@ -312,11 +312,23 @@ PY
     "$src/deploy/run-local.sh" "${scenario[@]}" --per-vehicle "$arrivals" --hosts 0 --trace "$dir/dds.jsonl" --json \
       --logs "$dir/logs" >"$dir/summary.json"
     cmp "$dir/dds.jsonl" "$dir/in.jsonl"
-    # Each vehicle's own process served it, and no other.
+    grep -q "\"hosts_joined\":$((arrivals + 1))," "$dir/summary.json" || { cat "$dir/summary.json"; exit 1; }
+    # Each vehicle's own process served it, and no other, and ended by itself once it had left;
+    # the first had ended before the last started (processes come and go with their vehicles).
     for ((v = 0; v < arrivals; v++)); do
       grep -q "serving vehicles $v-$v\$" "$dir/logs/vehicle-$v.log"
+      grep -q "run over" "$dir/logs/vehicle-$v.log" || { echo "vehicle $v's agent did not end by itself" >&2; exit 1; }
     done
+    first_end=$(grep "run over" "$dir/logs/vehicle-0.log" | cut -c2-24)
+    last_start=$(head -n 1 "$dir/logs/vehicle-$((arrivals - 1)).log" | cut -c2-24)
+    [[ $first_end < $last_start ]] || { echo "vehicle 0 ended at $first_end, after the last began ($last_start)" >&2; exit 1; }
     echo "$arrivals vehicles, each in a yard-agent of its own, over cyclonedds: identical ($(wc -l <"$dir/dds.jsonl") lines)"
+    # Some vehicles with processes of their own, the rest on one host.
+    "$src/deploy/run-local.sh" "${scenario[@]}" --per-vehicle 6 --hosts 1 --trace "$dir/mixed.jsonl" --json \
+      --logs "$dir/logs-mixed" >"$dir/mixed.json"
+    cmp "$dir/mixed.jsonl" "$dir/in.jsonl"
+    grep -q '"hosts_joined":8,' "$dir/mixed.json" || { cat "$dir/mixed.json"; exit 1; }
+    echo "6 vehicles in processes of their own, the other $((arrivals - 6)) on one host: identical"
     ;;
   mismatch)
     "$build/yardsim/yardsim" run --yard small --demand 60 --seed 1 --transport cyclonedds \

@@ -134,6 +134,46 @@ TEST_CASE("the run starts only once every vehicle id is claimed, and a later cla
   CHECK(p.inbox.rejections()[transport::Rejection::conflicting_claim] == 1);
 }
 
+TEST_CASE("with an open roster the run starts without vehicle claims, and a newcomer claims a free id",
+          "[transport][lockstep]") {
+  Participants p;
+  auto newcomer = p.network->join();
+  auto intruder = p.network->join();
+  core::RunConfig run = run_of(p.yard, 5);
+  run.open_roster = true;
+  p.world->publish(run);
+  p.world->publish(tick_with(0, 0, 5));
+  p.host->publish(claim("vehicles 5-9", 5, 9));
+  p.inbox.poll();
+  CHECK(p.inbox.ready_for(0, 0));
+  CHECK_THAT(p.inbox.missing_for(0, 3), Catch::Contains("a stations host"));
+  CHECK_THAT(p.inbox.missing_for(0, 3), !Catch::Contains("vehicles"));
+  newcomer->publish(claim("vehicles 3-3", 3, 3));  // joins the live run: id 3 is free
+  intruder->publish(claim("vehicles 4-6", 4, 6));  // 5 and 6 are held
+  p.inbox.poll();
+  CHECK(p.inbox.rejections()[transport::Rejection::conflicting_claim] == 1);
+  CHECK(p.inbox.rejections().total() == 1);
+}
+
+TEST_CASE("with an open roster a newcomer takes states of ticks it has not seen opened", "[transport][lockstep]") {
+  Participants p;
+  core::RunConfig run = run_of(p.yard, 5);
+  run.open_roster = true;
+  p.world->publish(run);
+  p.host->publish(claim("vehicles 0-9", 0, 9));
+  p.world->publish(tick_with(40, 0, 5));  // the first Tick it hears, resent while others went on
+  p.inbox.poll();
+  core::VehicleState later;
+  later.vehicle = 2;
+  later.tick = 43;  // from the writer's history, before Ticks 41-43 reach it
+  later.run_id = 5;
+  later.entry_tick = later.status_since = later.request_since = 40;
+  p.host->publish(later);
+  p.inbox.poll();
+  CHECK(p.inbox.rejections()[transport::Rejection::from_the_future] == 0);
+  CHECK(p.inbox.vehicle_state_count(43) == 1);
+}
+
 namespace {
 
 /// A participant whose matches the test sets, counting its rejoins; it sends and hears nothing.

@@ -77,6 +77,9 @@ struct RunArgs {
   std::string profile;
   std::string security;
   int external = 0;
+  bool open_roster = false;
+  std::string progress;
+  bool print_arrivals = false;
   int start_timeout_s = 60;
   int tick_timeout_s = 30;
   double pace = 0.0;
@@ -121,7 +124,14 @@ void add_run_command(CLI::App& app, RunArgs& a) {
                   "stations and vehicle agents are this many other processes (yard-station, yard-agent); "
                   "0 runs them in this process")
       ->check(CLI::Range(0, 1000));
-  run->add_option("--start-timeout", a.start_timeout_s, "seconds for every participant to join")
+  run->add_flag("--open-roster", a.open_roster,
+                "vehicle agents join during the run, each before its vehicle arrives, and leave after it "
+                "(one yard-agent --vehicle V each); --external counts the processes there from the start");
+  run->add_option("--progress", a.progress, "write the tick about to open to this file as the run goes");
+  run->add_flag("--print-arrivals", a.print_arrivals,
+                "print the run's arrivals (vehicle id and tick, one a line) and exit without running");
+  run->add_option("--start-timeout", a.start_timeout_s,
+                  "seconds for every participant to join (open roster: for each arrival's host too)")
       ->check(CLI::PositiveNumber);
   run->add_option("--pace", a.pace, "pace ticks at this many times real time (1 = 2.236 s a tick); 0 = unpaced")
       ->check(CLI::Range(0.0, 1e6));
@@ -173,6 +183,8 @@ yard::sim::RunOptions run_options(RunArgs& a) {
   }
   options.security = a.security;
   options.external_participants = a.external;
+  options.world.open_roster = a.open_roster;
+  options.progress_path = a.progress;
   options.start_timeout = std::chrono::seconds(a.start_timeout_s);
   options.tick_timeout = std::chrono::seconds(a.tick_timeout_s);
   options.pace = a.pace;
@@ -188,6 +200,12 @@ yard::sim::RunOptions run_options(RunArgs& a) {
 /// Runs the scenario; the trace appears under its name only once complete.
 int run_command(RunArgs& a) {
   yard::sim::RunOptions options = run_options(a);
+  if (a.print_arrivals) {
+    for (const auto& arrival : yard::sim::arrival_schedule(options.world)) {
+      std::cout << arrival.vehicle << " " << arrival.tick << "\n";
+    }
+    return 0;
+  }
   const auto yard = yard::config::load_yard_file(yard::config::resolve_yard_path(a.yard));
   std::ofstream trace;
   const std::string partial = a.trace_path + ".partial";

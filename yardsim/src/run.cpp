@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -41,9 +43,16 @@ void pace_tick(double pace, Clock::time_point start, core::Tick k) {
 WorldConfig world_config(const RunOptions& options) {
   WorldConfig config = options.world;
   config.policy_hash = core::parameters_hash(options.orchestrated);
-  if (options.external_participants == 0) return config;
+  if (options.external_participants == 0) {
+    if (config.open_roster)
+      throw std::invalid_argument("an open roster needs the hosts in other processes (--external)");
+    return config;
+  }
   config.participants = static_cast<std::uint32_t>(options.external_participants);
   config.paced = options.pace > 0.0;
+  if (config.open_roster && config.paced) {
+    throw std::invalid_argument("an open roster runs in lockstep: vehicle hosts joining a paced run find it moved on");
+  }
   if (config.paced) {
     const double tick_ms = static_cast<double>(core::kTickMilliseconds) / options.pace;
     const double stop_ms = std::chrono::duration<double, std::milli>(options.stop_after).count();
@@ -67,6 +76,8 @@ class RunLoop {
     core::Tick k = 0;
     for (;; ++k) {
       pace_tick(options_.pace, started_, k);
+      report_progress(k, false);
+      await_arrival_hosts(k);
       const std::optional<bool> over = run_tick(k);
       if (over && *over) break;
     }
@@ -75,6 +86,11 @@ class RunLoop {
     RunSummary summary = world_.summary();
     summary.stalled_ticks = stalled_ticks_;
     peers_.add_to(summary);
+    if (world_.open_roster()) {
+      summary.open_roster = true;
+      summary.hosts_joined = static_cast<std::uint32_t>(world_.hosts_known());
+      summary.roster_wait_s = std::chrono::duration<double>(roster_wait_).count();
+    }
     if (peers_.measures_ticks()) {
       summary.join_s = std::chrono::duration<double>(started_ - joining).count();
       tick_percentiles(std::move(tick_micros_), summary);
@@ -133,6 +149,47 @@ class RunLoop {
     }
   }
 
+  /// Open roster: tick k opens once a host serves each of its arrivals. Meanwhile the last
+  /// Tick goes out again and again, since a host that joined after it went out (events are
+  /// volatile) sees no Tick otherwise, and learns the run's present from the first it sees.
+  void await_arrival_hosts(core::Tick k) {
+    std::string missing = world_.unserved_arrivals(k);
+    if (missing.empty()) return;
+    report_progress(k, true);
+    const auto since = Clock::now();
+    auto resent_at = since;
+    while (!missing.empty()) {
+      if (Clock::now() - since > options_.start_timeout) {
+        throw std::runtime_error(
+            "no host served vehicle(s) " + missing + " arriving at tick " + std::to_string(k) + " within " +
+            seconds(options_.start_timeout) +
+            " (is a yard-agent for each started before its arrival?); hosts: " + world_.participants());
+      }
+      if (Clock::now() - resent_at >= kRosterResendAfter) {
+        resent_at = Clock::now();
+        if (k > 0) world_.resend();
+      }
+      peers_.wait(std::chrono::milliseconds(1));
+      missing = world_.unserved_arrivals(k);
+    }
+    roster_wait_ += Clock::now() - since;
+  }
+
+  /// Writes the tick about to open to RunOptions::progress_path, at most every 50 ms unless
+  /// `now`; the file is replaced whole, so a reader never sees half a number.
+  void report_progress(core::Tick k, bool now) {
+    if (options_.progress_path.empty()) return;
+    if (!now && Clock::now() - progress_at_ < std::chrono::milliseconds(50)) return;
+    progress_at_ = Clock::now();
+    const std::string partial = options_.progress_path + ".partial";
+    {
+      std::ofstream out(partial, std::ios::trunc);
+      out << k << "\n";
+      if (!out) throw std::runtime_error("cannot write progress file " + partial);
+    }
+    std::filesystem::rename(partial, options_.progress_path);
+  }
+
   /// Every peer should see the end, or it would wait for a tick that never comes; a lost
   /// final Tick is sent again. A peer that already left does not hold the result back.
   void see_the_end(core::Tick k) {
@@ -156,10 +213,13 @@ class RunLoop {
     }
   }
 
+  static constexpr std::chrono::milliseconds kRosterResendAfter{100};
   World& world_;
   RunPeers& peers_;
   const RunOptions& options_;
   const bool paced_;
+  Clock::duration roster_wait_{};
+  Clock::time_point progress_at_;
   Clock::time_point started_;
   std::vector<double> tick_micros_;
   std::uint64_t stalled_ticks_ = 0;

@@ -72,6 +72,10 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
                    {"delayed", s.faults.delayed}};
   }
   j["join_s"] = s.join_s;
+  if (s.open_roster) {
+    j["hosts_joined"] = s.hosts_joined;
+    j["roster_wait_s"] = s.roster_wait_s;
+  }
   j["tick_p50_ms"] = s.tick_p50_ms;
   j["tick_p99_ms"] = s.tick_p99_ms;
   j["state_bytes_per_vehicle_tick"] = s.state_bytes_per_vehicle_tick;
@@ -109,6 +113,10 @@ void print_text(std::ostream& out, const RunSummary& s) {
     out << ", never full\n";
   if (s.tick_p50_ms > 0.0) {
     out << "  joined              every participant matched after " << s.join_s << " s\n";
+    if (s.open_roster) {
+      out << "  open roster         " << s.hosts_joined << " hosts in all; " << s.roster_wait_s
+          << " s waited for the host of an arriving vehicle\n";
+    }
     out << "  lockstep tick       p50 " << s.tick_p50_ms << " ms, p99 " << s.tick_p99_ms << " ms; "
         << s.state_bytes_per_vehicle_tick << " bytes of VehicleState per vehicle and tick; " << s.stalled_ticks
         << " stalled tick(s) recovered by sending again\n";

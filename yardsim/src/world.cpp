@@ -99,6 +99,7 @@ core::RunConfig World::run_config() const {
   c.paced = config_.paced;
   c.policy_hash = config_.policy_hash;
   c.model = config_.model;
+  c.open_roster = config_.open_roster;
   return c;
 }
 
@@ -108,6 +109,9 @@ void World::start() {
 }
 
 void World::begin_tick(core::Tick k) {
+  if (k == 0) {
+    for (const auto& [name, host] : inbox_.hosts()) founding_hosts_.push_back(name);
+  }
   sent_ = SentEvents{};
   core::TickMessage& tick = sent_.tick;
   tick.tick = k;
@@ -214,8 +218,9 @@ bool World::all_finished() {
   inbox_.poll_hosts();
   summary_.rejected = inbox_.rejections();
   const auto& hosts = inbox_.hosts();
-  return std::all_of(hosts.begin(), hosts.end(),
-                     [this](const auto& entry) { return entry.second.tick >= sent_.tick.tick; });
+  return std::all_of(hosts.begin(), hosts.end(), [this](const auto& entry) {
+    return entry.second.tick >= sent_.tick.tick || host_gone(entry.second);
+  });
 }
 
 void World::start_task(core::Tick k, const core::VehicleState& state, Vehicle& record) {
@@ -338,8 +343,10 @@ std::optional<bool> World::try_end_tick(core::Tick k) {
 bool World::complete(core::Tick t) const {
   if (!config_.paced) {
     // Every host must have decided tick t, those without vehicles yet included, or a host
-    // that falls behind would miss samples that history no longer holds.
-    if (inbox_.hosts_done(t) < config_.participants) return false;
+    // that falls behind would miss samples that history no longer holds. With an open roster,
+    // every host there from the start: a newcomer skips what it missed until its vehicle comes.
+    if (!config_.open_roster && inbox_.hosts_done(t) < config_.participants) return false;
+    if (config_.open_roster && !founding_hosts_done(t)) return false;
   }
   const auto it = received_.find(t);
   for (std::size_t id = 0; id < vehicles_.size(); ++id) {

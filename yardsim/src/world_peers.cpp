@@ -27,6 +27,13 @@ bool World::all_joined() {
   summary_.rejected = inbox_.rejections();
   const auto& hosts = inbox_.hosts();
   if (hosts.size() < config_.participants) return false;
+  // With an open roster a vehicle's agent may be among the first to announce itself, and any
+  // vehicle host can join later; the stations cannot, since every vehicle plans with them.
+  if (config_.open_roster && std::none_of(hosts.begin(), hosts.end(), [](const auto& entry) {
+        return entry.second.role == core::ParticipantRole::stations;
+      })) {
+    return false;
+  }
   const std::size_t everyone = std::size_t{config_.participants} + 1;
   if (!discovered(bus_.matched_readers(), bus_.matched_writers(), everyone)) return false;
   return std::all_of(hosts.begin(), hosts.end(), [everyone](const auto& entry) {
@@ -49,6 +56,7 @@ std::string World::participants() const {
   };
   std::string text = "yardsim" + matches(bus_.matched_readers(), bus_.matched_writers());
   for (const auto& [name, p] : inbox_.hosts()) {
+    if (host_gone(p)) continue;
     text += ", " + name + " at tick " + std::to_string(p.tick) + matches(p.matched_readers, p.matched_writers);
   }
   return text;
@@ -57,9 +65,54 @@ std::string World::participants() const {
 std::string World::hosts_behind(core::Tick k) const {
   std::string text;
   for (const auto& [name, p] : inbox_.hosts()) {
-    if (p.tick < k) text += (text.empty() ? "" : ", ") + name + " (last decided tick " + std::to_string(p.tick) + ")";
+    if (p.tick < k && !host_gone(p))
+      text += (text.empty() ? "" : ", ") + name + " (last decided tick " + std::to_string(p.tick) + ")";
   }
   return text;
+}
+
+std::size_t World::hosts_known() const {
+  return inbox_.hosts().size();
+}
+
+bool World::founding_hosts_done(core::Tick t) const {
+  const auto& hosts = inbox_.hosts();
+  return std::all_of(founding_hosts_.begin(), founding_hosts_.end(), [&](const std::string& name) {
+    const auto& host = hosts.at(name);
+    return host.tick >= t || host_gone(host);
+  });
+}
+
+bool World::host_gone(const core::ParticipantStatus& host) const {
+  if (!config_.open_roster || host.role != core::ParticipantRole::vehicles) return false;
+  const auto capacity = static_cast<core::VehicleId>(vehicles_.size());
+  for (core::VehicleId id = host.first_vehicle; id <= host.last_vehicle && id < capacity; ++id) {
+    if (vehicles_[id].exit_tick < 0) return false;
+  }
+  return true;
+}
+
+std::string World::unserved_arrivals(core::Tick k) {
+  if (!config_.open_roster) return {};
+  inbox_.poll_hosts();
+  summary_.rejected = inbox_.rejections();
+  const auto serves = [this, k](const core::ParticipantStatus& host, core::VehicleId vehicle) {
+    if (host.role != core::ParticipantRole::vehicles || vehicle < host.first_vehicle || vehicle > host.last_vehicle) {
+      return false;
+    }
+    // Before tick 0 nobody has decided anything: the host must have matched everyone instead.
+    return k > 0 ? host.tick >= k - 1 : discovered(host.matched_readers, host.matched_writers, bus_.matched_readers());
+  };
+  std::string missing;
+  for (std::size_t i = next_arrival_; i < schedule_.size() && schedule_[i].tick == k; ++i) {
+    const core::VehicleId vehicle = schedule_[i].vehicle;
+    const auto& hosts = inbox_.hosts();
+    if (std::any_of(hosts.begin(), hosts.end(), [&](const auto& entry) { return serves(entry.second, vehicle); })) {
+      continue;
+    }
+    missing += (missing.empty() ? "" : ", ") + std::to_string(vehicle);
+  }
+  return missing;
 }
 
 std::size_t World::resend_to_hosts_behind() {

@@ -48,6 +48,10 @@ void MessageValidator::join(const core::RunConfig& run, SenderId world) {
 }
 
 Verdict MessageValidator::reject(Rejection reason, const std::string& what) {
+  if (reason == Rejection::from_the_future) {
+    count(reason, what + " (the newest Tick here is " + std::to_string(newest_tick_) + ")");
+    return Verdict::reject;
+  }
   count(reason, what);
   return Verdict::reject;
 }
@@ -259,7 +263,8 @@ Verdict MessageValidator::check(const Received<core::ParticipantStatus>& r) {
 std::string MessageValidator::unclaimed(bool stations) const {
   std::string missing;
   auto add = [&](const std::string& what) { missing += (missing.empty() ? "" : ", ") + what; };
-  core::VehicleId next = 0;  // the lowest id not covered yet
+  // With an open roster each vehicle's host joins before its arrival, and yardsim waits for it.
+  core::VehicleId next = run_.open_roster ? run_.vehicle_capacity : 0;  // the lowest id not covered yet
   for (const auto& [first, claim] : vehicle_claims_) {
     if (next >= run_.vehicle_capacity) break;
     if (first > next) {

@@ -51,7 +51,9 @@ void WorldInbox::poll_hosts() {
     auto& known = hosts_[r.sample.name];
     if (r.sample.tick >= known.tick || known.name.empty()) known = r.sample;
   }
-  if (hosts_.size() >= expected_hosts_) validator_.close_roster();
+  // An open roster takes vehicle hosts all through the run; a claim on an id someone holds is
+  // still refused.
+  if (!validator_.run().open_roster && hosts_.size() >= expected_hosts_) validator_.close_roster();
 }
 
 std::size_t WorldInbox::hosts_done(core::Tick t) const {

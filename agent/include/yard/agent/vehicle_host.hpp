@@ -73,7 +73,10 @@ class VehicleHost {
   /// Decides and publishes tick k for every active agent if Tick k and its events are here.
   /// A host that joins a paced run under way (restarted) returns true at once for the ticks
   /// before the first whole one it can see, then takes over its vehicles already in the yard
-  /// from the last state the others or yardsim hold of them (recovered()).
+  /// from the last state the others or yardsim hold of them (recovered()). With an open roster
+  /// (RunConfig::open_roster) a host joins before its vehicles arrive and finishes once every
+  /// id it serves has arrived and left, two ticks after the last left (everyone has its last
+  /// state then), so that its process ends with its vehicle.
   bool step(core::Tick k);
   /// Vehicles taken over when joining a run under way.
   [[nodiscard]] std::size_t recovered() const { return recovered_; }
@@ -116,6 +119,10 @@ class VehicleHost {
   std::optional<core::Tick> start_;
   std::size_t recovered_ = 0;
   std::set<core::VehicleId> served_;  // every vehicle this host has had an agent for
+  core::Tick last_exit_tick_ = -1;    // the tick the last of its vehicles left in
+  /// Open roster: every id this host serves has arrived and left, and tick k is the second
+  /// after the last exit.
+  [[nodiscard]] bool every_vehicle_left(core::Tick k) const;
   // Vehicles that left, by the tick they left in, until their instance is retired
   // (transport::Bus::retire_vehicle) kRetireAfterTicks later.
   std::deque<std::pair<core::Tick, core::VehicleId>> leaving_;

@@ -59,6 +59,7 @@ yard_RunConfig to_c(const core::RunConfig& in) {
   out.paced = in.paced;
   out.policy_hash = in.policy_hash;
   out.model = static_cast<std::uint8_t>(in.model);
+  out.open_roster = in.open_roster;
   return out;
 }
 
@@ -75,6 +76,7 @@ core::RunConfig from_c(const yard_RunConfig& in) {
   out.paced = in.paced;
   out.policy_hash = in.policy_hash;
   out.model = static_cast<core::Model>(in.model);
+  out.open_roster = in.open_roster;
   return out;
 }
 

@@ -47,6 +47,7 @@ std::vector<core::Occupant> occupants(const std::vector<::yard::Occupant>& in) {
   out.paced(in.paced);
   out.policy_hash(in.policy_hash);
   out.model(static_cast<std::uint8_t>(in.model));
+  out.open_roster(in.open_roster);
   return out;
 }
 
@@ -63,6 +64,7 @@ core::RunConfig from_dds(const ::yard::RunConfig& in) {
   out.paced = in.paced();
   out.policy_hash = in.policy_hash();
   out.model = static_cast<core::Model>(in.model());
+  out.open_roster = in.open_roster();
   return out;
 }
 

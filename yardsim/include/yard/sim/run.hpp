@@ -38,6 +38,10 @@ struct RunOptions {
   /// > 0: ticks are paced at `pace` times real time (1 = 2.236 s a tick) for deployment and
   /// hardware-in-the-loop; 0: as fast as the participants go.
   double pace = 0.0;
+  /// When set, the tick about to open is written to this file (replaced whole, at most every
+  /// 50 ms, and whenever the world waits for a host), for a launcher that starts each vehicle's
+  /// agent shortly before its arrival (deploy/run-local.sh --per-vehicle).
+  std::string progress_path;
   /// Paced runs: a vehicle whose state of the oldest open tick is this late is declared
   /// stopped (World::stop_silent) instead of failing the run after tick_timeout.
   std::chrono::milliseconds stop_after{5'000};

@@ -78,6 +78,12 @@ struct RunSummary {
   /// Runs in processes: seconds from the world's start until every participant had joined and
   /// matched every other (discovery), 0 in one process.
   double join_s = 0.0;
+  /// Open roster (vehicle hosts join during the run): the hosts that announced themselves in
+  /// all, and the seconds the world waited, ticks not counted, for the host of a vehicle
+  /// about to arrive.
+  bool open_roster = false;
+  std::uint32_t hosts_joined = 0;
+  double roster_wait_s = 0.0;
   double tick_p99_ms = 0.0;
   double state_bytes_per_vehicle_tick = 0.0;  ///< VehicleState payload, estimated from the XCDR1 layout
 };

@@ -51,7 +51,12 @@ struct WorldConfig {
   double inspection_failure_rate = 0.005;
   TaskTimeChoices task_times;
   /// Station and vehicle-agent hosts that must acknowledge every tick (ParticipantStatus).
+  /// With an open roster, the hosts there from the start; the others join during the run.
   std::uint32_t participants = 2;
+  /// Vehicle hosts join during the run, each before its vehicles arrive, and leave after
+  /// (RunConfig::open_roster): a tick with an arrival opens only once the vehicle's host has
+  /// decided the tick before (unserved_arrivals). Lockstep only.
+  bool open_roster = false;
   /// Ticks open on the clock (yardsim run --pace), not when everyone has decided: a tick may
   /// begin before the one before it is complete, and the vehicles whose states are missing
   /// then are listed as stale in the Tick (the stale-peer rule, docs/design.md, section 5). Ground truth is
@@ -115,6 +120,13 @@ class World {
   [[nodiscard]] std::string participants() const;
   /// Hosts that have not decided tick k yet.
   [[nodiscard]] std::string hosts_behind(core::Tick k) const;
+  /// Open roster: the vehicles arriving in tick k that no host serves yet, in words ("7, 8");
+  /// a host serves one once it has decided tick k-1 (for tick 0: joined and matched every
+  /// participant). Empty when tick k may open, and always without an open roster.
+  std::string unserved_arrivals(core::Tick k);
+  [[nodiscard]] bool open_roster() const { return config_.open_roster; }
+  /// Hosts that announced themselves so far, gone ones included.
+  [[nodiscard]] std::size_t hosts_known() const;
   /// True once `WorldConfig::participants` hosts have announced themselves and every one of
   /// them, the world included, has matched every participant's readers and writers on every
   /// topic: before that a sample of tick 0 could be dropped by a reader that does not yet
@@ -172,6 +184,10 @@ class World {
   };
   void check_vehicle(core::Tick k, const core::VehicleState& state, Vehicle& record);
   [[nodiscard]] bool expected_at(core::VehicleId id, core::Tick t) const;
+  /// Open roster: a vehicle host every one of whose vehicles has left; it has gone too.
+  [[nodiscard]] bool host_gone(const core::ParticipantStatus& host) const;
+  /// Open roster: every host there at tick 0 that has not gone has decided tick t.
+  [[nodiscard]] bool founding_hosts_done(core::Tick t) const;
   [[nodiscard]] bool complete(core::Tick t) const;
   bool end_one_tick(core::Tick k);
   [[nodiscard]] core::VehicleState held_state(core::VehicleId id, core::Tick t) const;
@@ -186,6 +202,7 @@ class World {
   TraceWriter* trace_;
   std::vector<core::Arrival> schedule_;
   std::size_t next_arrival_ = 0;
+  std::vector<std::string> founding_hosts_;  ///< the hosts known when tick 0 opened
   std::vector<Vehicle> vehicles_;
   RunSummary summary_;
   bool over_ = false;

@@ -197,6 +197,11 @@ struct RunConfig {
   /// a process started with other parameters refuses to join.
   std::uint64_t policy_hash = 0;
   Model model = Model::yardmesh;
+  /// Vehicle agents join during the run (one process per vehicle, started before its arrival
+  /// and gone after it left): nobody waits at tick 0 for a claim on every vehicle id, and
+  /// yardsim opens a tick with an arrival only once a host serving that vehicle has decided the
+  /// tick before. Lockstep runs only.
+  bool open_roster = false;
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 

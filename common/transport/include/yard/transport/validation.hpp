@@ -72,7 +72,8 @@ class MessageValidator {
   /// exist yet. Before the first Tick any tick goes: a host joining a run under way cannot
   /// know how far it has got. Paced (RunConfig::paced), the clock opens ticks without waiting for anyone,
   /// so a receiver that fell behind, or whose copy of a Tick is being repaired, may see its
-  /// peers' samples of up to kPacedLead ticks it has not seen opened.
+  /// peers' samples of up to kPacedLead ticks it has not seen opened; so may a host that joins
+  /// an open roster (RunConfig::open_roster) under way.
   void saw_tick(core::Tick k) { newest_tick_ = std::max(newest_tick_, k); }
   static constexpr core::Tick kPacedLead = 1024;
   /// For a reader outside the lockstep (yard-view): nobody waits for it, so it may fall behind
@@ -105,6 +106,8 @@ class MessageValidator {
   /// What of the run's roster no accepted claim covers yet: vehicle ids of [0,
   /// run().vehicle_capacity) that no host claimed, and, if `stations`, a stations host, in
   /// words ("vehicles 10-18, a stations host"); empty once every id and role is claimed.
+  /// With an open roster (RunConfig::open_roster) vehicle ids are claimed during the run and
+  /// only the stations host counts.
   /// Claims go to whoever makes them first, so a host decides nothing before it has heard
   /// every real host: a participant that joins a live run then finds every claim taken.
   [[nodiscard]] std::string unclaimed(bool stations) const;
@@ -136,7 +139,9 @@ class MessageValidator {
   SenderId world_ = 0;
   core::Tick newest_tick_ = -1;
   bool outside_ = false;
-  [[nodiscard]] core::Tick future_lead() const { return run_.paced || outside_ ? kPacedLead : 1; }
+  // With an open roster a newcomer's first Ticks may have gone out before it matched, while
+  // the states of those ticks still reach it from the writers' history.
+  [[nodiscard]] core::Tick future_lead() const { return run_.paced || outside_ || run_.open_roster ? kPacedLead : 1; }
   struct Claim {
     core::VehicleId first;
     core::VehicleId last;

@@ -18,7 +18,8 @@ class WorldInbox {
  public:
   /// `bus` and `yard` must outlive the inbox. The world trusts no sender for what it
   /// publishes itself; it never reads those topics. `expected_hosts` closes the roster: once
-  /// that many hosts are known, a participant with a new name is an impostor.
+  /// that many hosts are known, a participant with a new name is an impostor (unless
+  /// `run.open_roster`: then newcomers may claim the vehicle ids nobody holds).
   WorldInbox(Bus& bus, const core::Yard& yard, const core::RunConfig& run, std::uint32_t expected_hosts);
 
   /// Takes everything the bus holds. Vehicle states are checked for content and sender, not
