@@ -11,7 +11,7 @@
 #                       [--faults-of yardsim|stations|host-I "..."] [--per-vehicle N]
 # --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
 # --per-vehicle N gives each of vehicles 0..N-1 a yard-agent process of its own (yard-agent
-# --vehicle V, as on vehicle computers), started YARD_JOIN_LEAD ticks (default 40) before
+# --vehicle V, as on vehicle computers), started YARD_JOIN_LEAD ticks (default 150) before
 # its arrival and ending two ticks after it left (yardsim run --open-roster), so that as many
 # run at once as vehicles are in the yard; the --hosts K hosts (default 0 when N covers every
 # arrival, else 1) serve the ids from N on between them. Every process is a DDS participant.
@@ -92,7 +92,7 @@ if ((per_vehicle > 0)); then
     "${window[@]}" --print-arrivals)
   if [ -z "$hosts_given" ]; then ((per_vehicle >= ${#arrivals[@]})) && hosts=0 || hosts=1; fi
   patience=(--join-timeout 600 --idle-timeout 600)
-  lead=${YARD_JOIN_LEAD:-40}
+  lead=${YARD_JOIN_LEAD:-150}
   [[ $lead =~ ^[0-9]+$ ]] || { echo "run-local: YARD_JOIN_LEAD is a number of ticks" >&2; exit 2; }
 fi
 if ((hosts == 0 && per_vehicle < ${#arrivals[@]})); then

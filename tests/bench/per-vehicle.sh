@@ -11,7 +11,8 @@
 # whether the trace equals the in-process run's.
 #
 #   tests/bench/per-vehicle.sh [--yard small] [--demand 40] [--seed 1] [--policy orchestrated]
-#                              [--vendor cyclonedds]
+#                              [--vendor cyclonedds] [--profile deploy/dds/cyclonedds-crowded.xml]
+# --profile gives every process of the DDS run that Cyclone DDS profile (YARD_CYCLONEDDS_PROFILE).
 # YARD_BIN names the build directory (default: build). Needs root (unshare -n).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -25,7 +26,8 @@ while (($#)); do
     --seed) seed=$2; shift 2 ;;
     --policy) policy=$2; shift 2 ;;
     --vendor) vendor=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --profile) export YARD_CYCLONEDDS_PROFILE; YARD_CYCLONEDDS_PROFILE=$(realpath "$2"); shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "per-vehicle: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
