@@ -9,7 +9,8 @@
 #                       [--pace F] [--slow "SHARE MS"] [--window MIN] [--no-drain]
 #                       [--policy-file FILE] [--security DIR] [--model yardmesh|paper]
 #                       [--faults-of yardsim|stations|host-I "..."] [--per-vehicle N]
-# --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS.
+# --vendor mixed puts yardsim, stations and even hosts on Cyclone DDS, odd hosts on Fast DDS (with
+# --per-vehicle, even and odd vehicle ids likewise).
 # --per-vehicle N gives each of vehicles 0..N-1 a yard-agent process of its own (yard-agent
 # --vehicle V, as on vehicle computers), started YARD_JOIN_LEAD ticks (default 150) before
 # its arrival and ending two ticks after it left (yardsim run --open-roster), so that as many
@@ -145,7 +146,7 @@ launch_vehicles() {
       ((vehicle >= per_vehicle)) && { next=$((next + 1)); continue; }
       ((tick <= now + lead)) || break
       "$bin/agent/yard-agent" --yard "$yard" --vehicle "$vehicle" --policy "$policy" --seed "$seed" \
-        --transport "$(vendor_of 0)" --profile "$(profile_of "$(vendor_of 0)")" --domain "$domain" "${faults[@]}" \
+        --transport "$(vendor_of "$vehicle")" --profile "$(profile_of "$(vendor_of "$vehicle")")" --domain "$domain" "${faults[@]}" \
         "${patience[@]}" >"$logs/vehicle-$vehicle.log" 2>&1 &
       pids+=($!)
       next=$((next + 1))

@@ -329,6 +329,12 @@ PY
     cmp "$dir/mixed.jsonl" "$dir/in.jsonl"
     grep -q '"hosts_joined":8,' "$dir/mixed.json" || { cat "$dir/mixed.json"; exit 1; }
     echo "6 vehicles in processes of their own, the other $((arrivals - 6)) on one host: identical"
+    # Odd vehicle ids over Fast DDS, the rest of the yard over Cyclone DDS.
+    "$src/deploy/run-local.sh" "${scenario[@]}" --vendor mixed --per-vehicle "$arrivals" --hosts 0 \
+      --trace "$dir/vendors.jsonl" --json --logs "$dir/logs-vendors" >/dev/null
+    cmp "$dir/vendors.jsonl" "$dir/in.jsonl"
+    grep -q "fastdds domain" "$dir/logs-vendors/vehicle-1.log" || { head -3 "$dir/logs-vendors/vehicle-1.log"; exit 1; }
+    echo "the same with the odd vehicles' agents over fastdds: identical"
     ;;
   mismatch)
     "$build/yardsim/yardsim" run --yard small --demand 60 --seed 1 --transport cyclonedds \
