@@ -258,3 +258,17 @@ TEST_CASE("a state that comes before its host's claim waits for it, and one nobo
   inbox.forget_before(2);
   CHECK(inbox.rejections().total() == 1);
 }
+
+TEST_CASE("a claim from a writer the bus no longer knew holds nothing against the real host",
+          "[transport][validation]") {
+  const auto yard = test::corridor_yard();
+  transport::MessageValidator v(yard);
+  v.join(test_run(yard), 1);
+  core::ParticipantStatus claim;
+  claim.name = "vehicles 1-1";
+  claim.role = core::ParticipantRole::vehicles;
+  claim.first_vehicle = claim.last_vehicle = 1;
+  CHECK(v.check(transport::Received<core::ParticipantStatus>{claim, transport::kUnknownSender}) == Verdict::reject);
+  CHECK(v.counts()[Rejection::wrong_sender] == 1);
+  CHECK(v.check(transport::Received<core::ParticipantStatus>{claim, 42}) == Verdict::accept);
+}

@@ -83,7 +83,9 @@ void LockstepInbox::poll() {
   std::vector<Received<core::RunConfig>> configs;
   bus_.receive(configs);
   for (const auto& c : configs) {
-    if (!validator_.joined()) validator_.join(c.sample, c.sender);
+    // yardsim's RunConfig comes again; a copy whose writer the bus could not name would make
+    // every unnamed sender yardsim.
+    if (!validator_.joined() && c.sender != kUnknownSender) validator_.join(c.sample, c.sender);
     rejected(validator_.check(c));
   }
   if (!validator_.joined()) {

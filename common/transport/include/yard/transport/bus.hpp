@@ -26,6 +26,9 @@ inline constexpr core::Tick kTicksAfterRetiring = 320;
 /// everything it sends, but it cannot send under another participant's id.
 using SenderId = std::uint64_t;
 
+/// What a backend reports for a sample whose writer it no longer knows; no participant has it.
+inline constexpr SenderId kUnknownSender = 0;
+
 /// The SenderId of a DDS participant from its 12-byte RTPS GUID prefix (FNV-1a; never 0).
 inline SenderId sender_from_guid_prefix(const unsigned char* prefix) {
   core::Fnv1a h;
