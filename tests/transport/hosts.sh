@@ -55,6 +55,16 @@ if ((status != 0)); then
   tail -n 5 "$dir"/*.log >&2
   exit 1
 fi
+# Every host ends by itself once the run is over; one still there 60 s after the world fails.
+for ((waited = 0; waited < 60; waited++)); do
+  [ -z "$(jobs -rp)" ] && break
+  sleep 1
+done
+if [ -n "$(jobs -rp)" ]; then
+  echo "a host has not exited 60 s after the world" >&2
+  tail -n 5 "$dir"/*.log >&2
+  exit 1
+fi
 wait
 cmp "$dir/in.jsonl" "$dir/hosts.jsonl"
 echo "$vendor $kind profile across 4 namespace hosts: identical trace ($(wc -l <"$dir/hosts.jsonl") lines)"

@@ -117,16 +117,7 @@ class FastBus final : public Bus {
 
   bool settle(std::chrono::milliseconds timeout) override {
     flush();
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    bool all = true;
-    for (dds::DataWriter* w : writers_) {
-      const auto left = std::max(std::chrono::nanoseconds(0), deadline - std::chrono::steady_clock::now());
-      const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(left);
-      const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(seconds.count()),
-                                                static_cast<std::uint32_t>((left - seconds).count()));
-      all = w->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK && all;
-    }
-    return all;
+    return fastdds::await_acknowledgements(writers_, timeout);
   }
 
   void publish(const core::RunConfig& s) override {
@@ -386,12 +377,11 @@ class FastBus final : public Bus {
     } catch (const TransportError& e) {
       std::fprintf(stderr, "%s\n", e.what());  // closing goes on: the states are lost either way
     }
-    if (chores_.finish(kChoresPatience)) {
-      delete_entities();
-    } else {
-      // Deleting what a stuck chore works on would wait on it as well. Only the end of a
-      // process closes a participant whose writers rotated (rejoin comes before tick 0), so
-      // the participant is left to the exit, and with it the chores thread.
+    // The deletions run on the chores thread, after the rotations asked for before, so that a
+    // deletion Fast DDS never returns from costs the process its teardown and not its end.
+    for (dds::DataReader* r : readers_) waitset_.detach_condition(r->get_statuscondition());
+    chores_.post([doomed = doomed_entities()]() mutable { doomed.remove(); });
+    if (!chores_.finish(kChoresPatience)) {
       std::fprintf(stderr,
                    "[fastdds] a writer's creation or deletion did not return within %lld s; the participant "
                    "is left to the end of the process\n",
@@ -416,25 +406,48 @@ class FastBus final : public Bus {
     inbox_.clear();
   }
 
-  // Readers and writers go before their topics, topics before the participant.
-  void delete_entities() {
-    for (dds::DataReader* r : readers_) {
-      waitset_.detach_condition(r->get_statuscondition());
-      subscriber_->delete_datareader(r);
-    }
-    for (dds::DataWriter* w : writers_) publisher_->delete_datawriter(w);
-    auto delete_rotated = [this](auto& e) {
-      for (dds::DataWriter* w : {e.previous, e.next, std::exchange(e.created->writer, nullptr)}) {
-        if (w != nullptr) publisher_->delete_datawriter(w);
+  /// What closing a participant deletes, held by value so that a deletion left running on an
+  /// abandoned chores thread never reads the bus.
+  struct DoomedEntities {
+    dds::DomainParticipant* participant = nullptr;
+    dds::Publisher* publisher = nullptr;
+    dds::Subscriber* subscriber = nullptr;
+    std::vector<dds::DataReader*> readers;
+    std::vector<dds::DataWriter*> writers;
+    std::vector<dds::Topic*> topics;
+    /// Where a rotation's writer is created: read on the chores thread, once that is done.
+    std::vector<std::shared_ptr<fastdds::CreatedWriter>> created;
+
+    // Readers and writers go before their topics, topics before the participant.
+    void remove() {
+      for (dds::DataReader* r : readers) subscriber->delete_datareader(r);
+      for (const auto& slot : created) {
+        std::lock_guard lock(slot->mutex);
+        if (slot->writer != nullptr) writers.push_back(std::exchange(slot->writer, nullptr));
       }
+      static_cast<void>(fastdds::await_acknowledgements(writers, fastdds::kAcknowledgementPatience));
+      for (dds::DataWriter* w : writers) publisher->delete_datawriter(w);
+      if (subscriber != nullptr) participant->delete_subscriber(subscriber);
+      if (publisher != nullptr) participant->delete_publisher(publisher);
+      for (dds::Topic* t : topics) participant->delete_topic(t);
+      dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    }
+  };
+
+  /// Every entity of the participant, the rotating writers' previous, next and created ones
+  /// included.
+  DoomedEntities doomed_entities() {
+    DoomedEntities doomed{participant_, publisher_, subscriber_, readers_, writers_, topics_, {}};
+    auto add_rotated = [&doomed](auto& e) {
+      for (dds::DataWriter* w : {e.previous, e.next}) {
+        if (w != nullptr) doomed.writers.push_back(w);
+      }
+      doomed.created.push_back(e.created);
     };
-    delete_rotated(vehicle_);
-    delete_rotated(station_);
-    delete_rotated(participant_status_);
-    if (subscriber_ != nullptr) participant_->delete_subscriber(subscriber_);
-    if (publisher_ != nullptr) participant_->delete_publisher(publisher_);
-    for (dds::Topic* t : topics_) participant_->delete_topic(t);
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    add_rotated(vehicle_);
+    add_rotated(station_);
+    add_rotated(participant_status_);
+    return doomed;
   }
 
   /// ", secured as NAME" when the participant has a DDS Security identity.

@@ -2,7 +2,12 @@
 
 #include <boost/asio/post.hpp>
 
+#include <stdlib.h>  // on_exit: glibc's, for the exit status
+
+#include <algorithm>
+#include <cstdio>
 #include <future>
+#include <mutex>
 #include <utility>
 
 namespace yard::transport::fastdds {
@@ -29,7 +34,11 @@ dds::DataWriter* WriterChores::take_or_ask(dds::Publisher* publisher, dds::Topic
 }
 
 void WriterChores::delete_later(dds::Publisher* publisher, dds::DataWriter* writer) {
-  boost::asio::post(*pool_, [publisher, writer] { publisher->delete_datawriter(writer); });
+  boost::asio::post(*pool_, [publisher, writer] { delete_acknowledged(publisher, writer); });
+}
+
+void WriterChores::post(std::function<void()> job) {
+  boost::asio::post(*pool_, std::move(job));
 }
 
 bool WriterChores::finish(std::chrono::milliseconds patience) {
@@ -40,8 +49,41 @@ bool WriterChores::finish(std::chrono::milliseconds patience) {
 }
 
 void WriterChores::abandon() {
+  skip_vendor_teardown_at_exit();
   static_cast<void>(pool_.release());
   pool_ = std::make_unique<boost::asio::thread_pool>(1);
+}
+
+bool await_acknowledgements(const std::vector<dds::DataWriter*>& writers, std::chrono::nanoseconds patience) {
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  bool all = true;
+  for (dds::DataWriter* w : writers) {
+    const auto left = std::max(std::chrono::nanoseconds(0), deadline - std::chrono::steady_clock::now());
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(left);
+    const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(seconds.count()),
+                                              static_cast<std::uint32_t>((left - seconds).count()));
+    all = w->wait_for_acknowledgments(wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK && all;
+  }
+  return all;
+}
+
+void delete_acknowledged(dds::Publisher* publisher, dds::DataWriter* writer) {
+  static_cast<void>(await_acknowledgements({writer}, kAcknowledgementPatience));
+  publisher->delete_datawriter(writer);
+}
+
+void skip_vendor_teardown_at_exit() {
+  static std::once_flag once;
+  // Exit handlers run in the reverse order of their registration, and Fast DDS registered its
+  // factory's destructor when the first participant was made, before any chore could stick.
+  std::call_once(once, [] {
+    on_exit(
+        [](int status, void* /*unused*/) {
+          std::fflush(nullptr);
+          std::_Exit(status);
+        },
+        nullptr);
+  });
 }
 
 }  // namespace yard::transport::fastdds

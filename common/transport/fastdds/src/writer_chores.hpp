@@ -1,9 +1,10 @@
 #pragma once
-/// The Fast DDS backend's rotating writers (FastBus::rotate) are created and deleted here, one
-/// job after another on a thread of its own, off the thread that publishes: Fast DDS can hold
-/// either call up for longer than a run gives a tick (docs/vendor-issues.md, "A Fast DDS host
-/// silent mid-run"), and a late writer only delays a rotation, where a blocked publish stops
-/// the run. Not thread-safe; one per participant, used from the thread that publishes.
+/// The Fast DDS backend's rotating writers (FastBus::rotate), and every entity of a closing
+/// participant, are created and deleted here, one job after another on a thread of its own, off
+/// the thread that publishes: Fast DDS can hold either call up for longer than a run gives a
+/// tick, or for good (docs/vendor-issues.md, "A writer's deletion races its heartbeat"), and a
+/// late writer only delays a rotation, where a blocked publish stops the run. Not thread-safe;
+/// one per participant, used from the thread that publishes.
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -14,8 +15,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "yard/core/units.hpp"
 
@@ -37,16 +40,44 @@ class WriterChores {
                                                   eprosima::fastdds::dds::Topic* topic,
                                                   const eprosima::fastdds::dds::DataWriterQos& qos,
                                                   const std::shared_ptr<CreatedWriter>& slot);
-  /// Deletes `writer` of `publisher` after the jobs asked for before.
+  /// Deletes `writer` of `publisher` after the jobs asked for before, once its readers have
+  /// acknowledged its samples or kAcknowledgementPatience has passed (delete_acknowledged).
   void delete_later(eprosima::fastdds::dds::Publisher* publisher, eprosima::fastdds::dds::DataWriter* writer);
+  /// Runs `job` on the chores thread after the jobs asked for before.
+  void post(std::function<void()> job);
   /// Waits until every job asked for so far is done, for at most `patience`; true when it is.
   bool finish(std::chrono::milliseconds patience);
-  /// Leaves the thread and its stuck job to the end of the process, and starts a new one.
+  /// Leaves the thread and its stuck job to the end of the process, and starts a new one. The
+  /// process then ends without Fast DDS's teardown at exit (skip_vendor_teardown_at_exit).
   void abandon();
 
  private:
   std::unique_ptr<boost::asio::thread_pool> pool_ = std::make_unique<boost::asio::thread_pool>(1);
 };
+
+/// How long a writer's deletion waits for its readers' acknowledgements (delete_acknowledged).
+inline constexpr std::chrono::seconds kAcknowledgementPatience{2};
+
+/// Waits until the readers matched to each of `writers` have acknowledged all its samples, for
+/// at most `patience` in all; true when they have.
+bool await_acknowledgements(const std::vector<eprosima::fastdds::dds::DataWriter*>& writers,
+                            std::chrono::nanoseconds patience);
+
+/// Deletes `writer` of `publisher` once its readers have acknowledged its samples, or after
+/// kAcknowledgementPatience. Fast DDS 2.9 hands a deleted writer's samples back to its pool one
+/// at a time, each under the writer's mutex, while the writer's heartbeat and discovery still
+/// run (`RTPSWriter::deinit`), and a sample handed back has sequence number 0. A heartbeat
+/// sent in between announces the holes of that history as GAPs, counting up from 1 to the
+/// next 0, which it never reaches (`StatefulWriter::add_gaps_for_holes_in_history_`): the
+/// participant's event thread spins for good and the deletion waits on it (docs/vendor-issues.md,
+/// "A writer's deletion races its heartbeat"). A writer whose every sample is acknowledged
+/// sends no periodic heartbeat.
+void delete_acknowledged(eprosima::fastdds::dds::Publisher* publisher, eprosima::fastdds::dds::DataWriter* writer);
+
+/// Makes the process end at exit before Fast DDS's own teardown runs: that teardown deletes the
+/// participants still open, and waits for good on one whose event thread a stuck deletion left
+/// spinning. Standard streams are flushed and the exit status kept. Idempotent, thread-safe.
+void skip_vendor_teardown_at_exit();
 
 /// How many ticks a state topic's writer serves before a fresh one takes over (see
 /// FastBus::rotate). At least the state topics' depth, so that the current and the previous
