@@ -205,8 +205,8 @@ TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transp
   REQUIRE(
       receive_until<core::VehicleState>(*early, seen_early, [&](const auto& xs) { return ids_of(xs).size() == 10; }));
   for (core::VehicleId v = 0; v < 5; ++v) a->retire_vehicle(v);
-  // The yard moves on: Fast DDS lets a retired vehicle's states go with its writers, which
-  // are replaced as the ticks go by (FastBus::rotate).
+  // The yard moves on: the batches that held a retired vehicle leave each writer's history
+  // as newer ones come.
   test::keep_publishing(*a, {5, 6, 7, 8, 9}, 5001, {early.get()});
   auto late = test::open(backend);
   std::vector<core::VehicleState> seen_late;
@@ -220,9 +220,9 @@ TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transp
   CHECK(ids == std::set<core::VehicleId>{5, 6, 7, 8, 9});
 }
 
-// A backend may serve a long run's states through more than one writer (Fast DDS replaces its
-// state writers every so many ticks, see FastBus::rotate): a late joiner must still get every
-// vehicle's newest state, nothing from long ago, and all of it from the one participant.
+// A long run leaves a writer with a long history behind its newest samples: a late joiner must
+// still get every vehicle's newest state, nothing from long ago, and all of it from the one
+// participant.
 TEST_CASE("a late joiner gets the newest state of a vehicle written for 1,000 ticks", "[transport]") {
   const auto backend = test::backend_from_environment();
   auto a = test::open(backend);
@@ -238,7 +238,7 @@ TEST_CASE("a late joiner gets the newest state of a vehicle written for 1,000 ti
     a->flush();
     a->take(ignored);
     early->take(ignored);
-    // About a second in all, so that a writer created on the way has time to be discovered.
+    // About a second in all, as a run writes them: heartbeats and acknowledgements come between.
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   auto late = test::open(backend);

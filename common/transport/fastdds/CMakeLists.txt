@@ -28,7 +28,7 @@ add_library(yard_transport_fastdds STATIC
   src/convert.cpp
   src/endpoint_qos.cpp
   src/fastdds_bus.cpp
-  src/writer_chores.cpp
+  src/teardown.cpp
   src/participant_setup.cpp
 )
 add_library(yard::transport_fastdds ALIAS yard_transport_fastdds)

@@ -234,8 +234,8 @@ Verdict MessageValidator::check(const Received<core::ParticipantStatus>& r) {
   if (joined_ && p.tick >= 0 && p.run_id != run_.run_id) return reject(Rejection::wrong_run, what);
   if (joined_ && newest_tick_ >= 0 && p.tick > newest_tick_ + future_lead())
     return reject(Rejection::from_the_future, what);
-  // A sample whose writer the bus no longer knew (a rotated Fast DDS writer, seen from Cyclone
-  // DDS) names no participant: as a claim it would hold the ids against the real host.
+  // A sample whose writer the bus could not name (one it has not discovered, or no longer
+  // knows) names no participant: as a claim it would hold the ids against the real host.
   if (r.sender == kUnknownSender) return reject(Rejection::wrong_sender, what + " from an unknown writer");
   auto named = names_.find(p.name);
   if (named != names_.end() && named->second != r.sender && gone(named->second)) {

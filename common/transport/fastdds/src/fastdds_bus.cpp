@@ -27,7 +27,7 @@
 #include "drops_malformed.hpp"
 #include "endpoint_qos.hpp"
 #include "participant_setup.hpp"
-#include "writer_chores.hpp"
+#include "teardown.hpp"
 #include "yard/transport/batching.hpp"
 #include "yard/transport/bounds.hpp"
 #include "yard/transport/qos.hpp"
@@ -39,27 +39,20 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 
-/// How long closing a participant waits for its writers' creations and deletions (FastBus::chores_).
-constexpr std::chrono::seconds kChoresPatience{10};
-// A retired vehicle's states leave with the writer rotated out after the one that wrote them.
-static_assert(2 * fastdds::kWriterTicks < kTicksAfterRetiring);
-static_assert(fastdds::kWriterTicks >= kStateQos.depth);
+/// How long closing a participant waits for its entities' deletion (FastBus::teardown_).
+constexpr std::chrono::seconds kTeardownPatience{10};
+// Each writer writes one instance (the batches' origin, the participant's name), so keep-last
+// drops its oldest sample and a retired vehicle's batches leave its history after depth ticks.
+static_assert(kStateQos.depth < kTicksAfterRetiring);
 
-/// One topic with its writer and reader. A state topic also has the writer it replaced
-/// (kept until the next rotation, for its history) and the one about to replace it.
+/// One topic with its writer and reader.
 template <typename PubSubType>
 struct Endpoint {
   const char* name = "";  ///< the topic name, for errors
   dds::Topic* topic = nullptr;
   dds::DataWriter* writer = nullptr;
   dds::DataReader* reader = nullptr;
-  dds::DataWriterQos writer_qos;
   dds::DataReaderQos reader_qos;
-  dds::DataWriter* previous = nullptr;
-  dds::DataWriter* next = nullptr;
-  core::Tick serving_since = 0;  ///< first tick `writer` wrote
-  /// The next writer, created off the publishing thread (FastBus::chores_).
-  std::shared_ptr<fastdds::CreatedWriter> created = std::make_shared<fastdds::CreatedWriter>();
 };
 
 class FastBus final : public Bus {
@@ -181,15 +174,13 @@ class FastBus final : public Bus {
       flush();
       return;
     }
-    rotate(participant_status_, s.tick);
     write(participant_status_, fastdds::to_dds(s));
   }
   void retire_vehicle(core::VehicleId /*vehicle*/) override {
     // Nothing to do: the vehicle is in none of this participant's batches from now on, and
-    // the batches that hold it leave the writer's history as newer ones come, or with the
-    // writers rotated out (rotate). No instance is ever unregistered: Fast DDS 2.9 cannot be
-    // trusted with it (docs/vendor-issues.md, "Acknowledged unregistrations corrupt a
-    // writer's history").
+    // the batches that hold it leave the writer's history as newer ones come. No instance is ever unregistered: Fast
+    // DDS 2.9 cannot be trusted with it (docs/vendor-issues.md, "Acknowledged unregistrations corrupt a writer's
+    // history").
   }
 
   bool wait(std::chrono::milliseconds timeout) override {
@@ -239,23 +230,6 @@ class FastBus final : public Bus {
     return least;
   }
 
-  /// Fast DDS 2.9 leaves single samples behind in a keyed writer's history: a state of a
-  /// vehicle still in the yard, thousands of ticks older than the 64 its instance keeps, and
-  /// filed under the right instance (a late joiner sees its key), so keep-last never replaces
-  /// it. Every heartbeat then announces each sequence number written since as a GAP, and every
-  /// reader handles those one by one with a system call each: the cost grows with the run
-  /// until the readers' receive threads fall behind, their socket buffers overflow and ticks
-  /// stall (docs/vendor-issues.md, "GAPs handled one sequence number at a time"). A fresh writer has a fresh history,
-  /// so a state topic's writer is replaced every kWriterTicks ticks: the next one is created kWriterLeadTicks ahead and
-  /// takes over once it has matched as many readers as the current one (its first samples must not wait for discovery);
-  /// the one it replaces stays for kWriterTicks more, so that late joiners still get the last 64 ticks, and is then
-  /// deleted with whatever it left, the states of the vehicles retired meanwhile included (retire_vehicle).
-  template <typename PubSubType>
-  void rotate(Endpoint<PubSubType>& e, core::Tick tick) {
-    if (fastdds::rotate_writer(e, tick, chores_, publisher_))
-      std::replace(writers_.begin(), writers_.end(), e.previous, e.writer);
-  }
-
   /// Creates the participant and every endpoint of its role.
   void join() {
     auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -294,7 +268,6 @@ class FastBus final : public Bus {
     if (e.topic == nullptr) throw TransportError(std::string("[fastdds] cannot create topic ") + name);
     const dds::DataWriterQos writer_qos = fastdds::writer_qos(*publisher_, spec);
     heartbeat_milliseconds_ = fastdds::heartbeat_milliseconds(writer_qos);
-    e.writer_qos = writer_qos;
     if (spec.written_by(role_)) {
       e.writer = publisher_->create_datawriter(e.topic, writer_qos);
       if (e.writer == nullptr) {
@@ -359,7 +332,6 @@ class FastBus final : public Bus {
   template <typename PubSubType, typename Item>
   void flush_batch(Endpoint<PubSubType>& e, const std::optional<Batch<Item>>& batch) {
     if (!batch) return;
-    rotate(e, batch->tick());
     write(e, fastdds::to_dds(origin_, *batch));
   }
 
@@ -377,16 +349,16 @@ class FastBus final : public Bus {
     } catch (const TransportError& e) {
       std::fprintf(stderr, "%s\n", e.what());  // closing goes on: the states are lost either way
     }
-    // The deletions run on the chores thread, after the rotations asked for before, so that a
-    // deletion Fast DDS never returns from costs the process its teardown and not its end.
     for (dds::DataReader* r : readers_) waitset_.detach_condition(r->get_statuscondition());
-    chores_.post([doomed = doomed_entities()]() mutable { doomed.remove(); });
-    if (!chores_.finish(kChoresPatience)) {
+    teardown_.post([doomed = DoomedEntities{participant_, publisher_, subscriber_, readers_, writers_, topics_}] {
+      doomed.remove();
+    });
+    if (!teardown_.finish(kTeardownPatience)) {
       std::fprintf(stderr,
-                   "[fastdds] a writer's creation or deletion did not return within %lld s; the participant "
+                   "[fastdds] deleting the participant's entities did not end within %lld s; the participant "
                    "is left to the end of the process\n",
-                   static_cast<long long>(kChoresPatience.count()));
-      chores_.abandon();
+                   static_cast<long long>(kTeardownPatience.count()));
+      teardown_.abandon();
     }
     participant_ = nullptr;
     publisher_ = nullptr;
@@ -407,7 +379,7 @@ class FastBus final : public Bus {
   }
 
   /// What closing a participant deletes, held by value so that a deletion left running on an
-  /// abandoned chores thread never reads the bus.
+  /// abandoned teardown thread never reads the bus.
   struct DoomedEntities {
     dds::DomainParticipant* participant = nullptr;
     dds::Publisher* publisher = nullptr;
@@ -415,16 +387,10 @@ class FastBus final : public Bus {
     std::vector<dds::DataReader*> readers;
     std::vector<dds::DataWriter*> writers;
     std::vector<dds::Topic*> topics;
-    /// Where a rotation's writer is created: read on the chores thread, once that is done.
-    std::vector<std::shared_ptr<fastdds::CreatedWriter>> created;
 
     // Readers and writers go before their topics, topics before the participant.
-    void remove() {
+    void remove() const {
       for (dds::DataReader* r : readers) subscriber->delete_datareader(r);
-      for (const auto& slot : created) {
-        std::lock_guard lock(slot->mutex);
-        if (slot->writer != nullptr) writers.push_back(std::exchange(slot->writer, nullptr));
-      }
       static_cast<void>(fastdds::await_acknowledgements(writers, fastdds::kAcknowledgementPatience));
       for (dds::DataWriter* w : writers) publisher->delete_datawriter(w);
       if (subscriber != nullptr) participant->delete_subscriber(subscriber);
@@ -433,22 +399,6 @@ class FastBus final : public Bus {
       dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
     }
   };
-
-  /// Every entity of the participant, the rotating writers' previous, next and created ones
-  /// included.
-  DoomedEntities doomed_entities() {
-    DoomedEntities doomed{participant_, publisher_, subscriber_, readers_, writers_, topics_, {}};
-    auto add_rotated = [&doomed](auto& e) {
-      for (dds::DataWriter* w : {e.previous, e.next}) {
-        if (w != nullptr) doomed.writers.push_back(w);
-      }
-      doomed.created.push_back(e.created);
-    };
-    add_rotated(vehicle_);
-    add_rotated(station_);
-    add_rotated(participant_status_);
-    return doomed;
-  }
 
   /// ", secured as NAME" when the participant has a DDS Security identity.
   [[nodiscard]] std::string secured_as() const { return identity_.empty() ? "" : ", secured as " + identity_; }
@@ -475,10 +425,10 @@ class FastBus final : public Bus {
   Endpoint<::yard::VehicleStatesPubSubType> vehicle_;
   Endpoint<::yard::StationStatusesPubSubType> station_;
   Endpoint<::yard::ParticipantStatusPubSubType> participant_status_;
-  fastdds::WriterChores chores_;  ///< creates and deletes the rotating writers (rotate)
-  SenderId origin_ = 0;           ///< this participant's key on the batch topics
-  Outbox outbox_;                 ///< published, not yet flushed
-  BatchInbox inbox_;              ///< taken from batches, not yet received
+  fastdds::TeardownThread teardown_;  ///< deletes the entities of a closing participant (close)
+  SenderId origin_ = 0;               ///< this participant's key on the batch topics
+  Outbox outbox_;                     ///< published, not yet flushed
+  BatchInbox inbox_;                  ///< taken from batches, not yet received
   /// The writers' heartbeat period, as set (the profile's or kHeartbeatMilliseconds).
   std::int64_t heartbeat_milliseconds_ = kHeartbeatMilliseconds;
 };

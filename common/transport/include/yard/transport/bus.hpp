@@ -15,8 +15,8 @@
 namespace yard::transport {
 
 /// Ticks of a participant's own VehicleState after which no late joiner is handed a vehicle
-/// it retired (Bus::retire_vehicle): two of Fast DDS's writer rotations of 128 ticks, and
-/// time for the next writer to be discovered.
+/// it retired (Bus::retire_vehicle): above each backend's history of batches (Cyclone DDS's
+/// kLateJoinerBatches, Fast DDS's kStateQos.depth).
 inline constexpr core::Tick kTicksAfterRetiring = 320;
 
 /// Who sent a sample, as far as the receiving participant can tell senders apart: for DDS
@@ -62,7 +62,7 @@ class Bus {
   /// them. Inproc drops them at once. The DDS backends send states in batches, one instance
   /// per participant (flush), so the vehicle is simply in no batch from then on: a late
   /// joiner gets the newest kLateJoinerBatches batches of each writer (Cyclone DDS), or its
-  /// history of kStateQos.depth batches, from writers replaced every 128 ticks (Fast DDS), so
+  /// history of kStateQos.depth batches (Fast DDS), so
   /// within kTicksAfterRetiring ticks of batches written at least a millisecond apart the
   /// vehicle is in none of them. Never blocks, and never unregisters a DDS instance
   /// (unregistering hangs Fast DDS 2.9; docs/vendor-issues.md).

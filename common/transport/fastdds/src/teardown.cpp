@@ -1,8 +1,8 @@
-#include "writer_chores.hpp"
-
-#include <boost/asio/post.hpp>
+#include "teardown.hpp"
 
 #include <stdlib.h>  // on_exit: glibc's, for the exit status
+
+#include <boost/asio/post.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -14,41 +14,18 @@ namespace yard::transport::fastdds {
 
 namespace dds = eprosima::fastdds::dds;
 
-dds::DataWriter* WriterChores::take_or_ask(dds::Publisher* publisher, dds::Topic* topic, const dds::DataWriterQos& qos,
-                                           const std::shared_ptr<CreatedWriter>& slot) {
-  std::lock_guard lock(slot->mutex);
-  if (slot->writer != nullptr) {
-    slot->asked = false;
-    return std::exchange(slot->writer, nullptr);
-  }
-  if (!slot->asked) {
-    slot->asked = true;
-    boost::asio::post(*pool_, [publisher, topic, qos, slot] {
-      dds::DataWriter* writer = publisher->create_datawriter(topic, qos);
-      std::lock_guard done(slot->mutex);
-      slot->writer = writer;
-      slot->asked = writer != nullptr;
-    });
-  }
-  return nullptr;
-}
-
-void WriterChores::delete_later(dds::Publisher* publisher, dds::DataWriter* writer) {
-  boost::asio::post(*pool_, [publisher, writer] { delete_acknowledged(publisher, writer); });
-}
-
-void WriterChores::post(std::function<void()> job) {
+void TeardownThread::post(std::function<void()> job) {
   boost::asio::post(*pool_, std::move(job));
 }
 
-bool WriterChores::finish(std::chrono::milliseconds patience) {
+bool TeardownThread::finish(std::chrono::milliseconds patience) {
   auto done = std::make_shared<std::promise<void>>();
   auto finished = done->get_future();
   boost::asio::post(*pool_, [done] { done->set_value(); });
   return finished.wait_for(patience) == std::future_status::ready;
 }
 
-void WriterChores::abandon() {
+void TeardownThread::abandon() {
   skip_vendor_teardown_at_exit();
   static_cast<void>(pool_.release());
   pool_ = std::make_unique<boost::asio::thread_pool>(1);
@@ -67,15 +44,10 @@ bool await_acknowledgements(const std::vector<dds::DataWriter*>& writers, std::c
   return all;
 }
 
-void delete_acknowledged(dds::Publisher* publisher, dds::DataWriter* writer) {
-  static_cast<void>(await_acknowledgements({writer}, kAcknowledgementPatience));
-  publisher->delete_datawriter(writer);
-}
-
 void skip_vendor_teardown_at_exit() {
   static std::once_flag once;
   // Exit handlers run in the reverse order of their registration, and Fast DDS registered its
-  // factory's destructor when the first participant was made, before any chore could stick.
+  // factory's destructor when the first participant was made, before any deletion could stick.
   std::call_once(once, [] {
     on_exit(
         [](int status, void* /*unused*/) {
