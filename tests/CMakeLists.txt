@@ -121,6 +121,15 @@ if(YARD_WITH_FASTDDS)
   endforeach()
 endif()
 
+# The Fast DDS backend's end of a process whose teardown would never return (teardown.hpp).
+if(YARD_WITH_FASTDDS)
+  add_executable(transport_fastdds_teardown main.cpp transport/test_teardown.cpp)
+  target_include_directories(transport_fastdds_teardown PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/fastdds/src)
+  target_link_libraries(transport_fastdds_teardown PRIVATE yard_transport_fastdds fastrtps yard_catch yard_warnings)
+  add_test(NAME "transport: fastdds teardown skipped at exit" COMMAND transport_fastdds_teardown)
+  set_tests_properties("transport: fastdds teardown skipped at exit" PROPERTIES TIMEOUT 60 LABELS "transport;unit")
+endif()
+
 # DDS backends load as modules only when chosen (yard/transport/plugin.hpp). The foreign
 # folder holds a module of "another build" named like Cyclone DDS's and a file that is no
 # library named like Fast DDS's.
