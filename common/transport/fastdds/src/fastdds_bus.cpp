@@ -178,9 +178,9 @@ class FastBus final : public Bus {
   }
   void retire_vehicle(core::VehicleId /*vehicle*/) override {
     // Nothing to do: the vehicle is in none of this participant's batches from now on, and
-    // the batches that hold it leave the writer's history as newer ones come. No instance is ever unregistered: Fast
-    // DDS 2.9 cannot be trusted with it (docs/vendor-issues.md, "Acknowledged unregistrations corrupt a writer's
-    // history").
+    // the batches that hold it leave the writer's history as newer ones come. No instance is
+    // ever unregistered: Fast DDS 2.9 cannot be trusted with it (docs/vendor-issues.md,
+    // "Acknowledged unregistrations corrupt a writer's history").
   }
 
   bool wait(std::chrono::milliseconds timeout) override {
@@ -197,7 +197,10 @@ class FastBus final : public Bus {
 
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
   [[nodiscard]] std::size_t matched_readers() const override {
-    return least_over(writers_, fastdds::matched_readers_of);
+    return least_over(writers_, [](dds::DataWriter* w) -> std::int64_t {
+      dds::PublicationMatchedStatus status;
+      return w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK ? -1 : status.current_count;
+    });
   }
   [[nodiscard]] std::size_t matched_writers() const override {
     return least_over(readers_, [](dds::DataReader* r) -> std::int64_t {

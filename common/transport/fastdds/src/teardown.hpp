@@ -8,7 +8,6 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <chrono>
-#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -50,13 +49,5 @@ bool await_acknowledgements(const std::vector<eprosima::fastdds::dds::DataWriter
 /// participants still open, and waits for good on one whose event thread a stuck deletion left
 /// spinning. Standard streams are flushed and the exit status kept. Idempotent, thread-safe.
 void skip_vendor_teardown_at_exit();
-
-/// Readers matched to `writer`; -1 when the query fails.
-inline std::int64_t matched_readers_of(eprosima::fastdds::dds::DataWriter* writer) {
-  eprosima::fastdds::dds::PublicationMatchedStatus status;
-  return writer->get_publication_matched_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK
-             ? -1
-             : status.current_count;
-}
 
 }  // namespace yard::transport::fastdds
