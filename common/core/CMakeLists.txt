@@ -3,7 +3,9 @@
 add_library(yard_core STATIC
   src/adaptive.cpp
   src/assignment.cpp
+  src/bay_handovers.cpp
   src/bay_schedule.cpp
+  src/charging_order.cpp
   src/circles_of_waits.cpp
   src/isolated.cpp
   src/motion.cpp

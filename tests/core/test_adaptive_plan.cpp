@@ -29,7 +29,7 @@ StationKind kind_of(const core::Yard& yard, core::StationId station) {
 }
 
 /// Fills the bays of every station of `kind`, up to `count` vehicles, with vehicles still at
-/// work there; ids from `next_id` on.
+/// work there (a charge for an hour more); ids from `next_id` on.
 void fill(const core::Yard& yard, StationKind kind, int count, core::VehicleId& next_id,
           std::vector<core::VehicleState>& out) {
   for (core::StationId s = 0; s < yard.stations().size() && count > 0; ++s) {
@@ -37,6 +37,7 @@ void fill(const core::Yard& yard, StationKind kind, int count, core::VehicleId& 
     for (int bay = 0; bay < yard.station(s).capacity && count > 0; ++bay, --count) {
       auto v = test::inside(yard, next_id++, s, static_cast<std::int16_t>(bay), kTick - 1);
       v.remaining = core::task_bit(StationKind::loading);
+      if (kind == StationKind::charging) v.charge_remaining = core::ticks_from_seconds(3600.0);
       out.push_back(v);
     }
   }
@@ -135,5 +136,63 @@ TEST_CASE(
     config.peak_end = kTick;
     CHECK(charges(2));
     CHECK_FALSE(charges(1));
+  }
+}
+
+TEST_CASE("adaptive: a vehicle waiting for charging sets off before a charge ends, to be inside as the bay frees",
+          "[core][adaptive]") {
+  const core::Yard yard = test::preset("small");
+  std::vector<core::VehicleState> vehicles;
+  core::VehicleId next_id = 100;
+  fill(yard, StationKind::charging, 14, next_id, vehicles);
+  const core::StationId charging_a = yard.station_id("charging-a");
+  const core::StationId parking = yard.station_id("parking");
+  vehicles.push_back(done_in(yard, 1, "parking", 0, kChargeAndLoad, 600));
+  const int drive = yard.distance_to_gate(charging_a, yard.index(yard.station(parking).exit));
+  REQUIRE(drive > 0);
+  REQUIRE(drive < core::kUnreachable);
+  auto& ending = *std::find_if(vehicles.begin(), vehicles.end(),
+                               [&](const core::VehicleState& v) { return v.station == charging_a && v.bay == 0; });
+  // The charge that frees charging-a's bay 0 just as the vehicle from parking could be inside,
+  // were it to set off now: the occupant on the road the tick after its charge ends, the
+  // station seeing it gone a tick later, the next vehicle inside the tick after that.
+  const core::Tick just_in_time = kTick + drive + 1 - 3 - ending.status_since;
+  const core::VehicleId occupant = ending.vehicle;
+  auto plan_with_charge = [&](core::Tick charge) {
+    ending.charge_remaining = charge;
+    return core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
+  };
+
+  SECTION("it would arrive before the bay frees: it waits where it is") {
+    const auto plan = plan_with_charge(just_in_time + 1);
+    CHECK(state_of(plan, 1).assignment == core::kNoStation);
+    CHECK(state_of(plan, occupant).path.empty());
+  }
+  SECTION("it would arrive as the bay frees: the occupant's way out is committed, and it sets off") {
+    const auto plan = plan_with_charge(just_in_time);
+    const core::Tick charge_end = ending.status_since + just_in_time;
+    // The occupant stays in its bay until its charge has ended, then leaves for loading.
+    const auto& o = state_of(plan, occupant);
+    REQUIRE(o.assignment < yard.stations().size());
+    CHECK(kind_of(yard, o.assignment) == StationKind::loading);
+    CHECK(o.cell == ending.cell);
+    const auto out = std::find_if(o.path.begin(), o.path.end(), [](core::Cell c) { return c.on_grid(); });
+    REQUIRE(out != o.path.end());
+    const core::Tick out_on_road = kTick + 1 + static_cast<core::Tick>(out - o.path.begin());
+    CHECK(out_on_road >= charge_end + 1);
+    CHECK(*out == yard.station(charging_a).exit);
+    // The next vehicle is inside no sooner than the station can have seen the bay free.
+    const auto& w = state_of(plan, 1);
+    REQUIRE(w.assignment == charging_a);
+    const auto inside = std::find(w.path.begin() + 1, w.path.end(), core::kOffRoad);
+    REQUIRE(inside != w.path.end());
+    const core::Tick first_inside = kTick + 1 + static_cast<core::Tick>(inside - w.path.begin());
+    CHECK(first_inside >= out_on_road + 2);
+  }
+  SECTION("the occupant would have nowhere to go when its charge ends: nobody sets off") {
+    fill(yard, StationKind::loading, 16, next_id, vehicles);
+    const auto plan = plan_with_charge(just_in_time);
+    CHECK(state_of(plan, 1).assignment == core::kNoStation);
+    CHECK(state_of(plan, occupant).path.empty());
   }
 }

@@ -1,6 +1,7 @@
 // Which waiting vehicle takes a free bay once every task still to come is known.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "../support/test_yards.hpp"
@@ -38,6 +39,19 @@ TEST_CASE("bay schedule: the free bays go to the tasks that let everything end s
   after.free_bays = 0;
   after.busy_until = {1, candidates[order[0]], candidates[order[1]]};
   CHECK(core::longest_first_end(after, {9, 6, 2}) == 14);
+}
+
+TEST_CASE("bay schedule: a bay handed over as it frees is chosen for like a free one", "[bay_schedule]") {
+  core::BaySchedule schedule;
+  schedule.now = 0;
+  schedule.busy_until = {1};
+  schedule.free_bays = 1;
+  schedule.handing_over = {0};
+  CHECK(core::finish_soonest_order(schedule, {2, 9, 9, 8, 6}) == std::vector<std::size_t>{3, 1, 2, 4, 0});
+  // Handed over at 10, the bay is best given the 6 (ending at 16): the first 9 goes on the
+  // free bay, and the other 9, the 8 and the 2 on the bays freeing at 1, 9 and 10 end by 17.
+  schedule.handing_over = {10};
+  CHECK(core::finish_soonest_order(schedule, {2, 9, 9, 8, 6}) == std::vector<std::size_t>{1, 4, 2, 3, 0});
 }
 
 TEST_CASE("bay schedule: without free bays, or with one length only, the order is longest first", "[bay_schedule]") {
@@ -94,7 +108,44 @@ TEST_CASE("bay schedule: charging's bays and the charges to come, from the vehic
 
   const core::BaySchedule schedule = core::charging_schedule(yard, kNow, vehicles, place, {candidate_index});
   CHECK(schedule.now == kNow);
-  CHECK(schedule.busy_until == std::vector<core::Tick>{kNow - 10 + 300, kNow, kNow + 5 + 100});
+  std::vector<core::Tick> busy = schedule.busy_until;
+  std::sort(busy.begin(), busy.end());
+  CHECK(busy == std::vector<core::Tick>{kNow, kNow + 5 + 100, kNow - 10 + 300});
+  CHECK(schedule.handing_over.empty());
   CHECK(schedule.free_bays == static_cast<std::size_t>(yard.capacity_of(StationKind::charging)) - 3);
   CHECK(schedule.later == std::vector<core::Tick>{200, 50});
+}
+
+TEST_CASE("bay schedule: a vehicle heading for a full station starts its charge as the first bay there frees",
+          "[bay_schedule]") {
+  const core::Yard yard = test::preset("small");
+  const core::StationId charging = yard.station_id("charging-a");
+  const core::StationId parking = yard.station_id("parking");
+  const auto bays = yard.station(charging).capacity;
+  constexpr core::Tick kNow = 1000;
+  std::vector<core::VehicleState> vehicles;
+  std::vector<core::StationId> place;
+  for (int bay = 0; bay < bays; ++bay) {
+    auto v = test::inside(yard, static_cast<core::VehicleId>(bay), charging, static_cast<std::int16_t>(bay), kNow);
+    v.charge_remaining = 100 + 10 * bay;  // in since kNow - 10: frees at kNow + 90, + 100, ...
+    vehicles.push_back(v);
+    place.push_back(charging);
+  }
+  auto heading = test::driving(50, yard.station(parking).exit, kNow);
+  heading.remaining = core::task_bit(StationKind::charging);
+  heading.path = std::vector<core::Cell>(5, heading.cell);
+  heading.charge_remaining = 300;
+  vehicles.push_back(heading);
+  place.push_back(charging);
+
+  const core::BaySchedule schedule = core::charging_schedule(yard, kNow, vehicles, place, {}, {charging});
+  CHECK(schedule.free_bays == static_cast<std::size_t>(yard.capacity_of(StationKind::charging) - bays));
+  // The heading vehicle takes the bay freeing at kNow + 90; the one at kNow + 100 is handed over.
+  CHECK(schedule.handing_over == std::vector<core::Tick>{kNow + 100});
+  std::vector<core::Tick> busy = schedule.busy_until;
+  std::sort(busy.begin(), busy.end());
+  std::vector<core::Tick> expected{kNow + 90 + 300};
+  for (int bay = 2; bay < bays; ++bay) expected.push_back(kNow + 90 + 10 * bay);
+  std::sort(expected.begin(), expected.end());
+  CHECK(busy == expected);
 }

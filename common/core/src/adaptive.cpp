@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "bay_handovers.hpp"
+#include "charging_order.hpp"
 #include "circles_of_waits.hpp"
 #include "yard/core/assignment.hpp"
-#include "yard/core/bay_schedule.hpp"
 #include "yard/core/motion.hpp"
 #include "yard/core/space_time_astar.hpp"
 #include "yard/core/station_rules.hpp"
@@ -16,10 +17,11 @@ namespace {
 
 /// What the planner does with a vehicle this tick.
 enum class Role : std::uint8_t {
-  follow,  ///< keeps to its broadcast path (or stays where it is without one)
-  stale,   ///< its own agent holds it still; everyone plans around where it may be
-  road,    ///< on the road and re-planned (blocked, or everyone on the road is)
-  mover,   ///< done where it is, or heading the queue outside: wants its next place
+  follow,     ///< keeps to its broadcast path (or stays where it is without one)
+  stale,      ///< its own agent holds it still; everyone plans around where it may be
+  road,       ///< on the road and re-planned (blocked, or everyone on the road is)
+  mover,      ///< done where it is, or heading the queue outside: wants its next place
+  departing,  ///< charging, its way out after the charge planned this tick (rule 7)
 };
 
 /// One tick of the adaptive plan. Members are the planner's state for that tick only.
@@ -37,6 +39,8 @@ class AdaptivePlanner {
         roles_(vehicles_.size(), Role::follow),
         claim_(vehicles_.size(), kNoStation),
         early_(vehicles_.size(), false),
+        first_pick_(vehicles_.size(), false),
+        earliest_inside_(vehicles_.size(), 0),
         used_(yard.stations().size(), 0),
         wanted_(kStationKindCount, 0),
         priority_(vehicles_.size(), 0),
@@ -101,6 +105,9 @@ class AdaptivePlanner {
       if (is_on_road(v)) {
         roles_[i] = Role::road;
       } else if (!v.path.empty()) {
+        // A vehicle still at work keeps the way out committed for it (rule 7): the road is
+        // planned around it, and it may not leave before its task ends.
+        if (is_inside(v) && !v.task_done) continue;
         roles_[i] = Role::mover;
         if (auto kind = next_kind(v)) ++wanted_[static_cast<std::size_t>(*kind)];
       }
@@ -123,6 +130,26 @@ class AdaptivePlanner {
       const bool heading = is_on_road(v) || (roles_[i] == Role::follow && !v.path.empty());
       if (heading && v.assignment < stations) ++used_[v.assignment];
       if (holds_fallback(v, heading)) ++fallbacks_;
+    }
+    cover_handovers();
+  }
+
+  /// Rule 7: the vehicles counted for a charging station beyond its bays took the bays whose
+  /// charges end soonest; each of those occupants left with a path committed then. One that
+  /// is done without a path (its departure was called off) chooses its place before anyone.
+  void cover_handovers() {
+    if (bottleneck_ != StationKind::charging) return;
+    handovers_ = charging_handovers(yard_, vehicles_, k_);
+    covered_.assign(yard_.stations().size(), 0);
+    for (std::size_t x = 0; x < handovers_.size(); ++x) {
+      const auto& handovers = handovers_[x];
+      const int excess = used_[x] - yard_.stations()[x].capacity;
+      for (std::size_t j = 0; static_cast<int>(j) < excess && j < handovers.size(); ++j) {
+        if (handovers[j].occupant_done && vehicles_[handovers[j].occupant].path.empty()) {
+          first_pick_[handovers[j].occupant] = true;
+        }
+        ++covered_[x];
+      }
     }
   }
 
@@ -232,11 +259,13 @@ class AdaptivePlanner {
   /// first to the vehicles that want it next, then to vehicles that may take it early (with a
   /// parking fallback kept for them); everyone else chooses by priority.
   void claim_places(const std::vector<std::size_t>& movers) {
-    std::vector<std::size_t> in_order, early, rest;
+    std::vector<std::size_t> first, in_order, early, rest;
     for (std::size_t i : movers) {
       const auto& v = vehicles_[i];
       const auto kind = next_kind(v);
-      if (kind == bottleneck_) {
+      if (first_pick_[i]) {
+        first.push_back(i);
+      } else if (kind == bottleneck_) {
         in_order.push_back(i);
       } else if (may_take_bottleneck_early(v)) {
         early.push_back(i);
@@ -244,9 +273,14 @@ class AdaptivePlanner {
         rest.push_back(i);
       }
     }
-    serve_bottleneck_order(in_order);
+    for (std::size_t i : first) claim_[i] = choose_place(vehicles_[i]);
+    const std::vector<BayHandover> offered = bottleneck_ == StationKind::charging
+                                                 ? offered_handovers(handovers_, covered_, vehicles_, k_)
+                                                 : std::vector<BayHandover>{};
+    serve_bottleneck_order(in_order, offered);
     for (std::size_t i : in_order) claim_[i] = choose_place(vehicles_[i]);
-    serve_bottleneck_order(early);
+    claim_handovers(in_order, offered);
+    serve_bottleneck_order(early, {});
     for (std::size_t i : early) {
       if (!claim_early(i)) rest.push_back(i);
     }
@@ -255,6 +289,53 @@ class AdaptivePlanner {
       return higher_priority(priority_[a], vehicles_[a].vehicle, priority_[b], vehicles_[b].vehicle);
     });
     for (std::size_t i : rest) claim_[i] = choose_place(vehicles_[i]);
+  }
+
+  /// Rule 7: the vehicles that want charging next and found no free bay take, in their order,
+  /// the bays that free next, one a station and tick. A vehicle sets off only once it would
+  /// not arrive before its bay frees, and only after the occupant's way out, from the tick
+  /// after its charge ends, is planned and committed, so that nothing holds the occupant in.
+  void claim_handovers(const std::vector<std::size_t>& in_order, const std::vector<BayHandover>& offered) {
+    std::size_t next = 0;
+    for (std::size_t i : in_order) {
+      if (claim_[i] != kNoStation) continue;
+      if (next == offered.size()) return;
+      const BayHandover& h = offered[next++];
+      const auto& v = vehicles_[i];
+      if (v.status == VehicleStatus::waiting_outside && !gate_open()) continue;
+      const int distance = yard_.distance_to_gate(h.station, start_cell_of(v));
+      if (distance >= kUnreachable || k_ + distance + 1 < h.free_at()) continue;
+      const auto out_on_road = commit_departure(h);
+      if (!out_on_road) continue;
+      ++used_[h.station];
+      claim_[i] = h.station;
+      earliest_inside_[i] = *out_on_road + kHandoverTicks - 1;
+    }
+  }
+
+  /// Counts a place after its charge for the occupant of `h` (its next kind's nearest with
+  /// room, or the parking place kept for a vehicle that took charging early), plans its way
+  /// there from the tick after the charge ends and commits it. Returns the first tick it is
+  /// on the road, or nullopt (nothing counted or reserved) when there is no place or path.
+  std::optional<Tick> commit_departure(const BayHandover& h) {
+    const std::size_t o = h.occupant;
+    const VehicleState& v = vehicles_[o];
+    const int from = yard_.index(yard_.station(h.station).exit);
+    const auto after = next_task_kind(order_, static_cast<TaskMask>(v.remaining & ~task_bit(StationKind::charging)));
+    StationId place = kToExit;
+    if (after) place = nearest_station_with_room(yard_, from, {*after}, used_);
+    if (place == kNoStation && holds_fallback(v, false)) place = parking_place(v, from);
+    if (place == kNoStation) return std::nullopt;
+    const auto departure =
+        plan_departure(yard_, query_for(v, place), h, k_, *scratch_.astar, *scratch_.table, result_.expansions);
+    if (!departure) return std::nullopt;
+    count_claim(v, place);
+    VehicleState w = v;
+    w.assignment = place;
+    priority_[o] = priority_micro(v, k_, yard_.expected_circuit_travel_ticks(), config_.weights);
+    result_.next[o] = take_plan(o, w, departure->from_now);
+    roles_[o] = Role::departing;
+    return departure->on_road;
   }
 
   [[nodiscard]] bool may_take_bottleneck_early(const VehicleState& v) const {
@@ -276,30 +357,18 @@ class AdaptivePlanner {
     return true;
   }
 
-  /// The order in which vehicles get the bottleneck's bays. Only charging's task time is
-  /// known ahead (the charge a vehicle needs); there the vehicles that can still leave before
-  /// the arrival window ends go first, shortest charge first, so that the most vans leave in
-  /// the peak, and then the rest longest charge first, so that the last charges end
-  /// together and the yard empties soonest. Other bottlenecks keep the priority order.
-  void serve_bottleneck_order(std::vector<std::size_t>& ids) const {
-    if (bottleneck_ != StationKind::charging) return;
-    std::vector<std::pair<int, Tick>> key(vehicles_.size());
-    for (std::size_t i : ids) {
-      const auto& v = vehicles_[i];
-      Tick after = 0;
-      for (StationKind kind : order_) {
-        if (kind != bottleneck_ && (v.remaining & task_bit(kind)) != 0) after += mean_task_ticks(kind);
-      }
-      const bool leaves_in_peak = k_ + v.charge_remaining + after <= config_.peak_end;
-      key[i] = {leaves_in_peak ? 0 : 1, leaves_in_peak ? v.charge_remaining : -v.charge_remaining};
-    }
-    std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-    if (k_ > config_.peak_end && !ids.empty()) ids = finish_soonest(ids);
+  /// The order in which vehicles get the bottleneck's bays: charging's by rule 4
+  /// (charging_order.hpp), the others by priority.
+  void serve_bottleneck_order(std::vector<std::size_t>& ids, const std::vector<BayHandover>& offered) const {
+    if (bottleneck_ != StationKind::charging || ids.empty()) return;
+    std::vector<StationId> handing_over_at;
+    for (const BayHandover& h : offered) handing_over_at.push_back(h.station);
+    ids =
+        charging_order(yard_, {k_, config_.peak_end, order_}, vehicles_, places_now(), std::move(ids), handing_over_at);
   }
 
-  /// After the arrival window every charge still to come is known (the queue outside
-  /// included): the free bays go to the charges that let all of them end soonest.
-  [[nodiscard]] std::vector<std::size_t> finish_soonest(const std::vector<std::size_t>& ids) const {
+  /// The station each vehicle is in, heads for or has been counted for this tick.
+  [[nodiscard]] std::vector<StationId> places_now() const {
     std::vector<StationId> place(vehicles_.size(), kNoStation);
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
       const auto& v = vehicles_[i];
@@ -311,16 +380,7 @@ class AdaptivePlanner {
         place[i] = claim_[i];
       }
     }
-    const BaySchedule schedule = charging_schedule(yard_, k_, vehicles_, place, ids);
-    std::vector<Tick> needs;
-    for (std::size_t i : ids) needs.push_back(vehicles_[i].charge_remaining);
-    std::vector<std::size_t> ordered;
-    for (std::size_t at : finish_soonest_order(schedule, needs)) ordered.push_back(ids[at]);
-    return ordered;
-  }
-
-  [[nodiscard]] static Tick mean_task_ticks(StationKind kind) {
-    return ticks_from_seconds(mean_service_minutes(kind) * 60.0);
+    return place;
   }
 
   /// The policy file's admission limits, for the head of the queue outside (at most one
@@ -397,7 +457,11 @@ class AdaptivePlanner {
     w.plan_blocked = false;
     w.assignment = claim_[i];
     if (w.assignment != kNoStation) {
-      const PathQuery q = query_for(v, w.assignment);
+      PathQuery q = query_for(v, w.assignment);
+      if (earliest_inside_[i] > q.earliest_inside) {
+        q.earliest_inside = earliest_inside_[i];
+        q.admission_certain = false;
+      }
       const PathPlan plan = scratch_.astar->plan(yard_, q, *scratch_.table);
       result_.expansions += plan.expansions;
       if (plan.reached) {
@@ -470,13 +534,17 @@ class AdaptivePlanner {
   const StationKind bottleneck_;      ///< the tightest kind before loading (order_[2])
   const TaskMask before_bottleneck_;  ///< the kinds the order puts before it
   std::vector<Role> roles_;
-  std::vector<StationId> claim_;        ///< the place counted for each mover, or kNoStation
-  std::vector<bool> early_;             ///< movers that claimed the bottleneck ahead of their order
-  std::vector<int> used_;               ///< places taken or counted, by station
-  std::vector<int> wanted_;             ///< movers wanting each kind next, by kind
-  std::vector<std::int64_t> priority_;  ///< equation (1) of the vehicles planned, by index
-  std::uint32_t in_yard_ = 0;           ///< vehicles on the road or in a station
-  std::uint32_t fallbacks_ = 0;         ///< parking places kept for early bottleneck vehicles
+  std::vector<StationId> claim_;                     ///< the place counted for each mover, or kNoStation
+  std::vector<bool> early_;                          ///< movers that claimed the bottleneck ahead of their order
+  std::vector<bool> first_pick_;                     ///< done occupants of a bay that a handover took (rule 7)
+  std::vector<Tick> earliest_inside_;                ///< a handed-over bay's first tick inside, by mover (0: none)
+  std::vector<std::vector<BayHandover>> handovers_;  ///< charging bays by the tick they free
+  std::vector<std::size_t> covered_;                 ///< handovers taken, by station (the first ones of each)
+  std::vector<int> used_;                            ///< places taken or counted, by station
+  std::vector<int> wanted_;                          ///< movers wanting each kind next, by kind
+  std::vector<std::int64_t> priority_;               ///< equation (1) of the vehicles planned, by index
+  std::uint32_t in_yard_ = 0;                        ///< vehicles on the road or in a station
+  std::uint32_t fallbacks_ = 0;                      ///< parking places kept for early bottleneck vehicles
   PlannerScratch& scratch_;
   TickPlan result_;
 };

@@ -31,6 +31,7 @@ Tick list_schedule_end(std::vector<Tick> free_at, const std::vector<Tick>& tasks
 std::vector<Tick> bays_of(const BaySchedule& schedule) {
   std::vector<Tick> bays = schedule.busy_until;
   bays.insert(bays.end(), schedule.free_bays, schedule.now);
+  bays.insert(bays.end(), schedule.handing_over.begin(), schedule.handing_over.end());
   return bays;
 }
 
@@ -54,7 +55,10 @@ std::vector<std::size_t> finish_soonest_order(const BaySchedule& schedule, const
   std::vector<Tick> busy = schedule.busy_until;
   std::vector<bool> chosen(candidates.size(), false);
   std::vector<std::size_t> order;
-  const std::size_t slots = std::min(schedule.free_bays, candidates.size());
+  // The bays being filled: the free ones (open now), then the ones handed over as they free.
+  std::vector<Tick> opening(schedule.free_bays, schedule.now);
+  opening.insert(opening.end(), schedule.handing_over.begin(), schedule.handing_over.end());
+  const std::size_t slots = std::min(opening.size(), candidates.size());
   for (std::size_t slot = 0; slot < slots; ++slot) {
     // Everything still to start after this bay's task: `later` and the candidates not chosen.
     std::vector<Tick> pool = schedule.later;
@@ -62,9 +66,9 @@ std::vector<std::size_t> finish_soonest_order(const BaySchedule& schedule, const
       if (!chosen[c]) pool.push_back(candidates[c]);
     }
     pool = longest_first(std::move(pool));
-    // The bays as this slot sees them; free_at[busy.size()] is the free bay being filled.
+    // The bays as this slot sees them; free_at[busy.size()] is the bay being filled.
     std::vector<Tick> free_at = busy;
-    free_at.insert(free_at.end(), schedule.free_bays - slot, schedule.now);
+    free_at.insert(free_at.end(), opening.begin() + static_cast<std::ptrdiff_t>(slot), opening.end());
     std::size_t best = kSkipNone;
     Tick best_end = 0;
     Tick tried = -1;
@@ -73,7 +77,7 @@ std::vector<std::size_t> finish_soonest_order(const BaySchedule& schedule, const
       if (chosen[c] || candidates[c] == tried) continue;
       const Tick length = candidates[c];
       tried = length;
-      free_at[busy.size()] = schedule.now + length;
+      free_at[busy.size()] = opening[slot] + length;
       const auto at = std::lower_bound(pool.begin(), pool.end(), length, std::greater<>{});
       const Tick end = list_schedule_end(free_at, pool, static_cast<std::size_t>(at - pool.begin()), schedule.now);
       if (best == kSkipNone || end < best_end) {
@@ -83,7 +87,7 @@ std::vector<std::size_t> finish_soonest_order(const BaySchedule& schedule, const
     }
     chosen[best] = true;
     order.push_back(best);
-    busy.push_back(schedule.now + candidates[best]);
+    busy.push_back(opening[slot] + candidates[best]);
   }
   for (std::size_t c : by_length) {
     if (!chosen[c]) order.push_back(c);
@@ -92,27 +96,56 @@ std::vector<std::size_t> finish_soonest_order(const BaySchedule& schedule, const
 }
 
 BaySchedule charging_schedule(const Yard& yard, Tick now, const std::vector<VehicleState>& vehicles,
-                              const std::vector<StationId>& place, const std::vector<std::size_t>& candidates) {
+                              const std::vector<StationId>& place, const std::vector<std::size_t>& candidates,
+                              const std::vector<StationId>& handing_over_at) {
   std::vector<bool> candidate(vehicles.size(), false);
   for (std::size_t i : candidates) candidate[i] = true;
-  const auto charging = [&](StationId s) {
-    return s < yard.stations().size() && yard.station(s).kind == StationKind::charging;
-  };
+  const std::size_t stations = yard.stations().size();
+  // Per charging station: when each occupant's bay frees, and the vehicles heading there
+  // (arrival tick, charge), which take its empty bays first and then the bays freeing soonest.
+  std::vector<std::vector<Tick>> releases(stations);
+  std::vector<std::vector<std::pair<Tick, Tick>>> heading(stations);
   BaySchedule schedule;
   schedule.now = now;
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     const VehicleState& v = vehicles[i];
     if (candidate[i]) continue;
-    if (charging(place[i]) && is_inside(v)) {
-      schedule.busy_until.push_back(v.task_done ? now : std::max(now, v.status_since + v.charge_remaining));
-    } else if (charging(place[i])) {
-      schedule.busy_until.push_back(now + static_cast<Tick>(v.path.size()) + v.charge_remaining);
+    const bool to_charging = place[i] < stations && yard.station(place[i]).kind == StationKind::charging;
+    if (to_charging && is_inside(v)) {
+      releases[place[i]].push_back(v.task_done ? now : std::max(now, v.status_since + v.charge_remaining));
+    } else if (to_charging) {
+      heading[place[i]].emplace_back(now + static_cast<Tick>(v.path.size()), v.charge_remaining);
     } else if (!v.failed_inspection && (v.remaining & task_bit(StationKind::charging)) != 0) {
       schedule.later.push_back(v.charge_remaining);
     }
   }
-  const auto capacity = static_cast<std::size_t>(yard.capacity_of(StationKind::charging));
-  schedule.free_bays = capacity > schedule.busy_until.size() ? capacity - schedule.busy_until.size() : 0;
+  for (std::size_t s = 0; s < stations; ++s) {
+    if (yard.stations()[s].kind != StationKind::charging) continue;
+    auto& occupied = releases[s];
+    std::sort(occupied.begin(), occupied.end());
+    const auto capacity = static_cast<std::size_t>(yard.stations()[s].capacity);
+    std::size_t empty = capacity > occupied.size() ? capacity - occupied.size() : 0;
+    std::sort(heading[s].begin(), heading[s].end());
+    std::size_t next_release = 0;
+    for (const auto& [arrival, charge] : heading[s]) {
+      Tick start = arrival;
+      if (empty > 0) {
+        --empty;
+      } else if (next_release < occupied.size()) {
+        start = std::max(arrival, occupied[next_release++]);
+      }
+      schedule.busy_until.push_back(start + charge);
+    }
+    const bool handing_over =
+        std::find(handing_over_at.begin(), handing_over_at.end(), static_cast<StationId>(s)) != handing_over_at.end();
+    if (handing_over && empty == 0 && next_release < occupied.size()) {
+      schedule.handing_over.push_back(occupied[next_release++]);
+    }
+    schedule.busy_until.insert(schedule.busy_until.end(), occupied.begin() + static_cast<std::ptrdiff_t>(next_release),
+                               occupied.end());
+    schedule.free_bays += empty;
+  }
+  std::sort(schedule.handing_over.begin(), schedule.handing_over.end());
   return schedule;
 }
 

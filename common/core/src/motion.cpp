@@ -79,6 +79,13 @@ VehicleState follow_path(const Yard& yard, const Snapshot& s, const VehicleState
     next = w.path.front();
     w.path.erase(w.path.begin());
   }
+  if (is_inside(v) && !v.task_done && next.on_grid()) {
+    // A way out planned for after the task (its end known ahead) when the task has not
+    // ended, as after a completion heard late in a paced run: stay, and plan again once done.
+    w.path.clear();
+    w.plan_blocked = true;
+    next = kOffRoad;
+  }
   VehicleState out = advance_vehicle(yard, s, w, next);
   update_entry_request(yard, out, s.tick);
   return out;

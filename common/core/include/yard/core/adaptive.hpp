@@ -18,7 +18,10 @@
 ///    so that none of them is ever blocked; a done vehicle whose next kind is full moves to
 ///    parking when someone waits for its bay;
 ///  - vehicles that wait in their places for each other in a circle move at once, each into
-///    the place the next one leaves, when paths for all of them exist.
+///    the place the next one leaves, when paths for all of them exist;
+///  - when that kind is charging, whose ends are known ahead, a bay whose charge ends soon is
+///    handed over: the occupant's way out from the tick after is committed first, and the
+///    next vehicle sets off so as to arrive as the bay frees.
 /// plan_adaptive_tick is a pure function of its inputs, like plan_tick.
 
 #include <array>
