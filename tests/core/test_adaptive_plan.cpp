@@ -151,15 +151,20 @@ TEST_CASE("adaptive: a vehicle waiting for charging sets off before a charge end
   const int drive = yard.distance_to_gate(charging_a, yard.index(yard.station(parking).exit));
   REQUIRE(drive > 0);
   REQUIRE(drive < core::kUnreachable);
-  auto& ending = *std::find_if(vehicles.begin(), vehicles.end(),
-                               [&](const core::VehicleState& v) { return v.station == charging_a && v.bay == 0; });
+  // An index, not a reference: a section adds vehicles.
+  const auto ending_at = static_cast<std::size_t>(
+      std::find_if(vehicles.begin(), vehicles.end(),
+                   [&](const core::VehicleState& v) { return v.station == charging_a && v.bay == 0; }) -
+      vehicles.begin());
+  REQUIRE(ending_at < vehicles.size());
+  const core::VehicleState ending = vehicles[ending_at];
   // The charge that frees charging-a's bay 0 just as the vehicle from parking could be inside,
   // were it to set off now: the occupant on the road the tick after its charge ends, the
   // station seeing it gone a tick later, the next vehicle inside the tick after that.
   const core::Tick just_in_time = kTick + drive + 1 - 3 - ending.status_since;
   const core::VehicleId occupant = ending.vehicle;
   auto plan_with_charge = [&](core::Tick charge) {
-    ending.charge_remaining = charge;
+    vehicles[ending_at].charge_remaining = charge;
     return core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
   };
 
