@@ -255,9 +255,11 @@ class AdaptivePlanner {
     }
   }
 
-  /// Decides every mover's place before any path is planned. The bottleneck's free bays go
-  /// first to the vehicles that want it next, then to vehicles that may take it early (with a
-  /// parking fallback kept for them); everyone else chooses by priority.
+  /// Decides every mover's place before any path is planned. An occupant whose bay was handed
+  /// over chooses first. The bottleneck's free bays go to the vehicles that want it next, and
+  /// its bays about to free to those of them still without one (rule 7); then free bays to
+  /// vehicles that may take it early (with a parking fallback kept for them); everyone else
+  /// chooses by priority.
   void claim_places(const std::vector<std::size_t>& movers) {
     std::vector<std::size_t> first, in_order, early, rest;
     for (std::size_t i : movers) {
