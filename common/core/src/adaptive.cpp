@@ -365,8 +365,9 @@ class AdaptivePlanner {
     if (bottleneck_ != StationKind::charging || ids.empty()) return;
     std::vector<StationId> handing_over_at;
     for (const BayHandover& h : offered) handing_over_at.push_back(h.station);
-    ids =
-        charging_order(yard_, {k_, config_.peak_end, order_}, vehicles_, places_now(), std::move(ids), handing_over_at);
+    // Where everyone is only matters once the window is over (charging_order.hpp).
+    const std::vector<StationId> place = k_ > config_.peak_end ? places_now() : std::vector<StationId>{};
+    ids = charging_order(yard_, {k_, config_.peak_end, order_}, vehicles_, place, std::move(ids), handing_over_at);
   }
 
   /// The station each vehicle is in, heads for or has been counted for this tick.

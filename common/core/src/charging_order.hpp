@@ -26,8 +26,8 @@ struct ChargingOrderContext {
 };
 
 /// `ids` (indexes into `vehicles`, all wanting charging next) in the order they get bays.
-/// `place` is what charging_schedule takes; `handing_over_at` the stations whose next bay
-/// to free is handed over now (rule 7).
+/// `place` is what charging_schedule takes, read only after the window (it may be empty
+/// before); `handing_over_at` the stations whose next bay to free is handed over now (rule 7).
 std::vector<std::size_t> charging_order(const Yard& yard, const ChargingOrderContext& context,
                                         const std::vector<VehicleState>& vehicles, const std::vector<StationId>& place,
                                         std::vector<std::size_t> ids, const std::vector<StationId>& handing_over_at);
