@@ -2,6 +2,7 @@
 # utilization and the risk of facility failure without simulating vehicles.
 add_library(yard_planner STATIC
   src/fluid_parts.cpp
+  src/free_order.cpp
   src/plan.cpp
   src/size.cpp
 )

@@ -10,12 +10,7 @@ namespace yard::planner::fluid {
 
 using core::StationKind;
 
-/// At least one step, so that what is scheduled now is handled in a later step.
 namespace {
-
-int steps_from_ticks(int ticks) {
-  return std::max(1, static_cast<int>(std::lround(core::seconds_from_ticks(ticks) / 60.0 / kStepMinutes)));
-}
 
 /// Capacity-weighted mean over the stations of `from` of the drive to the nearest station
 /// of `to` (the exit when `to` is empty), plus the two moves through a gate and a bay.
@@ -38,6 +33,29 @@ int mean_drive_ticks(const core::Yard& yard, const std::vector<int>& from_cells,
 }
 
 }  // namespace
+
+int steps_from_ticks(int ticks) {
+  return std::max(1, static_cast<int>(std::lround(core::seconds_from_ticks(ticks) / 60.0 / kStepMinutes)));
+}
+
+int drive_steps(const core::Yard& yard, std::optional<StationKind> from, std::optional<StationKind> to) {
+  return steps_from_ticks(drive_ticks(yard, from, to));
+}
+
+int drive_ticks(const core::Yard& yard, std::optional<StationKind> from, std::optional<StationKind> to) {
+  std::vector<int> cells;
+  std::vector<int> weights;
+  if (from) {
+    for (core::StationId id : yard.stations_of(*from)) {
+      cells.push_back(yard.index(yard.station(id).exit));
+      weights.push_back(yard.station(id).capacity);
+    }
+  } else {
+    cells.push_back(yard.index(yard.entrance()));
+    weights.push_back(1);
+  }
+  return mean_drive_ticks(yard, cells, weights, to);
+}
 
 Route route_of(const core::Yard& yard, const std::array<StationKind, 4>& order) {
   Route r;
@@ -83,19 +101,47 @@ TaskTime task_time(StationKind kind) {
   return t;
 }
 
+namespace {
+
+/// Erlang C: the chance that a Poisson arrival to `servers` exponential servers offered
+/// `offered` Erlangs (below `servers`) waits.
+double erlang_c(int servers, double offered) {
+  double term = 1.0;  // offered^k / k!
+  double below = 0.0;
+  for (int k = 0; k < servers; ++k) {
+    below += term;
+    term *= offered / (k + 1);
+  }
+  const double rho = offered / servers;
+  return term / (1.0 - rho) / (below + term / (1.0 - rho));
+}
+
+/// Mean number in a GI/G/c system at utilization rho: those in service and Allen and
+/// Cunneen's queue.
+double in_system_at(int servers, double rho, double variability) {
+  const double queue = erlang_c(servers, servers * rho) * rho / (1.0 - rho) * variability;
+  return servers * rho + queue;
+}
+
+}  // namespace
+
 double stationary_wait_minutes(int bays, double inflow_per_minute, const TaskTime& time) {
   const double service_rate = 1.0 / time.mean_minutes;  // per bay, per minute
   const double offered = inflow_per_minute / service_rate;
   if (offered <= 0.0 || offered >= bays) return 0.0;
-  double term = 1.0;  // offered^k / k!
-  double below = 0.0;
-  for (int k = 0; k < bays; ++k) {
-    below += term;
-    term *= offered / (k + 1);
+  return erlang_c(bays, offered) / (bays * service_rate - inflow_per_minute) * (1.0 + time.squared_cv) / 2.0;
+}
+
+double busy_share(int servers, double in_system, double arrival_cv2, double service_cv2) {
+  const double variability = (arrival_cv2 + service_cv2) / 2.0;
+  if (servers <= 0 || in_system <= 0.0) return 0.0;
+  double low = 0.0;
+  double high = 1.0;
+  for (int i = 0; i < 48; ++i) {
+    const double mid = 0.5 * (low + high);
+    (in_system_at(servers, mid, variability) < in_system ? low : high) = mid;
   }
-  const double rho = offered / bays;
-  const double waiting_share = term / (1.0 - rho) / (below + term / (1.0 - rho));
-  return waiting_share / (bays * service_rate - inflow_per_minute) * (1.0 + time.squared_cv) / 2.0;
+  return low;
 }
 
 Stream stream_of(const core::Yard& yard, const std::array<core::StationKind, 4>& order, std::size_t steps) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <iterator>
 #include <optional>
 #include <vector>
 
@@ -34,6 +35,17 @@ struct Route {
 
 Route route_of(const core::Yard& yard, const std::array<core::StationKind, 4>& order);
 
+/// Steps of a drive of `ticks`: at least one, so that what is scheduled now is handled in a
+/// later step.
+int steps_from_ticks(int ticks);
+
+/// Steps of the free-road drive from the stations of `from` (capacity-weighted; the entrance
+/// when empty) to the nearest station of `to` with the moves through its gate and into a bay
+/// (to the exit when empty). At least one step.
+int drive_steps(const core::Yard& yard, std::optional<core::StationKind> from, std::optional<core::StationKind> to);
+/// The same drive in ticks.
+int drive_ticks(const core::Yard& yard, std::optional<core::StationKind> from, std::optional<core::StationKind> to);
+
 /// A task time as the world draws it (Table I's normal, charging truncated to [0, 120] min,
 /// the others to non-negative times), binned by step: pmf[j] is the chance that a task
 /// started at step n ends at step n + 1 + j.
@@ -50,6 +62,14 @@ TaskTime task_time(core::StationKind kind);
 /// over c·μ − λ, times (1 + the squared coefficients of variation) / 2. 0 with no inflow or at
 /// or past saturation, where no stationary wait exists.
 double stationary_wait_minutes(int bays, double inflow_per_minute, const TaskTime& time);
+
+/// The share of `servers` busy when `in_system` vehicles, on average, are in a GI/G/c
+/// system (in service or queued) fed at random, with service of squared coefficient of
+/// variation `squared_cv`: the stationary relation between the two inverted, which is the
+/// pointwise stationary fluid flow approximation of a queue in transition (Wang, Chen and
+/// Tipper, 1996). Far below `servers` nearly everyone is served; as the queue grows the share
+/// tends to 1.
+double busy_share(int servers, double in_system, double arrival_cv2, double service_cv2);
 
 /// The adaptive policy's order at charging: a vehicle that can still leave before the
 /// arrival window ends (its charge and `after_steps` more done by `window_end_step`) goes
@@ -82,7 +102,44 @@ class NeedQueue {
     }
     Cohort c{n, std::vector<double>(pmf_.size()), vehicles};
     for (std::size_t j = 0; j < pmf_.size(); ++j) c.by_need[j] = vehicles * pmf_[j];
-    cohorts_.push_back(std::move(c));
+    // Cohorts stay in the order they came to the yard, which `n` stands for.
+    auto at = cohorts_.end();
+    while (at != cohorts_.begin() && std::prev(at)->joined > n) --at;
+    cohorts_.insert(at, std::move(c));
+  }
+
+  /// Vehicles queued, over every cohort.
+  [[nodiscard]] double total() const {
+    double t = 0.0;
+    for (const auto& c : cohorts_) t += c.total;
+    return t;
+  }
+
+  /// Vehicles whose needs are `by_need` (vehicles per need bin) join, as with join().
+  void join_with(std::size_t n, const std::vector<double>& by_need) {
+    Cohort c{n, by_need, 0.0};
+    for (double v : by_need) c.total += v;
+    if (c.total <= 0.0) return;
+    auto at = cohorts_.end();
+    while (at != cohorts_.begin() && std::prev(at)->joined > n) --at;
+    cohorts_.insert(at, std::move(c));
+  }
+
+  /// Takes `vehicles` out of the queue regardless of its order, the same share of every
+  /// cohort and need: those that leave it for a bay of another kind. Returns them by need.
+  const std::vector<double>& leave(double vehicles) {
+    std::fill(taken_.begin(), taken_.end(), 0.0);
+    const double queued = total();
+    if (queued <= kNegligible || vehicles <= 0.0) return taken_;
+    const double share = std::min(1.0, vehicles / queued);
+    for (auto& c : cohorts_) {
+      for (std::size_t j = 0; j < c.by_need.size(); ++j) {
+        taken_[j] += c.by_need[j] * share;
+        c.by_need[j] -= c.by_need[j] * share;
+      }
+      c.total -= c.total * share;
+    }
+    return taken_;
   }
 
   /// Takes `vehicles` (no more than have joined) in priority order; returns them by need bin.

@@ -1,6 +1,7 @@
 #include "yard/planner/plan.hpp"
 
 #include "fluid_parts.hpp"
+#include "free_order.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,52 +30,32 @@ enum class Source {
   upstream,  ///< done in the previous kind's bays, or outside
 };
 
-/// How a policy lets vehicles in and where they wait for a bay.
-enum class Rules {
-  admit_all,      ///< everyone enters at once; waiting vehicles use parking, even past its size
-  parking_cover,  ///< enters while parking has a bay for every vehicle inside with tasks left
-  hold_bay,       ///< enters and moves on only into a counted bay; holds its bay otherwise
-};
-
-Rules rules_of(core::PolicyKind policy) {
-  switch (policy) {
-    case core::PolicyKind::isolated:
-    case core::PolicyKind::orchestrated:
-      return Rules::admit_all;
-    case core::PolicyKind::orchestrated_metered:
-      return Rules::parking_cover;
-    case core::PolicyKind::adaptive:
-      return Rules::hold_bay;
-  }
-  return Rules::admit_all;
-}
-
-class FluidYard {
+/// The adaptive policy's fluid: a vehicle moves (from outside, from parking or from its bay)
+/// only into a bay counted for it, and holds its bay otherwise; beside the yard's order, two
+/// streams take the bottleneck early (docs/sizing.md).
+class HoldBayYard {
  public:
-  FluidYard(const core::Yard& yard, const PlanRequest& request, std::size_t steps)
-      : rules_(rules_of(request.policy)),
-        parking_(yard.capacity_of(StationKind::parking)),
+  HoldBayYard(const core::Yard& yard, const PlanRequest& request, std::size_t steps)
+      : parking_(yard.capacity_of(StationKind::parking)),
         rate_per_step_(request.demand / request.window_minutes * kStepMinutes),
         window_steps_(static_cast<std::size_t>(std::lround(request.window_minutes / kStepMinutes))),
         failure_rate_(request.inspection_failure_rate),
         exits_(steps + 1, 0.0) {
     const auto order = core::adaptive_task_order(yard);
     streams_.push_back(fluid::stream_of(yard, order, steps));
-    if (request.policy == core::PolicyKind::adaptive) {
-      // The early stream: vehicles that took the bottleneck ahead of their order (design.md).
-      streams_.push_back(fluid::stream_of(yard, early_order(order), steps));
-      // And the vehicles done at the first kind that took it before the second.
-      streams_.push_back(fluid::stream_of(yard, fluid::early_after_first_order(order), steps));
-      streams_.back().entry = 1;
-      if (order[2] == StationKind::charging) {
-        Pool& charging = streams_[0].pools[2];
-        const auto after =
-            static_cast<std::size_t>(std::lround(task_time(StationKind::loading).mean_minutes / kStepMinutes));
-        charging.by_need.emplace(charging.time.pmf, fluid::PeakOrder{window_steps_, after});
-        return;
-      }
+    // The early stream: vehicles that took the bottleneck ahead of their order (design.md).
+    streams_.push_back(fluid::stream_of(yard, early_order(order), steps));
+    // And the vehicles done at the first kind that took it before the second.
+    streams_.push_back(fluid::stream_of(yard, fluid::early_after_first_order(order), steps));
+    streams_.back().entry = 1;
+    if (order[2] == StationKind::charging) {
+      Pool& charging = streams_[0].pools[2];
+      const auto after =
+          static_cast<std::size_t>(std::lround(task_time(StationKind::loading).mean_minutes / kStepMinutes));
+      charging.by_need.emplace(charging.time.pmf, fluid::PeakOrder{window_steps_, after});
+      return;
     }
-    if (request.policy != core::PolicyKind::isolated) fluid::order_by_need(yard, streams_[0]);
+    fluid::order_by_need(yard, streams_[0]);
   }
 
   /// Advances the fluid by one step; returns the vehicles that left the yard in it.
@@ -82,23 +63,27 @@ class FluidYard {
     if (n < window_steps_) {
       outside_ += rate_per_step_;
       auto& first = streams_[0].pools[0];
-      if (rules_ == Rules::hold_bay) {
-        schedule(first.eligible, n + queueing_delay_steps(first, streams_[0].route.order[0]), rate_per_step_);
-      }
+      schedule(first.eligible, n + queueing_delay_steps(first, streams_[0].route.order[0]), rate_per_step_);
     }
     finish_tasks(n);
     measure_inflow(n);
     reach_pools(n);
-    if (rules_ == Rules::hold_bay) {
-      move_holding_bays(n);
-    } else {
-      move_freely(n);
-    }
+    move_holding_bays(n);
     exited_ += exits_[n];
     return exits_[n];
   }
 
-  const std::vector<Stream>& streams() const { return streams_; }
+  void add_occupancy(std::array<double, core::kStationKindCount>& busy,
+                     std::array<double, core::kStationKindCount>& waiting) const {
+    for (const auto& stream : streams_) {
+      for (std::size_t i = 0; i < stream.pools.size(); ++i) {
+        const auto& p = stream.pools[i];
+        const auto kind = static_cast<std::size_t>(stream.route.order[i]);
+        busy[kind] += p.working + p.done;
+        waiting[kind] += p.waiting;
+      }
+    }
+  }
   double outside() const { return outside_; }
   double exited() const { return exited_; }
   double failed() const { return failed_; }
@@ -131,11 +116,9 @@ class FluidYard {
         schedule(exits_, n + static_cast<std::size_t>(route.steps_out), ended);
       } else {
         p.done += ended;
-        // Under hold_bay a vehicle done here wants the next kind's bay, and may take one once
-        // the wait random arrivals meet there is over.
-        if (rules_ == Rules::hold_bay) {
-          schedule(pools[i + 1].eligible, n + queueing_delay_steps(pools[i + 1], route.order[i + 1]), ended);
-        }
+        // A vehicle done here wants the next kind's bay, and may take one once the wait random
+        // arrivals meet there is over.
+        schedule(pools[i + 1].eligible, n + queueing_delay_steps(pools[i + 1], route.order[i + 1]), ended);
       }
     }
   }
@@ -150,25 +133,17 @@ class FluidYard {
       auto& p = pools[i];
       const double reached = p.arrivals[n];
       if (reached <= 0.0) continue;
-      if (rules_ == Rules::hold_bay) {
-        p.incoming -= reached;
-        if (p.by_need) {
-          p.working += reached;  // their task ends were scheduled when the bay was counted
-        } else {
-          start(p, n, reached);
-        }
+      p.incoming -= reached;
+      if (p.by_need) {
+        p.working += reached;  // their task ends were scheduled when the bay was counted
       } else {
-        schedule(p.eligible, n + queueing_delay_steps(p, stream.route.order[i]), reached);
+        start(p, n, reached);
       }
     }
     for (auto& p : pools) {
       const double ready = p.eligible[n];
       if (ready <= 0.0) continue;
-      if (rules_ == Rules::hold_bay) {
-        p.ready += ready;
-      } else {
-        p.waiting += ready;
-      }
+      p.ready += ready;
       if (p.by_need) p.by_need->join(n, ready);
     }
   }
@@ -178,15 +153,13 @@ class FluidYard {
   /// times the mean of the squared coefficients of variation) at the recent inflow rate. Once
   /// vehicles queue in the fluid, the fluid's own queue is the wait.
   ///
-  /// A delayed vehicle is in no queue, so its kind's bays may idle while it waits. The order's
-  /// bottleneck (its third kind) never has the wait: there the yard keeps every bay busy while
-  /// anyone wants one, and a delay would take away capacity the yard does not lose. Under
-  /// hold_bay only loading has it: vehicles reach loading as their last task ends, at random,
-  /// and wait in the bay they are done in, while the kinds before it are fed from buffers
-  /// (bays and parking, the bottleneck also early, design.md, rule 2).
+  /// A delayed vehicle is in no queue, so its kind's bays may idle while it waits. Only
+  /// loading has the wait: vehicles reach loading as their last task ends, at random, and wait
+  /// in the bay they are done in, while the kinds before it are fed from buffers (bays and
+  /// parking, the bottleneck also early, design.md, rule 2), where a delay would take away
+  /// capacity the yard does not lose.
   std::size_t queueing_delay_steps(const Pool& p, StationKind kind) const {
-    if (kind == streams_[0].route.order[2]) return 0;
-    if (rules_ == Rules::hold_bay && (kind != StationKind::loading || waiting_for(kind) > kNegligible)) return 0;
+    if (kind != StationKind::loading || waiting_for(kind) > kNegligible) return 0;
     if (p.waiting > kNegligible) return 0;
     const double wait_minutes = fluid::stationary_wait_minutes(p.capacity, p.inflow_per_minute, p.time);
     // Near saturation the stationary wait grows without bound, which a queue that started
@@ -225,37 +198,7 @@ class FluidYard {
     events[std::min(at, events.size() - 1)] += vehicles;
   }
 
-  /// admit_all and parking_cover: a done vehicle leaves its bay at once for the next kind
-  /// and waits there (in parking) until a bay is free.
-  void move_freely(std::size_t n) {
-    auto& pools = streams_[0].pools;
-    for (std::size_t i = 0; i + 1 < pools.size(); ++i) {
-      schedule(pools[i + 1].arrivals, n + static_cast<std::size_t>(pools[i + 1].steps_in), pools[i].done);
-      pools[i].done = 0.0;
-    }
-    for (auto& p : pools) {
-      const double entering = std::min(p.waiting, std::max(0.0, p.capacity - p.working));
-      p.waiting -= entering;
-      start(p, n, entering);
-    }
-    double admitted = outside_;
-    if (rules_ == Rules::parking_cover) {
-      admitted = std::clamp(parking_ - with_tasks_left(n), 0.0, outside_);
-    }
-    outside_ -= admitted;
-    admitted_ += admitted;
-    schedule(pools[0].arrivals, n + static_cast<std::size_t>(pools[0].steps_in), admitted);
-  }
-
-  /// Vehicles inside that still have a task: all but those driving from loading to the exit.
-  double with_tasks_left(std::size_t n) const {
-    double leaving = 0.0;
-    const auto out = static_cast<std::size_t>(streams_[0].route.steps_out);
-    for (std::size_t k = n + 1; k <= n + out && k < exits_.size(); ++k) leaving += exits_[k];
-    return in_yard() - leaving;
-  }
-
-  /// hold_bay: the next place is counted before anyone moves, downstream kinds first so
+  /// The next place is counted before anyone moves, downstream kinds first so
   /// that the bays they free are offered upstream in the same step. At the bottleneck the
   /// vehicles in their order go before the early ones (design.md, rule 2); at the other
   /// kinds, when the bottleneck is charging, the early ones go first: charged already, they
@@ -371,7 +314,6 @@ class FluidYard {
     return waiting;
   }
 
-  Rules rules_;
   double parking_;
   double rate_per_step_;
   std::size_t window_steps_;
@@ -406,17 +348,14 @@ std::size_t step_limit(const PlanRequest& r, double bound_per_hour) {
   return static_cast<std::size_t>(minutes / kStepMinutes) + 1;
 }
 
-}  // namespace
-
-PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
-  check(yard, request);
-  PlanForecast f;
-  f.bottleneck = core::bottleneck_kind(yard);
-  f.bound_per_hour = core::bound_per_hour(yard, f.bottleneck);
-  f.load = request.demand / (request.window_minutes / 60.0) / f.bound_per_hour;
-  const std::size_t limit = step_limit(request, f.bound_per_hour);
-  FluidYard fluid(yard, request, limit);
-  const Rules rules = rules_of(request.policy);
+/// Integrates `Fluid` over the run and reads the forecast off it; `f` comes with the
+/// bottleneck, its bound and the load filled in.
+template <class Fluid>
+PlanForecast forecast(const core::Yard& yard, const PlanRequest& request, PlanForecast f, std::size_t limit) {
+  Fluid fluid(yard, request, limit);
+  // Only the policies that let everyone in can strand a vehicle.
+  const bool admit_all =
+      request.policy == core::PolicyKind::isolated || request.policy == core::PolicyKind::orchestrated;
   const double exitable = request.demand * (1.0 - request.inspection_failure_rate);
   const auto window_steps = static_cast<std::size_t>(std::lround(request.window_minutes / kStepMinutes));
   const double arrival_rate = request.demand / request.window_minutes;
@@ -437,16 +376,11 @@ PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
     const double remaining = exitable - fluid.exited();
     // The number still to leave is Poisson-like: the last exit is after t with chance 1 - e^-m(t).
     last_exit_minutes += (1.0 - std::exp(-std::max(0.0, remaining))) * kStepMinutes;
+    std::array<double, core::kStationKindCount> busy_by_kind{};
     std::array<double, core::kStationKindCount> waiting_by_kind{};
-    for (const auto& stream : fluid.streams()) {
-      for (std::size_t i = 0; i < stream.pools.size(); ++i) {
-        const auto& p = stream.pools[i];
-        const auto kind = static_cast<std::size_t>(stream.route.order[i]);
-        bay_minutes[kind] += (p.working + p.done) * kStepMinutes;
-        waiting_by_kind[kind] += p.waiting;
-      }
-    }
+    fluid.add_occupancy(busy_by_kind, waiting_by_kind);
     for (std::size_t k = 0; k < waiting_by_kind.size(); ++k) {
+      bay_minutes[k] += busy_by_kind[k] * kStepMinutes;
       f.kinds[k].peak_waiting = std::max(f.kinds[k].peak_waiting, waiting_by_kind[k]);
     }
     const double waiting = fluid.waiting_inside();
@@ -455,7 +389,7 @@ PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
         std::max(f.kinds[static_cast<std::size_t>(StationKind::parking)].peak_waiting, waiting);
     f.peak_outside = std::max(f.peak_outside, fluid.outside());
     f.peak_in_yard = std::max(f.peak_in_yard, fluid.in_yard());
-    if (rules == Rules::admit_all) {
+    if (admit_all) {
       risk.add(waiting, waiting_room, n < window_steps ? arrival_rate : 0.0, service_rate, bottleneck_cv2);
     }
     if (n >= window_steps && remaining < kDrained) break;
@@ -475,7 +409,7 @@ PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
       kf.utilization = bay_minutes[static_cast<std::size_t>(k)] / (kf.capacity * last_exit_minutes);
     }
   }
-  if (rules == Rules::admit_all) {
+  if (admit_all) {
     f.failure_risk = risk.risk;
     f.failure_basis = request.policy == core::PolicyKind::isolated
                           ? "vehicles waiting for a bay against parking and the road they circle on"
@@ -484,6 +418,19 @@ PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
     f.failure_basis = "none: the gate admits a vehicle only with a place for it to wait";
   }
   return f;
+}
+
+}  // namespace
+
+PlanForecast plan(const core::Yard& yard, const PlanRequest& request) {
+  check(yard, request);
+  PlanForecast f;
+  f.bottleneck = core::bottleneck_kind(yard);
+  f.bound_per_hour = core::bound_per_hour(yard, f.bottleneck);
+  f.load = request.demand / (request.window_minutes / 60.0) / f.bound_per_hour;
+  const std::size_t limit = step_limit(request, f.bound_per_hour);
+  if (request.policy == core::PolicyKind::adaptive) return forecast<HoldBayYard>(yard, request, f, limit);
+  return forecast<fluid::FreeOrderYard>(yard, request, f, limit);
 }
 
 }  // namespace yard::planner

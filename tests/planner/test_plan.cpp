@@ -107,3 +107,33 @@ TEST_CASE("planner: bad requests are refused with the value named", "[planner]")
   CHECK(empty.throughput_drain == 0.0);
   CHECK(empty.failure_risk == 0.0);
 }
+
+TEST_CASE("planner: random arrivals wait for a bay below saturation, the fewer the bays the more", "[planner]") {
+  // Charging binds at 85 % of its bound in both yards; the other kinds have room to spare.
+  config::GeneratorOptions few;
+  few.seed = 3;
+  few.stations = {1, 1, 1, 1, 1};
+  few.capacity = {3, 6, 6, 6, 16};
+  config::GeneratorOptions many = few;
+  many.stations = {3, 1, 1, 1, 1};
+  many.capacity = {8, 12, 12, 12, 16};
+  const auto charging = static_cast<std::size_t>(core::StationKind::charging);
+  const auto at_few = forecast(config::generate_yard(few, "few"), 13, core::PolicyKind::isolated);
+  const auto at_many = forecast(config::generate_yard(many, "many"), 102, core::PolicyKind::isolated);
+  REQUIRE(at_few.load == Approx(0.867).epsilon(0.01));
+  REQUIRE(at_many.load == Approx(0.85).epsilon(0.01));
+  CHECK(at_few.kinds[charging].peak_waiting > 0.5);
+  CHECK(at_few.kinds[charging].peak_waiting / 3.0 > at_many.kinds[charging].peak_waiting / 24.0);
+}
+
+TEST_CASE("planner: the metered gate holds random arrivals outside before parking is full in the mean", "[planner]") {
+  config::GeneratorOptions options;
+  options.seed = 1;
+  const auto yard = config::generate_yard(options, "generated-1");
+  const auto metered = forecast(yard, 15, core::PolicyKind::orchestrated_metered);
+  const auto open = forecast(yard, 15, core::PolicyKind::isolated);
+  CHECK(open.peak_in_yard < yard.capacity_of(core::StationKind::parking));
+  CHECK(metered.peak_outside > 0.5);
+  CHECK(open.peak_outside == 0.0);
+  CHECK(metered.throughput_window < 0.95 * open.throughput_window);
+}

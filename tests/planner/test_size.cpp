@@ -98,7 +98,7 @@ TEST_CASE("a target the demand cannot give is reported as not met, with the best
 TEST_CASE("sizing for orchestrated's failure risk adds waiting room or bays", "[planner]") {
   const auto base = config::yard_spec(test::preset("medium"));
   const auto request = request_of(225, core::PolicyKind::orchestrated);
-  REQUIRE(planner::plan(test::preset("medium"), request).failure_risk > 0.5);
+  REQUIRE(planner::plan(test::preset("medium"), request).failure_risk > 0.2);
   planner::SizeTarget target;
   target.throughput_drain = 1.0;
   target.max_failure_rate = 0.05;

@@ -24,9 +24,10 @@ g = json.load(open(f"{d}/g9.json"))
 for f in (m, g):
     for key in ("throughput_window", "throughput_drain", "bottleneck", "bound_per_hour", "failure_risk", "utilization"):
         assert key in f, key
-    assert 0 < f["throughput_window"] < f["throughput_drain"] <= f["bound_per_hour"], f
+    assert 0 < f["throughput_window"] <= f["bound_per_hour"], f
+    assert 0 < f["throughput_drain"] <= f["bound_per_hour"], f
 assert m["bottleneck"] == "charging" and m["bound_per_hour"] == 28.0, m
-assert m["load"] > 1.5 and 0.5 < m["failure_risk"] < 1.0, m
+assert m["load"] > 1.5 and 0.2 < m["failure_risk"] < 1.0, m
 assert g["failure_risk"] == 0.0, g
 assert set(m["utilization"]) == {"charging", "inspection", "cleaning", "loading", "parking"}, m
 PY

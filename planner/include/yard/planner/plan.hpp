@@ -2,9 +2,11 @@
 /// The capacity planner: what a yard will do at a demand, predicted without simulating a
 /// vehicle. It integrates a fluid model of the yard (docs/sizing.md): arrivals as a rate over
 /// the window, each task kind a pool of bays whose entries leave after Table I's task time
-/// distribution (a many-server fluid queue), the kinds in the adaptive task order with the
-/// free-road driving between them (under adaptive also a stream that takes the bottleneck
-/// first), and the admission, waiting and ordering rules of each policy. It
+/// distribution (a many-server fluid queue) with the free-road driving between them, the
+/// route each policy gives its vehicles (under adaptive its task order and the streams that
+/// take the bottleneck early; under the others, the nearest kind a vehicle still needs with
+/// room), the wait random arrivals meet below saturation, and the admission, waiting and
+/// ordering rules of each policy. It
 /// reads only the yard file, Table I and the policy: nothing is fitted to simulation output.
 /// Pure functions of their inputs; safe to call from any thread.
 
