@@ -53,6 +53,9 @@ class HoldBayYard {
       const auto after =
           static_cast<std::size_t>(std::lround(task_time(StationKind::loading).mean_minutes / kStepMinutes));
       charging.by_need.emplace(charging.time.pmf, fluid::PeakOrder{window_steps_, after});
+      // Rule 7: the next vehicle sets off before a charge ends and is at the bay as it frees,
+      // so the drive in costs the bay nothing.
+      charging.steps_in = 1;
       return;
     }
     fluid::order_by_need(yard, streams_[0]);
