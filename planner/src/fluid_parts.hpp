@@ -117,12 +117,18 @@ class NeedQueue {
 
   /// Vehicles whose needs are `by_need` (vehicles per need bin) join, as with join().
   void join_with(std::size_t n, const std::vector<double>& by_need) {
-    Cohort c{n, by_need, 0.0};
-    for (double v : by_need) c.total += v;
-    if (c.total <= 0.0) return;
+    double total = 0.0;
+    for (double v : by_need) total += v;
+    if (total <= 0.0) return;
     auto at = cohorts_.end();
     while (at != cohorts_.begin() && std::prev(at)->joined > n) --at;
-    cohorts_.insert(at, std::move(c));
+    if (at != cohorts_.begin() && std::prev(at)->joined == n) {
+      Cohort& same = *std::prev(at);  // one cohort per step of arrival
+      for (std::size_t j = 0; j < by_need.size(); ++j) same.by_need[j] += by_need[j];
+      same.total += total;
+      return;
+    }
+    cohorts_.insert(at, Cohort{n, by_need, total});
   }
 
   /// Takes `vehicles` out of the queue regardless of its order, the same share of every
