@@ -10,6 +10,8 @@ add_library(yard_core STATIC
   src/isolated.cpp
   src/motion.cpp
   src/orchestrated.cpp
+  src/path_query.cpp
+  src/place_ledger.cpp
   src/priority.cpp
   src/snapshot.cpp
   src/space_time_astar.cpp

@@ -6,6 +6,8 @@
 #include "bay_handovers.hpp"
 #include "charging_order.hpp"
 #include "circles_of_waits.hpp"
+#include "path_query.hpp"
+#include "place_ledger.hpp"
 #include "yard/core/assignment.hpp"
 #include "yard/core/motion.hpp"
 #include "yard/core/space_time_astar.hpp"
@@ -41,7 +43,7 @@ class AdaptivePlanner {
         early_(vehicles_.size(), false),
         first_pick_(vehicles_.size(), false),
         earliest_inside_(vehicles_.size(), 0),
-        used_(yard.stations().size(), 0),
+        places_(yard, bottleneck_, before_bottleneck_),
         wanted_(kStationKindCount, 0),
         priority_(vehicles_.size(), 0),
         scratch_(scratch) {
@@ -126,10 +128,10 @@ class AdaptivePlanner {
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
       const auto& v = vehicles_[i];
       if (is_inside(v) || is_on_road(v)) ++in_yard_;
-      if (is_inside(v) && v.station < stations) ++used_[v.station];
+      if (is_inside(v) && v.station < stations) places_.take(v.station);
       const bool heading = is_on_road(v) || (roles_[i] == Role::follow && !v.path.empty());
-      if (heading && v.assignment < stations) ++used_[v.assignment];
-      if (holds_fallback(v, heading)) ++fallbacks_;
+      if (heading && v.assignment < stations) places_.take(v.assignment);
+      if (places_.holds_fallback(v, heading)) places_.keep_fallback();
     }
     cover_handovers();
   }
@@ -143,7 +145,7 @@ class AdaptivePlanner {
     covered_.assign(yard_.stations().size(), 0);
     for (std::size_t x = 0; x < handovers_.size(); ++x) {
       const auto& handovers = handovers_[x];
-      const int excess = used_[x] - yard_.stations()[x].capacity;
+      const int excess = places_.used_at(static_cast<StationId>(x)) - yard_.stations()[x].capacity;
       for (std::size_t j = 0; static_cast<int>(j) < excess && j < handovers.size(); ++j) {
         if (handovers[j].occupant_done && vehicles_[handovers[j].occupant].path.empty()) {
           first_pick_[handovers[j].occupant] = true;
@@ -151,38 +153,6 @@ class AdaptivePlanner {
         ++covered_[x];
       }
     }
-  }
-
-  /// A vehicle in (or heading for) a bottleneck bay with an earlier kind still to do took the
-  /// bottleneck early: a parking place stays kept for it until it is out of that bay, so
-  /// that it never waits there for an earlier kind.
-  [[nodiscard]] bool holds_fallback(const VehicleState& v, bool heading) const {
-    if ((v.remaining & before_bottleneck_) == 0) return false;
-    StationId at = kNoStation;
-    if (is_inside(v)) at = v.station;
-    if (heading) at = v.assignment;
-    return at < yard_.stations().size() && yard_.station(at).kind == bottleneck_;
-  }
-
-  /// Parking bays neither occupied nor counted for anyone (kept fallbacks not subtracted).
-  [[nodiscard]] std::uint32_t free_parking() const {
-    std::uint32_t free = 0;
-    for (std::size_t i = 0; i < used_.size(); ++i) {
-      const Station& station = yard_.stations()[i];
-      if (station.kind == StationKind::parking && station.capacity > used_[i]) {
-        free += static_cast<std::uint32_t>(station.capacity - used_[i]);
-      }
-    }
-    return free;
-  }
-
-  /// The nearest parking place for `v`, or kNoStation. Kept places are left to their
-  /// holders and to vehicles that failed inspection: those need parking for good, and one
-  /// that waited for it would hold an inspection bay that holders may be waiting for.
-  StationId parking_place(const VehicleState& v, int from) {
-    const bool may_take_kept = holds_fallback(v, false) || v.failed_inspection;
-    if (free_parking() <= (may_take_kept ? 0U : fallbacks_)) return kNoStation;
-    return nearest_station_with_room(yard_, from, {StationKind::parking}, used_);
   }
 
   /// Every committed path, stale vehicle and vehicle still to be planned on the road goes
@@ -226,33 +196,15 @@ class AdaptivePlanner {
     if (v.status == VehicleStatus::waiting_outside && !gate_open()) return kNoStation;
     const int from = start_cell_of(v);
     StationId place =
-        *kind == StationKind::parking ? parking_place(v, from) : nearest_station_with_room(yard_, from, {*kind}, used_);
+        *kind == StationKind::parking ? places_.parking_place(v, from) : places_.nearest_with_room(from, *kind);
     // A done vehicle whose next kind is full makes way for whoever waits for its bay.
     const bool in_task_station = is_inside(v) && yard_.station(v.station).kind != StationKind::parking;
     if (place == kNoStation && in_task_station &&
         wanted_[static_cast<std::size_t>(yard_.station(v.station).kind)] > 0) {
-      place = parking_place(v, from);
+      place = places_.parking_place(v, from);
     }
-    count_claim(v, place);
+    places_.count_claim(v, place);
     return place;
-  }
-
-  /// Counts `place` for `v`; a holder of a fallback that takes a parking place uses it up.
-  void count_claim(const VehicleState& v, StationId place) {
-    if (place >= used_.size()) return;
-    ++used_[place];
-    if (yard_.station(place).kind == StationKind::parking && holds_fallback(v, false)) --fallbacks_;
-  }
-
-  /// Gives back what count_claim (or an early bottleneck claim) counted.
-  void release_claim(std::size_t i, StationId place) {
-    if (place >= used_.size()) return;
-    --used_[place];
-    if (early_[i]) {
-      --fallbacks_;
-    } else if (yard_.station(place).kind == StationKind::parking && holds_fallback(vehicles_[i], false)) {
-      ++fallbacks_;
-    }
   }
 
   /// Decides every mover's place before any path is planned. An occupant whose bay was handed
@@ -309,7 +261,7 @@ class AdaptivePlanner {
       if (distance >= kUnreachable || k_ + distance + 1 < h.free_at()) continue;
       const auto out_on_road = commit_departure(h);
       if (!out_on_road) continue;
-      ++used_[h.station];
+      places_.take(h.station);
       claim_[i] = h.station;
       earliest_inside_[i] = *out_on_road + kHandoverTicks - 1;
     }
@@ -325,13 +277,13 @@ class AdaptivePlanner {
     const int from = yard_.index(yard_.station(h.station).exit);
     const auto after = next_task_kind(order_, static_cast<TaskMask>(v.remaining & ~task_bit(StationKind::charging)));
     StationId place = kToExit;
-    if (after) place = nearest_station_with_room(yard_, from, {*after}, used_);
-    if (place == kNoStation && holds_fallback(v, false)) place = parking_place(v, from);
+    if (after) place = places_.nearest_with_room(from, *after);
+    if (place == kNoStation && places_.holds_fallback(v, false)) place = places_.parking_place(v, from);
     if (place == kNoStation) return std::nullopt;
     const auto departure =
         plan_departure(yard_, query_for(v, place), h, k_, *scratch_.astar, *scratch_.table, result_.expansions);
     if (!departure) return std::nullopt;
-    count_claim(v, place);
+    places_.count_claim(v, place);
     VehicleState w = v;
     w.assignment = place;
     priority_[o] = priority_micro(v, k_, yard_.expected_circuit_travel_ticks(), config_.weights);
@@ -349,11 +301,10 @@ class AdaptivePlanner {
   bool claim_early(std::size_t i) {
     const auto& v = vehicles_[i];
     if (v.status == VehicleStatus::waiting_outside && !gate_open()) return false;
-    if (free_parking() <= fallbacks_) return false;
-    const StationId place = nearest_station_with_room(yard_, start_cell_of(v), {bottleneck_}, used_);
+    if (places_.free_parking() <= places_.fallbacks()) return false;
+    const StationId place = places_.nearest_with_room(start_cell_of(v), bottleneck_);
     if (place == kNoStation) return false;
-    ++used_[place];
-    ++fallbacks_;
+    places_.take_early(place);
     claim_[i] = place;
     early_[i] = true;
     return true;
@@ -392,30 +343,12 @@ class AdaptivePlanner {
     const AdmissionLimits& limits = config_.admission;
     if (limits.max_in_yard > 0 && in_yard_ >= limits.max_in_yard) return false;
     if (limits.parking_reserve == 0) return true;
-    const std::uint32_t free = free_parking();
-    return free >= fallbacks_ && free - fallbacks_ >= limits.parking_reserve;
+    const std::uint32_t free = places_.free_parking();
+    return free >= places_.fallbacks() && free - places_.fallbacks() >= limits.parking_reserve;
   }
 
   [[nodiscard]] PathQuery query_for(const VehicleState& v, StationId target) const {
-    PathQuery q;
-    q.vehicle = v.vehicle;
-    q.start_tick = k_ - 1;
-    q.target = target;
-    q.horizon = config_.horizon;
-    q.wait_slack = config_.wait_slack;
-    if (is_on_road(v))
-      q.start_cell = yard_.index(v.cell);
-    else
-      q.entry_cell = start_cell_of(v);
-    if (target != kToExit) {
-      if (admits(s_.stations[target], v.vehicle)) {
-        q.earliest_inside = k_;
-        q.admission_certain = true;
-      } else {
-        q.earliest_inside = v.entry_request == target ? k_ + 1 : k_ + 2;
-      }
-    }
-    return q;
+    return path_query(yard_, s_, config_, v, target);
   }
 
   /// Sets `w`'s path from `plan` and moves it to its first cell.
@@ -472,7 +405,7 @@ class AdaptivePlanner {
         result_.next[i] = take_plan(i, w, plan);
         return;
       }
-      release_claim(i, w.assignment);
+      places_.release_claim(vehicles_[i], early_[i], w.assignment);
     }
     w.assignment = kNoStation;
     result_.next[i] = advance_vehicle(yard_, s_, w, kOffRoad);
@@ -543,11 +476,10 @@ class AdaptivePlanner {
   std::vector<Tick> earliest_inside_;                ///< a handed-over bay's first tick inside, by mover (0: none)
   std::vector<std::vector<BayHandover>> handovers_;  ///< charging bays by the tick they free
   std::vector<std::size_t> covered_;                 ///< handovers taken, by station (the first ones of each)
-  std::vector<int> used_;                            ///< places taken or counted, by station
+  PlaceLedger places_;                               ///< places taken or counted, kept fallbacks
   std::vector<int> wanted_;                          ///< movers wanting each kind next, by kind
   std::vector<std::int64_t> priority_;               ///< equation (1) of the vehicles planned, by index
   std::uint32_t in_yard_ = 0;                        ///< vehicles on the road or in a station
-  std::uint32_t fallbacks_ = 0;                      ///< parking places kept for early bottleneck vehicles
   PlannerScratch& scratch_;
   TickPlan result_;
 };

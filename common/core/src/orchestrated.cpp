@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "path_query.hpp"
+
 #include "yard/core/assignment.hpp"
 #include "yard/core/hash.hpp"
 #include "yard/core/motion.hpp"
@@ -167,26 +169,10 @@ class OrchestratedPlanner {
   /// The path query of ordered vehicle `j` towards `target`; frees the cell it stands on.
   PathQuery query_for(std::size_t j, StationId target) {
     const auto& v = vehicles_[order_[j].index];
-    PathQuery q;
-    q.vehicle = v.vehicle;
-    q.start_tick = k_ - 1;
-    q.target = target;
-    q.horizon = config_.horizon;
-    q.wait_slack = config_.wait_slack;
+    const PathQuery q = path_query(yard_, s_, config_, v, target);
     if (is_on_road(v)) {
-      q.start_cell = yard_.index(v.cell);
       scratch_.table->release_hold(q.start_cell);
       obstacle_at_[static_cast<std::size_t>(q.start_cell)] = -1;
-    } else {
-      q.entry_cell = yard_.index(is_inside(v) ? yard_.station(v.station).exit : yard_.entrance());
-    }
-    if (target != kToExit) {
-      if (admits(s_.stations[target], v.vehicle)) {
-        q.earliest_inside = k_;
-        q.admission_certain = true;
-      } else {
-        q.earliest_inside = v.entry_request == target ? k_ + 1 : k_ + 2;
-      }
     }
     return q;
   }
