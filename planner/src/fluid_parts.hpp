@@ -94,18 +94,15 @@ class NeedQueue {
 
   void join(std::size_t n, double vehicles) {
     if (vehicles <= 0.0) return;
+    std::vector<double> by_need(pmf_.size());
+    for (std::size_t j = 0; j < pmf_.size(); ++j) by_need[j] = vehicles * pmf_[j];
     // The peak order does not look at when a vehicle joined: one cohort holds everyone.
     if (peak_ && !cohorts_.empty()) {
-      for (std::size_t j = 0; j < pmf_.size(); ++j) cohorts_.front().by_need[j] += vehicles * pmf_[j];
+      for (std::size_t j = 0; j < pmf_.size(); ++j) cohorts_.front().by_need[j] += by_need[j];
       cohorts_.front().total += vehicles;
       return;
     }
-    Cohort c{n, std::vector<double>(pmf_.size()), vehicles};
-    for (std::size_t j = 0; j < pmf_.size(); ++j) c.by_need[j] = vehicles * pmf_[j];
-    // Cohorts stay in the order they came to the yard, which `n` stands for.
-    auto at = cohorts_.end();
-    while (at != cohorts_.begin() && std::prev(at)->joined > n) --at;
-    cohorts_.insert(at, std::move(c));
+    join_with(n, by_need);
   }
 
   /// Vehicles queued, over every cohort.
@@ -115,7 +112,8 @@ class NeedQueue {
     return t;
   }
 
-  /// Vehicles whose needs are `by_need` (vehicles per need bin) join, as with join().
+  /// Vehicles whose needs are `by_need` (vehicles per need bin) join, as with join(). Cohorts
+  /// stay in the order the vehicles came to the yard, which `n` stands for.
   void join_with(std::size_t n, const std::vector<double>& by_need) {
     double total = 0.0;
     for (double v : by_need) total += v;
