@@ -67,7 +67,11 @@ bool EmbeddedVehicle::poll() {
 }
 
 void EmbeddedVehicle::wait(std::chrono::milliseconds timeout) {
-  impl_->bus->wait(timeout);
+  if (impl_->host && impl_->host->awaits_world(impl_->next)) {
+    impl_->bus->wait_for_world(timeout);
+  } else {
+    impl_->bus->wait(timeout);
+  }
 }
 
 bool EmbeddedVehicle::finished() const {

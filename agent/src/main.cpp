@@ -145,10 +145,11 @@ int serve(AgentArgs& a, spdlog::logger& log) {
     }
     return true;
   };
+  auto drive = yard::process::drive_options(
+      participant, log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); });
+  drive.awaits_world = [&](yard::core::Tick k) { return host.awaits_world(k); };
   yard::transport::drive_ticks(
-      *bus, step, [&] { return host.finished(); },
-      yard::process::drive_options(
-          participant, log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
+      *bus, step, [&] { return host.finished(); }, drive);
   log.info("run over: {} plan evaluations, {} re-plans, {} resends after a stall; dropped samples: {}",
            host.plan_evaluations(), host.replans(), host.resends(), host.rejections().describe());
   if (host.first_tick().value_or(0) > 0) {

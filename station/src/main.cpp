@@ -49,10 +49,11 @@ int main(int argc, char** argv) {
     host.join(joined);
     host.on_rejection([&log](const std::string& line) { log->warn("{}", line); });
     host.on_rejoin([&log](const std::string& line) { log->warn("{}", line); });
+    auto drive = yard::process::drive_options(
+        participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); });
+    drive.awaits_world = [&](yard::core::Tick k) { return host.awaits_world(k); };
     yard::transport::drive_ticks(
-        *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); },
-        yard::process::drive_options(
-            participant, *log, [&](yard::core::Tick k) { return host.waiting_for(k); }, [&] { host.resend(); }));
+        *bus, [&](yard::core::Tick k) { return host.step(k); }, [&] { return host.finished(); }, drive);
     if (host.first_tick() && *host.first_tick() > 0) {
       log->info("joined the run under way: decided from tick {} on, carrying on from the agreed statuses",
                 *host.first_tick());

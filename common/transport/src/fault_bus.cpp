@@ -86,6 +86,10 @@ class FaultBus final : public Bus {
     if (releasable()) return true;
     return inner_->wait(timeout);
   }
+  bool wait_for_world(std::chrono::milliseconds timeout) override {
+    if (releasable()) return true;
+    return inner_->wait_for_world(timeout);
+  }
 
   [[nodiscard]] std::string transport() const override { return inner_->transport(); }
   [[nodiscard]] std::string describe() const override {

@@ -23,6 +23,11 @@ using Inbox = std::tuple<Queue<core::RunConfig>, Queue<core::TickMessage>, Queue
                          Queue<core::TaskCompletion>, Queue<core::InspectionFailure>, Queue<core::VehicleState>,
                          Queue<core::StationStatus>, Queue<core::ParticipantStatus>>;
 
+template <typename T>
+constexpr bool only_world_writes(const Queue<T>& /*queue*/) {
+  return kTopic<T>.only_world_writes();
+}
+
 }  // namespace
 
 /// Transient-local history, as the DDS backends keep it (qos.hpp): the last `depth` samples
@@ -114,6 +119,10 @@ class InprocBus final : public Bus {
     std::unique_lock lock(state_.mutex);
     return state_.arrived.wait_for(lock, timeout, [&] { return pending(); });
   }
+  bool wait_for_world(std::chrono::milliseconds timeout) override {
+    std::unique_lock lock(state_.mutex);
+    return state_.arrived.wait_for(lock, timeout, [&] { return pending_from_world(); });
+  }
 
   [[nodiscard]] std::string transport() const override { return "inproc"; }
   [[nodiscard]] std::size_t matched_readers() const override {
@@ -166,6 +175,10 @@ class InprocBus final : public Bus {
 
   bool pending() const {
     return std::apply([](const auto&... queues) { return (!queues.empty() || ...); }, *inbox_);
+  }
+  bool pending_from_world() const {
+    return std::apply([](const auto&... queues) { return ((only_world_writes(queues) && !queues.empty()) || ...); },
+                      *inbox_);
   }
 
   std::shared_ptr<InprocNetwork> network_;  // keeps the shared state alive

@@ -51,7 +51,8 @@ class EmbeddedVehicle {
   void join(std::chrono::milliseconds timeout);
   /// Decides the next tick if its inputs are here; true if it did. Never blocks.
   bool poll();
-  /// Blocks until new samples arrive or `timeout` passes.
+  /// Blocks until new samples arrive or `timeout` passes. While the next tick lacks the
+  /// world's Tick or events, only those end the wait early.
   void wait(std::chrono::milliseconds timeout);
   /// The run is over (yardsim sent its final tick).
   [[nodiscard]] bool finished() const;

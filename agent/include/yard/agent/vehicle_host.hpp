@@ -88,6 +88,8 @@ class VehicleHost {
   void resend();
   /// What deciding tick k still lacks, in words (for a stalled tick's log line).
   [[nodiscard]] std::string waiting_for(core::Tick k) const { return inbox_.missing_for(k, yard_.stations().size()); }
+  /// True while deciding tick k waits for the world's samples alone (DriveOptions::awaits_world).
+  [[nodiscard]] bool awaits_world(core::Tick k) const { return inbox_.awaits_world(k); }
   [[nodiscard]] std::size_t active_agents() const { return agents_.size(); }
   /// Plan evaluations so far (one per tick when shared, one per agent and tick otherwise).
   [[nodiscard]] std::uint64_t plan_evaluations() const { return plan_evaluations_; }

@@ -109,6 +109,7 @@ struct Endpoint {
   dds_entity_t writer = 0;
   dds_entity_t reader = 0;
   dds_entity_t condition = 0;
+  bool only_world_writes = false;  ///< its condition is in the world waitset too
   TopicQos reader_qos;
   // Publication handle -> sending participant; looked up once per matched writer.
   std::map<dds_instance_handle_t, SenderId> senders;
@@ -137,6 +138,7 @@ class CycloneBus final : public Bus {
       dds_delete_qos(qos);
       check(participant_, "cannot create a participant on domain " + std::to_string(domain_) + secured_as());
       waitset_ = check(dds_create_waitset(participant_), "cannot create a waitset");
+      world_waitset_ = check(dds_create_waitset(participant_), "cannot create a waitset");
       dds_guid_t guid{};
       if (const dds_return_t rc = dds_get_guid(participant_, &guid); rc < 0)
         fail("cannot read the participant's GUID", rc);
@@ -158,7 +160,7 @@ class CycloneBus final : public Bus {
 
   ~CycloneBus() override {
     flush_writes();
-    dds_delete(participant_);  // deletes every topic, reader, writer and the waitset with it
+    dds_delete(participant_);  // deletes every topic, reader, writer and both waitsets with it
     Domains::instance().release(domain_);
   }
 
@@ -240,6 +242,7 @@ class CycloneBus final : public Bus {
   bool renew_readers() override {
     for (Endpoint* e : endpoints()) {
       (void)dds_waitset_detach(waitset_, e->condition);
+      if (e->only_world_writes) (void)dds_waitset_detach(world_waitset_, e->condition);
       dds_delete(e->reader);  // and its read condition
       e->senders.clear();
       open_reader(*e);
@@ -264,6 +267,13 @@ class CycloneBus final : public Bus {
     flush_writes();
     if (!inbox_.empty()) return true;
     const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
+    if (n < 0) fail("waitset", n);
+    return n > 0;
+  }
+
+  bool wait_for_world(std::chrono::milliseconds timeout) override {
+    flush_writes();
+    const dds_return_t n = dds_waitset_wait(world_waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
     if (n < 0) fail("waitset", n);
     return n > 0;
   }
@@ -321,6 +331,7 @@ class CycloneBus final : public Bus {
     e.topic = dds_create_topic(participant_, descriptor, name, qos, nullptr);
     if (e.topic >= 0 && spec.written_by(role_)) e.writer = dds_create_writer(participant_, e.topic, qos, nullptr);
     e.reader_qos = spec.reader_qos(role_);
+    e.only_world_writes = spec.only_world_writes();
     dds_delete_qos(qos);
     check(e.topic, std::string("cannot create topic ") + name + secured_as());
     check(e.writer, std::string("cannot create the writer of ") + name + secured_as());
@@ -333,8 +344,11 @@ class CycloneBus final : public Bus {
     dds_delete_qos(qos);
     check(e.reader, std::string("cannot create the reader of ") + e.name + secured_as());
     e.condition = check(dds_create_readcondition(e.reader, DDS_ANY_STATE), "cannot create a read condition");
-    const dds_return_t rc = dds_waitset_attach(waitset_, e.condition, 0);
-    if (rc < 0) fail("cannot attach a read condition", rc);
+    for (const dds_entity_t waitset : {waitset_, world_waitset_}) {
+      if (waitset == world_waitset_ && !e.only_world_writes) continue;
+      const dds_return_t rc = dds_waitset_attach(waitset, e.condition, 0);
+      if (rc < 0) fail("cannot attach a read condition", rc);
+    }
   }
 
   /// The states published since the last flush leave as one batch sample a topic (or as many
@@ -423,7 +437,8 @@ class CycloneBus final : public Bus {
   Role role_;
   std::string identity_;
   dds_entity_t participant_ = 0;
-  dds_entity_t waitset_ = 0;
+  dds_entity_t waitset_ = 0;        ///< every reader's condition
+  dds_entity_t world_waitset_ = 0;  ///< the conditions of the topics only the world writes
   Endpoint run_config_, tick_, arrival_, completion_, failure_, vehicle_, station_, participant_status_;
   SenderId origin_ = 0;  ///< this participant's key on the batch topics
   Outbox outbox_;        ///< published, not yet flushed (flush_writes)

@@ -53,6 +53,7 @@ struct Endpoint {
   dds::DataWriter* writer = nullptr;
   dds::DataReader* reader = nullptr;
   dds::DataReaderQos reader_qos;
+  bool only_world_writes = false;  ///< its condition is in the world waitset too
 };
 
 class FastBus final : public Bus {
@@ -96,6 +97,7 @@ class FastBus final : public Bus {
 
   bool renew_readers() override {
     readers_.clear();
+    world_readers_.clear();
     inbox_.clear();
     reopen_reader(run_config_);
     reopen_reader(tick_);
@@ -195,6 +197,17 @@ class FastBus final : public Bus {
     return waitset_.wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode_t::RETCODE_OK;
   }
 
+  bool wait_for_world(std::chrono::milliseconds timeout) override {
+    flush();
+    for (dds::DataReader* r : world_readers_) {
+      if (r->get_unread_count() > 0) return true;
+    }
+    dds::ConditionSeq active;
+    const auto seconds = static_cast<std::int32_t>(timeout.count() / 1000);
+    const auto nanos = static_cast<std::uint32_t>((timeout.count() % 1000) * 1'000'000);
+    return world_waitset_.wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode_t::RETCODE_OK;
+  }
+
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
   [[nodiscard]] std::size_t matched_readers() const override {
     return least_over(writers_, [](dds::DataWriter* w) -> std::int64_t {
@@ -279,6 +292,7 @@ class FastBus final : public Bus {
       writers_.push_back(e.writer);
     }
     e.reader_qos = fastdds::reader_qos(*subscriber_, spec, role_);
+    e.only_world_writes = spec.only_world_writes();
     topics_.push_back(e.topic);
     open_reader(e);
   }
@@ -292,11 +306,16 @@ class FastBus final : public Bus {
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
     waitset_.attach_condition(e.reader->get_statuscondition());
     readers_.push_back(e.reader);
+    if (e.only_world_writes) {
+      world_waitset_.attach_condition(e.reader->get_statuscondition());
+      world_readers_.push_back(e.reader);
+    }
   }
 
   template <typename PubSubType>
   void reopen_reader(Endpoint<PubSubType>& e) {
     waitset_.detach_condition(e.reader->get_statuscondition());
+    if (e.only_world_writes) world_waitset_.detach_condition(e.reader->get_statuscondition());
     subscriber_->delete_datareader(e.reader);
     open_reader(e);
   }
@@ -353,6 +372,7 @@ class FastBus final : public Bus {
       std::fprintf(stderr, "%s\n", e.what());  // closing goes on: the states are lost either way
     }
     for (dds::DataReader* r : readers_) waitset_.detach_condition(r->get_statuscondition());
+    for (dds::DataReader* r : world_readers_) world_waitset_.detach_condition(r->get_statuscondition());
     teardown_.post([doomed = DoomedEntities{participant_, publisher_, subscriber_, readers_, writers_, topics_}] {
       doomed.remove();
     });
@@ -367,6 +387,7 @@ class FastBus final : public Bus {
     publisher_ = nullptr;
     subscriber_ = nullptr;
     readers_.clear();
+    world_readers_.clear();
     writers_.clear();
     topics_.clear();
     auto forget = [](auto& e) { e = std::remove_reference_t<decltype(e)>{}; };
@@ -416,8 +437,10 @@ class FastBus final : public Bus {
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
-  dds::WaitSet waitset_;
+  dds::WaitSet waitset_;        ///< every reader's condition
+  dds::WaitSet world_waitset_;  ///< the conditions of the topics only the world writes
   std::vector<dds::DataReader*> readers_;
+  std::vector<dds::DataReader*> world_readers_;  ///< readers of the topics only the world writes
   std::vector<dds::DataWriter*> writers_;
   std::vector<dds::Topic*> topics_;
   Endpoint<::yard::RunConfigPubSubType> run_config_;

@@ -41,6 +41,8 @@ class StationHost {
   void resend();
   /// What deciding tick k still lacks, in words (for a stalled tick's log line).
   [[nodiscard]] std::string waiting_for(core::Tick k) const;
+  /// True while deciding tick k waits for the world's samples alone (DriveOptions::awaits_world).
+  [[nodiscard]] bool awaits_world(core::Tick k) const { return inbox_.awaits_world(k); }
 
  private:
   /// While tick `waiting_for` is not ready: the discovery report before the first decided

@@ -117,6 +117,13 @@ class Bus {
 
   /// Blocks until a sample is waiting or `timeout` passes; true if one is waiting.
   virtual bool wait(std::chrono::milliseconds timeout) = 0;
+  /// Like wait(), but only a sample on a topic the world alone writes (RunConfig, Tick and
+  /// the events: TopicSpec::only_world_writes) ends it before `timeout`; the others stay on
+  /// the bus for the next receive(). A host that lacks its next Tick waits so: its peers'
+  /// states of the tick before, which come meanwhile, cannot make the tick ready, and waking
+  /// for each of them costs every host a thread switch per peer and tick. The default waits
+  /// like wait().
+  virtual bool wait_for_world(std::chrono::milliseconds timeout) { return wait(timeout); }
 
   /// Leaves the domain and joins it again as a new participant with the same role, topics,
   /// profile and identity (and, where the backend does it, the same GUID); samples not yet

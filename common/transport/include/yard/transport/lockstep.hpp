@@ -69,6 +69,9 @@ class LockstepInbox {
   [[nodiscard]] std::optional<core::Tick> newest_tick() const;
   /// True when Tick k and all the events it announces are here.
   [[nodiscard]] bool has_events_of(core::Tick k) const;
+  /// True while only the world's samples can bring tick k closer: Tick k or an event it
+  /// announces is missing (Bus::wait_for_world).
+  [[nodiscard]] bool awaits_world(core::Tick k) const { return !has_events_of(k); }
   /// States of tick t received so far (sorted by vehicle id, one per vehicle, newest kept).
   [[nodiscard]] std::vector<core::VehicleState> vehicle_states(core::Tick t) const;
   [[nodiscard]] std::vector<core::StationStatus> station_statuses(core::Tick t) const;
@@ -312,6 +315,9 @@ struct DriveOptions {
   /// between DDS vendors, and under fault injection) is replaced; copies are idempotent.
   std::chrono::milliseconds resend_after{500};
   std::function<void()> resend;
+  /// True while tick k waits for the world alone (LockstepInbox::awaits_world): the wait
+  /// between tries is then Bus::wait_for_world.
+  std::function<bool(core::Tick)> awaits_world;
 };
 
 /// Calls step(k) for k = 0, 1, ... (each until it returns true) until finished(); waits on
@@ -349,7 +355,12 @@ void drive_ticks(Bus& bus, Step step, Finished finished, const DriveOptions& opt
                    std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(waited).count() / 1000) + " s" +
                    lacking());
     }
-    bus.wait(std::chrono::milliseconds(5));
+    constexpr std::chrono::milliseconds kRetry{5};
+    if (options.awaits_world && options.awaits_world(k)) {
+      bus.wait_for_world(kRetry);
+    } else {
+      bus.wait(kRetry);
+    }
   }
 }
 

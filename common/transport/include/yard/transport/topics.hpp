@@ -44,6 +44,9 @@ struct TopicSpec {
   [[nodiscard]] constexpr const char* topic() const { return batch != nullptr ? batch : name; }
 
   [[nodiscard]] constexpr bool written_by(Role r) const { return r == Role::any || (writers & roles_bit(r)) != 0; }
+  /// True for the topics of the world's own voice (RunConfig, Tick, the events), which no
+  /// host writes.
+  [[nodiscard]] constexpr bool only_world_writes() const { return writers == roles_bit(Role::world); }
   /// The QoS of this topic's reader in a participant of role `r`.
   [[nodiscard]] constexpr TopicQos reader_qos(Role r) const {
     return r == Role::monitor ? qos.for_monitor(kMonitorReaderDepth) : qos.for_reader();
