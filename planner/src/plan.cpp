@@ -116,7 +116,7 @@ class HoldBayYard {
         ended -= ended * failure_rate_;
       }
       if (i + 1 == pools.size()) {
-        schedule(exits_, n + static_cast<std::size_t>(route.steps_out), ended);
+        schedule(exits_, n + static_cast<std::size_t>(route.steps_out) + random_waits_steps(stream), ended);
       } else {
         p.done += ended;
         // A vehicle done here wants the next kind's bay, and may take one once the wait random
@@ -157,10 +157,10 @@ class HoldBayYard {
   /// vehicles queue in the fluid, the fluid's own queue is the wait.
   ///
   /// A delayed vehicle is in no queue, so its kind's bays may idle while it waits. Only
-  /// loading has the wait: vehicles reach loading as their last task ends, at random, and wait
-  /// in the bay they are done in, while the kinds before it are fed from buffers (bays and
+  /// loading has the wait here: vehicles reach loading as their last task ends, at random, and
+  /// wait in the bay they are done in, while the kinds before it are fed from buffers (bays and
   /// parking, the bottleneck also early, design.md, rule 2), where a delay would take away
-  /// capacity the yard does not lose.
+  /// capacity the yard does not lose; their waits lengthen the drive out (random_waits_steps).
   std::size_t queueing_delay_steps(const Pool& p, StationKind kind) const {
     if (kind != StationKind::loading || waiting_for(kind) > kNegligible) return 0;
     if (p.waiting > kNegligible) return 0;
@@ -168,6 +168,32 @@ class HoldBayYard {
     // Near saturation the stationary wait grows without bound, which a queue that started
     // empty never reaches within a task time; beyond it the fluid's queue takes over.
     return static_cast<std::size_t>(std::lround(std::min(wait_minutes, p.time.mean_minutes) / kStepMinutes));
+  }
+
+  /// The waits random arrivals meet below saturation at the kinds before loading other than
+  /// the bottleneck, which the fluid does not have: at each, Allen and Cunneen's GI/G/c wait
+  /// at its recent inflow, at most its mean task time (as at loading). They lengthen a
+  /// vehicle's stay, so they are added to its drive out; they take no bay, since those kinds
+  /// are fed from buffers (queueing_delay_steps). Only while the fluid holds no queue at all:
+  /// once vehicles queue in it (outside, in parking or for a kind), its queue is what holds
+  /// them, and a vehicle that waited at random before it waits that much less in it. The
+  /// bottleneck's own random queue is left out: vehicles take it early (design.md, rule 2)
+  /// and, when it is charging, are at a bay as it frees (rule 7); counted, it puts the window
+  /// 9 % low at 0.9 of the bound on the generated yards (docs/history.md).
+  std::size_t random_waits_steps(const Stream& stream) const {
+    const bool queue_outside = outside_ > rate_per_step_ + kNegligible;  // beyond this step's arrivals
+    if (queue_outside || waiting_inside() > kNegligible) return 0;
+    for (const StationKind kind : streams_[0].route.order) {
+      if (waiting_for(kind) > kNegligible) return 0;
+    }
+    double minutes = 0.0;
+    for (std::size_t i = 0; i + 1 < stream.pools.size(); ++i) {
+      const StationKind kind = stream.route.order[i];
+      if (kind == bottleneck()) continue;
+      const Pool& p = streams_[0].pools[streams_[0].index_of(kind)];
+      minutes += std::min(fluid::stationary_wait_minutes(p.capacity, p.inflow_per_minute, p.time), p.time.mean_minutes);
+    }
+    return static_cast<std::size_t>(std::lround(minutes / kStepMinutes));
   }
 
   /// Follows each kind's inflow, over every stream, over about its mean task time.

@@ -126,6 +126,26 @@ TEST_CASE("planner: random arrivals wait for a bay below saturation, the fewer t
   CHECK(at_few.kinds[charging].peak_waiting / 3.0 > at_many.kinds[charging].peak_waiting / 24.0);
 }
 
+TEST_CASE("planner: under adaptive, random arrivals wait at a kind before the bottleneck, the fewer its bays the more",
+          "[planner]") {
+  // Charging binds at 90 % of its bound in both yards; inspection has 2 bays (75 % busy) in
+  // one and 8 in the other. The fluid itself queues at neither, so only the random waits tell
+  // them apart. Simulated over seeds 1-30 (yardsim run ... --policy adaptive), the window is
+  // 5.41 +/- 0.31 and 5.60 +/- 0.36 vehicles/h.
+  config::GeneratorOptions two;
+  two.seed = 3;
+  two.stations = {1, 1, 1, 1, 1};
+  two.capacity = {10, 2, 8, 8, 16};
+  config::GeneratorOptions eight = two;
+  eight.capacity = {10, 8, 8, 8, 16};
+  const auto at_two = forecast(config::generate_yard(two, "two"), 45, core::PolicyKind::adaptive);
+  const auto at_eight = forecast(config::generate_yard(eight, "eight"), 45, core::PolicyKind::adaptive);
+  REQUIRE(at_two.bottleneck == core::StationKind::charging);
+  REQUIRE(at_two.load == Approx(0.9).epsilon(0.01));
+  REQUIRE(at_eight.load == Approx(0.9).epsilon(0.01));
+  CHECK(at_two.throughput_window < at_eight.throughput_window - 0.05);
+}
+
 TEST_CASE("planner: the metered gate holds random arrivals outside before parking is full in the mean", "[planner]") {
   config::GeneratorOptions options;
   options.seed = 1;
