@@ -170,30 +170,39 @@ class HoldBayYard {
     return static_cast<std::size_t>(std::lround(std::min(wait_minutes, p.time.mean_minutes) / kStepMinutes));
   }
 
-  /// The waits random arrivals meet below saturation at the kinds before loading other than
-  /// the bottleneck, which the fluid does not have: at each, Allen and Cunneen's GI/G/c wait
-  /// at its recent inflow, at most its mean task time (as at loading). They lengthen a
-  /// vehicle's stay, so they are added to its drive out; they take no bay, since those kinds
-  /// are fed from buffers (queueing_delay_steps). Only while the fluid holds no queue at all:
-  /// once vehicles queue in it (outside, in parking or for a kind), its queue is what holds
-  /// them, and a vehicle that waited at random before it waits that much less in it. The
-  /// bottleneck's own random queue is left out: vehicles take it early (design.md, rule 2)
-  /// and, when it is charging, are at a bay as it frees (rule 7); counted, it puts the window
-  /// 9 % low at 0.9 of the bound on the generated yards (docs/history.md).
+  /// The waits random arrivals meet below saturation at the kinds before loading, which the
+  /// fluid does not have: at each, Allen and Cunneen's GI/G/c wait at its recent inflow, at
+  /// most its mean task time (as at loading). They lengthen a vehicle's stay, so they are
+  /// added to its drive out; they take no bay, since those kinds are fed from buffers
+  /// (queueing_delay_steps). A vehicle that waited at random waits that much less in the
+  /// fluid's own queue, so the sum counts only beyond that queue's wait. Left out: the
+  /// bottleneck, which vehicles take early (design.md, rule 2) and, when it is charging,
+  /// reach as a bay frees (rule 7) (counted, it puts the window 9 % low at 0.9 of the bound
+  /// on the generated yards, docs/history.md), and any kind offered its bound or more, a
+  /// bottleneck too, whose queue is the fluid's and no stationary one.
   std::size_t random_waits_steps(const Stream& stream) const {
-    const bool queue_outside = outside_ > rate_per_step_ + kNegligible;  // beyond this step's arrivals
-    if (queue_outside || waiting_inside() > kNegligible) return 0;
-    for (const StationKind kind : streams_[0].route.order) {
-      if (waiting_for(kind) > kNegligible) return 0;
-    }
+    const double arrivals_per_minute = rate_per_step_ / kStepMinutes;
     double minutes = 0.0;
     for (std::size_t i = 0; i + 1 < stream.pools.size(); ++i) {
       const StationKind kind = stream.route.order[i];
-      if (kind == bottleneck()) continue;
       const Pool& p = streams_[0].pools[streams_[0].index_of(kind)];
+      if (kind == bottleneck() || arrivals_per_minute * p.time.mean_minutes >= p.capacity) continue;
       minutes += std::min(fluid::stationary_wait_minutes(p.capacity, p.inflow_per_minute, p.time), p.time.mean_minutes);
     }
-    return static_cast<std::size_t>(std::lround(minutes / kStepMinutes));
+    return static_cast<std::size_t>(std::lround(std::max(0.0, minutes - fluid_queue_minutes()) / kStepMinutes));
+  }
+
+  /// How long the fluid's own queue holds a vehicle, by Little's law: those outside beyond
+  /// this step's arrivals and those in parking at the arrival rate, those done before loading
+  /// and ready to move on at the rate into their next kind.
+  double fluid_queue_minutes() const {
+    const double arrivals_per_minute = std::max(rate_per_step_ / kStepMinutes, kNegligible);
+    double minutes = (std::max(0.0, outside_ - rate_per_step_) + waiting_inside()) / arrivals_per_minute;
+    for (std::size_t i = 0; i + 1 < streams_[0].pools.size(); ++i) {
+      const Pool& p = streams_[0].pools[i];
+      minutes += p.ready / std::max(p.inflow_per_minute, kNegligible);
+    }
+    return minutes;
   }
 
   /// Follows each kind's inflow, over every stream, over about its mean task time.
