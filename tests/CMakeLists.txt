@@ -71,6 +71,7 @@ add_executable(transport_conformance
   transport/main.cpp
   transport/conformance.cpp
   transport/test_conformance.cpp
+  transport/test_waiting.cpp
 )
 target_link_libraries(transport_conformance PRIVATE yard::transports yard::transport yard_catch yard_warnings)
 set(conformance_backends inproc)

@@ -116,7 +116,9 @@ class HoldBayYard {
         ended -= ended * failure_rate_;
       }
       if (i + 1 == pools.size()) {
-        schedule(exits_, n + static_cast<std::size_t>(route.steps_out) + random_waits_steps(stream), ended);
+        // Erlang C at every kind for each stream and step: only when someone leaves.
+        if (ended > 0.0)
+          schedule(exits_, n + static_cast<std::size_t>(route.steps_out) + random_waits_steps(stream), ended);
       } else {
         p.done += ended;
         // A vehicle done here wants the next kind's bay, and may take one once the wait random

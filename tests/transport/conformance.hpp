@@ -2,6 +2,7 @@
 // Shared pieces of the transport conformance suite: which backend, samples with every field
 // set, and bounded receive loops.
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -30,6 +31,12 @@ core::InspectionFailure sample_failure(core::VehicleId v);
 core::VehicleState sample_vehicle(core::VehicleId v, std::size_t path_length = 5);
 core::StationStatus sample_station(core::StationId s);
 core::ParticipantStatus sample_participant(std::uint32_t n);
+
+/// True if `x` is among `xs`.
+template <typename T>
+bool contains(const std::vector<T>& xs, const T& x) {
+  return std::find(xs.begin(), xs.end(), x) != xs.end();
+}
 
 /// Takes from `bus` into `out` until `done(out)` or `timeout`; true if done.
 template <typename T>

@@ -18,14 +18,10 @@
 extern char** environ;
 
 using namespace yard;
+using test::contains;
 using test::receive_until;
 
 namespace {
-
-template <typename T>
-bool contains(const std::vector<T>& xs, const T& x) {
-  return std::find(xs.begin(), xs.end(), x) != xs.end();
-}
 
 /// Sends one sample of every topic from `a` and checks `b` gets each, every field equal.
 void exchange_every_topic(transport::Bus& a, transport::Bus& b, core::VehicleId base) {
@@ -188,33 +184,6 @@ TEST_CASE("a decided tick's status leaves with the tick's states and arrives bes
       CHECK(states[i].sender == reports.front().sender);
     }
   }
-}
-
-TEST_CASE("waiting for the world, a participant wakes for a Tick and not for a peer's states", "[transport]") {
-  const auto backend = test::backend_from_environment();
-  auto a = test::open(backend);
-  auto b = test::open(backend);
-  REQUIRE(test::match_event_topics(*a, *b));
-  a->publish(test::sample_vehicle(3));
-  a->flush();
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-  bool waiting = false;
-  while (!waiting && std::chrono::steady_clock::now() < deadline) waiting = b->wait(std::chrono::milliseconds(50));
-  REQUIRE(waiting);  // the state is on b's bus, not taken
-  CHECK_FALSE(b->wait_for_world(std::chrono::milliseconds(300)));
-  std::vector<transport::Received<core::VehicleState>> states;
-  b->receive(states);
-  REQUIRE(states.size() == 1);
-  CHECK(states.front().sample == test::sample_vehicle(3));
-
-  const auto tick = test::sample_tick(12);
-  a->publish(tick);
-  bool woken = false;
-  while (!woken && std::chrono::steady_clock::now() < deadline)
-    woken = b->wait_for_world(std::chrono::milliseconds(50));
-  CHECK(woken);
-  std::vector<core::TickMessage> ticks;
-  CHECK(receive_until<core::TickMessage>(*b, ticks, [&](const auto& xs) { return contains(xs, tick); }));
 }
 
 TEST_CASE("a retired vehicle's states are not handed to a late joiner", "[transport]") {

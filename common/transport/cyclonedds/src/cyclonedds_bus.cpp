@@ -266,16 +266,12 @@ class CycloneBus final : public Bus {
     // A participant sends what it holds back before it waits for anyone's answer.
     flush_writes();
     if (!inbox_.empty()) return true;
-    const dds_return_t n = dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
-    if (n < 0) fail("waitset", n);
-    return n > 0;
+    return wait_on(waitset_, timeout);
   }
 
   bool wait_for_world(std::chrono::milliseconds timeout) override {
     flush_writes();
-    const dds_return_t n = dds_waitset_wait(world_waitset_, nullptr, 0, DDS_MSECS(timeout.count()));
-    if (n < 0) fail("waitset", n);
-    return n > 0;
+    return wait_on(world_waitset_, timeout);
   }
 
   [[nodiscard]] std::string transport() const override { return "cyclonedds"; }
@@ -305,6 +301,18 @@ class CycloneBus final : public Bus {
   }
   [[nodiscard]] std::array<const Endpoint*, 8> endpoints() const {
     return {&run_config_, &tick_, &arrival_, &completion_, &failure_, &vehicle_, &station_, &participant_status_};
+  }
+
+  static void attach(dds_entity_t waitset, dds_entity_t condition) {
+    const dds_return_t rc = dds_waitset_attach(waitset, condition, 0);
+    if (rc < 0) fail("cannot attach a read condition", rc);
+  }
+
+  /// True once a condition of `waitset` triggers within `timeout`.
+  static bool wait_on(dds_entity_t waitset, std::chrono::milliseconds timeout) {
+    const dds_return_t n = dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(timeout.count()));
+    if (n < 0) fail("waitset", n);
+    return n > 0;
   }
 
   /// The least over topics of `count(endpoint)`, skipping topics it counts as INT64_MAX; 0
@@ -344,11 +352,8 @@ class CycloneBus final : public Bus {
     dds_delete_qos(qos);
     check(e.reader, std::string("cannot create the reader of ") + e.name + secured_as());
     e.condition = check(dds_create_readcondition(e.reader, DDS_ANY_STATE), "cannot create a read condition");
-    for (const dds_entity_t waitset : {waitset_, world_waitset_}) {
-      if (waitset == world_waitset_ && !e.only_world_writes) continue;
-      const dds_return_t rc = dds_waitset_attach(waitset, e.condition, 0);
-      if (rc < 0) fail("cannot attach a read condition", rc);
-    }
+    attach(waitset_, e.condition);
+    if (e.only_world_writes) attach(world_waitset_, e.condition);
   }
 
   /// The states published since the last flush leave as one batch sample a topic (or as many

@@ -188,24 +188,12 @@ class FastBus final : public Bus {
   bool wait(std::chrono::milliseconds timeout) override {
     flush();  // a participant sends what it holds back before it waits for anyone's answer
     if (!inbox_.empty()) return true;
-    for (dds::DataReader* r : readers_) {
-      if (r->get_unread_count() > 0) return true;
-    }
-    dds::ConditionSeq active;
-    const auto seconds = static_cast<std::int32_t>(timeout.count() / 1000);
-    const auto nanos = static_cast<std::uint32_t>((timeout.count() % 1000) * 1'000'000);
-    return waitset_.wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode_t::RETCODE_OK;
+    return wait_on(waitset_, readers_, timeout);
   }
 
   bool wait_for_world(std::chrono::milliseconds timeout) override {
     flush();
-    for (dds::DataReader* r : world_readers_) {
-      if (r->get_unread_count() > 0) return true;
-    }
-    dds::ConditionSeq active;
-    const auto seconds = static_cast<std::int32_t>(timeout.count() / 1000);
-    const auto nanos = static_cast<std::uint32_t>((timeout.count() % 1000) * 1'000'000);
-    return world_waitset_.wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode_t::RETCODE_OK;
+    return wait_on(world_waitset_, world_readers_, timeout);
   }
 
   [[nodiscard]] std::string transport() const override { return "fastdds"; }
@@ -233,6 +221,19 @@ class FastBus final : public Bus {
   }
 
  private:
+  /// True at once if one of `readers` holds an unread sample, else once `waitset` (their
+  /// conditions) triggers within `timeout`.
+  static bool wait_on(dds::WaitSet& waitset, const std::vector<dds::DataReader*>& readers,
+                      std::chrono::milliseconds timeout) {
+    for (dds::DataReader* r : readers) {
+      if (r->get_unread_count() > 0) return true;
+    }
+    dds::ConditionSeq active;
+    const auto seconds = static_cast<std::int32_t>(timeout.count() / 1000);
+    const auto nanos = static_cast<std::uint32_t>((timeout.count() % 1000) * 1'000'000);
+    return waitset.wait(active, eprosima::fastrtps::Duration_t(seconds, nanos)) == ReturnCode_t::RETCODE_OK;
+  }
+
   /// The least of `count(entity)` over `entities`; 0 when there are none or a query fails (-1).
   template <typename Entity, typename Count>
   [[nodiscard]] static std::size_t least_over(const std::vector<Entity*>& entities, Count count) {
