@@ -173,10 +173,11 @@ void order_by_need(const core::Yard& yard, Stream& stream) {
   }
 }
 
-double drivable_cells(const core::Yard& yard) {
-  int cells = 0;
-  for (int i = 0; i < yard.cell_count(); ++i) cells += yard.drivable(yard.cell(i)) ? 1 : 0;
-  return cells;
+std::optional<double> isolated_waiting_room(const core::Yard& yard) {
+  const double parking = yard.capacity_of(StationKind::parking);
+  const double lane_per_minute = 0.5 * 60.0 / core::kTickSeconds;
+  if (parking > lane_per_minute * task_time(StationKind::parking).mean_minutes) return std::nullopt;
+  return parking;
 }
 
 void RiskMeter::add(double waiting, double parking, double arrival_rate, double service_rate, double squared_cv) {

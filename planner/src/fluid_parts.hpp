@@ -295,9 +295,16 @@ Stream stream_of(const core::Yard& yard, const std::array<core::StationKind, 4>&
 /// kinds before charging, so it is past the mean circuit time that much later.
 void order_by_need(const core::Yard& yard, Stream& stream);
 
-/// Drivable cells of the yard: the road an isolated vehicle circles on when its stations are
-/// full.
-double drivable_cells(const core::Yard& yard);
+/// Vehicles waiting for a bay that the isolated baseline holds before one is stranded, or
+/// none when its parking never fills. A waiting vehicle parks for the dwell, then drives a lap
+/// past its stations' gates back to parking, and is stranded when that lap ends at a full
+/// parking. Laps end every few seconds and the dwells are random, so once more vehicles wait
+/// than parking has bays, some lap soon ends at a full one: the room is parking, as for
+/// orchestrated. But parking stays full only while the laps bring vehicles back as fast as
+/// the dwells end, and the laps return along one lane, which passes at most one vehicle every
+/// two ticks (a vehicle enters only a cell that was empty the tick before): a parking of more
+/// bays than that lane fills over a dwell never fills.
+std::optional<double> isolated_waiting_room(const core::Yard& yard);
 
 /// The Gaussian approximation behind failure_risk: the waiting count's variance grows while
 /// vehicles wait, by arrivals (Poisson) and by the bottleneck's departures (the task time's

@@ -401,10 +401,9 @@ PlanForecast forecast(const core::Yard& yard, const PlanRequest& request, PlanFo
   const double arrival_rate = request.demand / request.window_minutes;
   const double service_rate = f.bound_per_hour / 60.0;
   const double parking = yard.capacity_of(StationKind::parking);
-  // An isolated vehicle that finds its stations full drives another lap, and the entrance
-  // yields to vehicles on the road: its waiting room is parking and the road itself.
-  const double waiting_room =
-      request.policy == core::PolicyKind::isolated ? parking + fluid::drivable_cells(yard) : parking;
+  const std::optional<double> waiting_room = request.policy == core::PolicyKind::isolated
+                                                 ? fluid::isolated_waiting_room(yard)
+                                                 : std::optional<double>(parking);
   const double bottleneck_cv2 = task_time(f.bottleneck).squared_cv;
   fluid::RiskMeter risk;
   std::array<double, core::kStationKindCount> bay_minutes{};
@@ -429,8 +428,8 @@ PlanForecast forecast(const core::Yard& yard, const PlanRequest& request, PlanFo
         std::max(f.kinds[static_cast<std::size_t>(StationKind::parking)].peak_waiting, waiting);
     f.peak_outside = std::max(f.peak_outside, fluid.outside());
     f.peak_in_yard = std::max(f.peak_in_yard, fluid.in_yard());
-    if (admit_all) {
-      risk.add(waiting, waiting_room, n < window_steps ? arrival_rate : 0.0, service_rate, bottleneck_cv2);
+    if (admit_all && waiting_room) {
+      risk.add(waiting, *waiting_room, n < window_steps ? arrival_rate : 0.0, service_rate, bottleneck_cv2);
     }
     if (n >= window_steps && remaining < kDrained) break;
   }
@@ -451,9 +450,13 @@ PlanForecast forecast(const core::Yard& yard, const PlanRequest& request, PlanFo
   }
   if (admit_all) {
     f.failure_risk = risk.risk;
-    f.failure_basis = request.policy == core::PolicyKind::isolated
-                          ? "vehicles waiting for a bay against parking and the road they circle on"
-                          : "vehicles waiting for a bay against the parking bays, at their worst moment";
+    if (request.policy != core::PolicyKind::isolated) {
+      f.failure_basis = "vehicles waiting for a bay against the parking bays, at their worst moment";
+    } else if (waiting_room) {
+      f.failure_basis = "vehicles waiting for a bay against the parking bays their laps end at, at their worst moment";
+    } else {
+      f.failure_basis = "none: the lanes into parking cannot bring vehicles as fast as their dwells end";
+    }
   } else {
     f.failure_basis = "none: the gate admits a vehicle only with a place for it to wait";
   }

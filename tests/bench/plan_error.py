@@ -3,14 +3,18 @@
 `yardsim plan` for the same yard, demand and policy, and the error of its window and drain
 throughput against the simulated means. Prints a Markdown table and the largest errors.
 
-  tests/bench/plan_error.py [--yardsim build/yardsim/yardsim] [--yard-dir DIR] [--min-runs N] [--by-load]
-                            OUT/summary.csv [...]
+  tests/bench/plan_error.py [--yardsim build/yardsim/yardsim] [--yard-dir DIR] [--min-runs N]
+                            [--by-load | --by-risk] OUT/summary.csv [...]
 
 --by-load prints, instead of a row a cell, the mean and largest error by policy and load
 (arrival rate over the bound: under 0.7, 0.7 to 1.1, above 1.1); --min-runs leaves out
-cells with fewer successful runs (their means are a selection).
+cells with fewer successful runs (their means are a selection). --by-risk prints instead,
+for the policies that can strand a vehicle, the cells by forecast failure risk (under 5 %,
+5 to 30 %, 30 to 70 %, above 70 %) with the mean risk and the mean share of runs that
+ended in facility failure; it counts every cell, --min-runs aside. The failures column of
+a cell's row counts facility failures too; its runs ok leave out gridlocks as well.
 
-A yard with a file DIR/NAME.yaml under --yard-dir is read from it; other yards named
+A yard with a file DIR/NAME.yaml under a --yard-dir is read from it; other yards named
 generated-N are written again with `yardsim yard generate --seed N` (the experiment's
 generated:N yards use the generator's defaults). A cell whose runs all failed
 has no simulated mean and is listed without errors.
@@ -24,9 +28,10 @@ import sys
 import tempfile
 
 
-def yard_argument(yardsim, name, scratch, yard_dir=None):
-    if yard_dir and os.path.exists(os.path.join(yard_dir, name + ".yaml")):
-        return os.path.join(yard_dir, name + ".yaml")
+def yard_argument(yardsim, name, scratch, yard_dirs=()):
+    for yard_dir in yard_dirs or ():
+        if os.path.exists(os.path.join(yard_dir, name + ".yaml")):
+            return os.path.join(yard_dir, name + ".yaml")
     if not name.startswith("generated-"):
         return name
     path = os.path.join(scratch, name + ".yaml")
@@ -42,6 +47,14 @@ def forecast(yardsim, yard, demand, policy):
     return json.loads(out)
 
 
+RISK_BANDS = ((0.05, "under 5 %"), (0.3, "5 to 30 %"), (0.7, "30 to 70 %"), (float("inf"), "above 70 %"))
+
+
+def risk_band(risk):
+    """The band's index, so that bands sort in order, and its name."""
+    return next((i, name) for i, (upper, name) in enumerate(RISK_BANDS) if risk < upper)
+
+
 def error(predicted, simulated):
     return 100.0 * (predicted - simulated) / simulated
 
@@ -49,9 +62,12 @@ def error(predicted, simulated):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--yardsim", default="build/yardsim/yardsim")
-    parser.add_argument("--yard-dir", help="yard files named after their yards (NAME.yaml), used first")
+    parser.add_argument("--yard-dir", action="append",
+                        help="yard files named after their yards (NAME.yaml), used first; repeatable")
     parser.add_argument("--min-runs", type=int, default=1)
-    parser.add_argument("--by-load", action="store_true")
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--by-load", action="store_true")
+    group.add_argument("--by-risk", action="store_true")
     parser.add_argument("summaries", nargs="+")
     args = parser.parse_args()
     rows = []
@@ -60,13 +76,24 @@ def main():
             rows.extend(csv.DictReader(f))
     worst = {"window": (0.0, ""), "drain": (0.0, "")}
     bands = {}
-    if not args.by_load:
+    risk_bands = {}
+    one_row_a_cell = not (args.by_load or args.by_risk)
+    if one_row_a_cell:
         print("| yard | demand | policy | runs ok | window sim | window plan | error | drain sim | drain plan | error |"
               " failures | risk |")
         print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as scratch:
         for r in rows:
-            runs, failures = int(r["runs"]), int(r["failures"]) + int(r["gridlocks"])
+            # "failures" counts every run that did not complete, the gridlocks among them.
+            runs, failures = int(r["runs"]), int(r["failures"])
+            facility_failures = failures - int(r["gridlocks"])
+            if args.by_risk:
+                if r["policy"] in ("isolated", "orchestrated"):
+                    p = forecast(args.yardsim, yard_argument(args.yardsim, r["yard"], scratch, args.yard_dir),
+                                 r["demand"], r["policy"])
+                    risk_bands.setdefault((r["policy"], risk_band(p["failure_risk"])), []).append(
+                        (p["failure_risk"], facility_failures / runs))
+                continue
             if runs - failures < args.min_runs:
                 continue
             p = forecast(args.yardsim, yard_argument(args.yardsim, r["yard"], scratch, args.yard_dir), r["demand"], r["policy"])
@@ -85,9 +112,17 @@ def main():
                 if abs(e) > abs(worst[key][0]):
                     worst[key] = (e, cell)
                 line += [f"{sim:.2f} ± {float(r[f'throughput_{key}_ci95']):.2f}", f"{plan:.2f}", f"{e:+.1f} %"]
-            line += [f"{failures}/{runs}", f"{p['failure_risk']:.2f}"]
-            if not args.by_load:
+            line += [f"{facility_failures}/{runs}", f"{p['failure_risk']:.2f}"]
+            if one_row_a_cell:
                 print("| " + " | ".join(line) + " |")
+    if args.by_risk:
+        print("| policy | forecast risk | cells | mean risk | facility failures, mean share of runs |")
+        print("|---|---|---|---|---|")
+        for (policy, band), cells in sorted(risk_bands.items()):
+            risks, failed = zip(*cells)
+            print(f"| {policy} | {band[1]} | {len(cells)} | {100 * sum(risks) / len(cells):.1f} % "
+                  f"| {100 * sum(failed) / len(cells):.1f} % |")
+        return 0
     if args.by_load:
         print("| policy | load | cells | window: mean abs error | largest | drain: mean abs error | largest |")
         print("|---|---|---|---|---|---|---|")

@@ -64,6 +64,26 @@ TEST_CASE("planner: the gated policies carry no risk, orchestrated overloaded do
   CHECK(at_225 < forecast(yard, 300, core::PolicyKind::orchestrated).failure_risk);
 }
 
+TEST_CASE("planner: isolated is at risk where its laps can keep parking full, not where they cannot", "[planner]") {
+  // Charging binds at 4 vehicles/h; 30 arrivals in the window overload it 1.5 times.
+  config::GeneratorOptions small_parking;
+  small_parking.seed = 3;
+  small_parking.stations = {1, 1, 1, 1, 1};
+  small_parking.capacity = {4, 6, 6, 4, 6};
+  config::GeneratorOptions large_parking = small_parking;
+  large_parking.capacity[4] = 40;  // more than one lane brings back over a dwell
+  const auto cramped = config::generate_yard(small_parking, "cramped");
+  const auto roomy = config::generate_yard(large_parking, "roomy");
+  const auto at_risk = forecast(cramped, 30, core::PolicyKind::isolated);
+  CHECK(at_risk.failure_risk > 0.5);
+  CHECK(forecast(cramped, 10, core::PolicyKind::isolated).failure_risk < 0.05);
+  const auto never = forecast(roomy, 30, core::PolicyKind::isolated);
+  CHECK(never.failure_risk == 0.0);
+  CHECK(never.failure_basis.rfind("none", 0) == 0);
+  // Orchestrated strands whenever parking overflows, however large it is.
+  CHECK(forecast(roomy, 200, core::PolicyKind::orchestrated).failure_risk > 0.5);
+}
+
 TEST_CASE("planner: the bottleneck is the kind with the lowest bound, not always charging", "[planner]") {
   config::GeneratorOptions options;
   options.seed = 4;

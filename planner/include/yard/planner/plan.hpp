@@ -49,8 +49,9 @@ struct PlanForecast {
   /// Probability that a run ends in facility failure: 0 for the policies whose gate rules it
   /// out (orchestrated-metered, adaptive); for the others, the chance that the vehicles
   /// waiting for a bay outnumber their waiting room at some moment (a Gaussian approximation
-  /// of the waiting count around the fluid's, at its worst moment). The room is parking for
-  /// orchestrated, parking and the drivable cells for isolated, whose vehicles circle.
+  /// of the waiting count around the fluid's, at its worst moment). The room is parking; for
+  /// isolated, whose waiting vehicles circle between parking and the road, 0 risk when
+  /// parking has more bays than one lane brings back over a dwell (it never fills).
   double failure_risk = 0.0;
   std::string failure_basis;  ///< one sentence on where failure_risk comes from
   /// Indexed by core::StationKind; parking's entry describes vehicles waiting in parking.
