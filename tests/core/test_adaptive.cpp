@@ -167,11 +167,9 @@ TEST_CASE("adaptive never fails on many generated yards", "[sim][adaptive][full]
   check_generated(30, 4, 2);
 }
 
-TEST_CASE("adaptive: vehicles that fail inspection find parking while charging is full of early vehicles",
-          "[sim][adaptive]") {
-  // Generated yards 38 and 48 at demand 90, seed 29: three vehicles fail inspection while
-  // vehicles that took charging early hold 9 to 13 of the charging bays (generated-48: all 12
-  // at the first failure, with a parking place kept for the twelfth).
+TEST_CASE("adaptive: vehicles that fail inspection find parking while every place is kept", "[sim][adaptive]") {
+  // Generated yard 38 at demand 90, seed 29: three vehicles fail inspection while the seven
+  // parking places are all kept for vehicles that took charging early and wait for inspection.
   for (std::uint64_t g : {38U, 48U}) {
     config::GeneratorOptions generator;
     generator.seed = g;
