@@ -28,8 +28,9 @@ void for_each_circle_of_waits(const std::vector<WaitingVehicle>& waiting,
 
 /// Plans the queries of a circle's vehicles (each into the place of the next one) one after
 /// another into `table`, trying each as the first planned, and returns the first set of plans
-/// in which every path arrives and each vehicle is out of its place at least a tick before the
-/// one taking it is inside (a station admits by the states of the tick before). Otherwise puts
+/// in which every path arrives and each vehicle is on the road at least two ticks before the
+/// one taking its place is inside (the station sees the place free the tick after, from the
+/// states of the tick before, and admits at its gate the tick after that). Otherwise puts
 /// `table` back as it was and returns nullopt. `expansions` accumulates every search's cost.
 std::optional<std::vector<PathPlan>> plan_circle(const Yard& yard, const std::vector<PathQuery>& queries,
                                                  SpaceTimeAStar& astar, ReservationTable& table,
