@@ -266,7 +266,7 @@ class HoldBayYard {
         if (next.ready <= kNegligible || someone_waits <= kNegligible) continue;
         // The places kept for the early streams' vehicles in the bottleneck are theirs alone.
         const bool keeps_a_place = &stream != &streams_[0] && stream.route.order[i] == bottleneck();
-        const double kept = keeps_a_place ? 0.0 : kept_parking() + claimable_early();
+        const double kept = keeps_a_place ? 0.0 : kept_for(holders() + claimable_early());
         const double parking_room = std::max(0.0, parking_ - waiting_inside() - kept);
         const double parked = std::min({next.ready, parking_room, someone_waits});
         p.done -= parked;
@@ -279,8 +279,9 @@ class HoldBayYard {
   /// Counts places of pool i of stream s for the vehicles from `source` and sends them on
   /// their way. A stream's entry pool takes from the yard's order: its first pool from
   /// outside (the arrivals that may take a bay, which the early stream shares), the later
-  /// entry of the stream early after the first kind from the vehicles done at that kind; an
-  /// early vehicle enters only while parking has a place to keep for it.
+  /// entry of the stream early after the first kind from the vehicles done at that kind. All
+  /// but one of the bottleneck's bays may hold early vehicles; beyond that an early vehicle
+  /// enters only while parking has a place to keep for it.
   void move_into(std::size_t n, std::size_t s, std::size_t i, Source source) {
     Stream& stream = streams_[s];
     if (i < stream.entry) return;
@@ -297,7 +298,10 @@ class HoldBayYard {
     const bool joins = i == stream.entry;
     double& ready = joins ? streams_[0].pools[i].ready : p.ready;
     double& upstream = i == 0 ? outside_ : joins ? streams_[0].pools[i - 1].done : stream.pools[i - 1].done;
-    if (s > 0 && joins) room = std::min(room, std::max(0.0, parking_ - waiting_inside() - kept_parking()));
+    if (s > 0 && joins) {
+      const double without_place = std::max(0.0, holders_without_place() - holders());
+      room = std::min(room, without_place + std::max(0.0, parking_ - waiting_inside() - kept_for(holders())));
+    }
     const double from_upstream = std::min(room, ready);
     ready -= from_upstream;
     upstream -= from_upstream;
@@ -316,19 +320,25 @@ class HoldBayYard {
     if (p.by_need && moving > 0.0) schedule_ends(p, reach, p.by_need->take(n, moving));
   }
 
-  /// Parking places kept for the early streams' vehicles while they are in the bottleneck.
-  double kept_parking() const {
-    double kept = 0.0;
+  /// The early streams' vehicles in (or counted for) the bottleneck's bays.
+  double holders() const {
+    double in_bottleneck = 0.0;
     for (std::size_t s = 1; s < streams_.size(); ++s)
-      kept += streams_[s].pools[streams_[s].index_of(bottleneck())].occupied();
-    return kept;
+      in_bottleneck += streams_[s].pools[streams_[s].index_of(bottleneck())].occupied();
+    return in_bottleneck;
   }
+
+  /// How many early vehicles the bottleneck's bays hold without a parking place kept: all but one.
+  double holders_without_place() const { return std::max(0.0, yard_capacity(bottleneck()) - 1.0); }
+
+  /// Parking places kept for `early` vehicles in the bottleneck: those beyond holders_without_place().
+  double kept_for(double early) const { return std::max(0.0, early - holders_without_place()); }
 
   StationKind bottleneck() const { return streams_[0].route.order[2]; }
 
-  /// Free bottleneck bays that vehicles may take early, each with a parking place kept: the
-  /// policy counts those claims before a done vehicle's move to parking (design.md, rule 2),
-  /// so parking that a bottleneck bay freed goes to them first.
+  /// Free bottleneck bays that vehicles may take early: the policy counts those claims, and
+  /// the parking places kept for them, before a done vehicle's move to parking (design.md,
+  /// rule 2), so parking that a bottleneck bay freed goes to them first.
   double claimable_early() const {
     if (streams_.size() < 2) return 0.0;
     const double room = std::max(0.0, yard_capacity(bottleneck()) - occupied(bottleneck()));

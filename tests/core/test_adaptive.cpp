@@ -167,14 +167,31 @@ TEST_CASE("adaptive never fails on many generated yards", "[sim][adaptive][full]
   check_generated(30, 4, 2);
 }
 
-TEST_CASE("adaptive: vehicles that fail inspection find parking while every place is kept", "[sim][adaptive]") {
-  // Generated yard 38 at demand 90, seed 29: three vehicles fail inspection while the seven
-  // parking places are all kept for vehicles that took charging early and wait for inspection.
+TEST_CASE("adaptive: vehicles that fail inspection find parking while charging is full of early vehicles",
+          "[sim][adaptive]") {
+  // Generated yards 38 and 48 at demand 90, seed 29: three vehicles fail inspection while
+  // vehicles that took charging early hold 9 to 13 of the charging bays (generated-48: all 12
+  // at the first failure, with a parking place kept for the twelfth).
   for (std::uint64_t g : {38U, 48U}) {
     config::GeneratorOptions generator;
     generator.seed = g;
     check_completes(config::generate_yard(generator, "generated-" + std::to_string(g)), 90, 29);
   }
+}
+
+TEST_CASE("adaptive: a circle of waits moves only when each place frees two ticks before its follower is in",
+          "[sim][adaptive]") {
+  // Generated yard 7056, two-way, one parking station of 2 bays, at demand 85, seed 88002:
+  // vehicles that took charging early wait there for inspection while vehicles done at
+  // inspection wait for charging. A circle whose follower is planned inside the tick after
+  // its leaver is on the road leaves that follower at the gate (the station admits a tick
+  // later), and the road re-planned around it ends nose to nose by cleaning's gate.
+  config::GeneratorOptions generator;
+  generator.seed = 7056;
+  generator.one_way = false;
+  generator.stations[static_cast<std::size_t>(core::StationKind::parking)] = 1;
+  generator.capacity[static_cast<std::size_t>(core::StationKind::parking)] = 2;
+  check_completes(config::generate_yard(generator, "generated-7056"), 85, 88002);
 }
 
 TEST_CASE("adaptive: a circle of waits through vehicles that failed inspection moves at once", "[sim][adaptive]") {

@@ -8,6 +8,7 @@
 #include "../support/test_yards.hpp"
 #include "../support/vehicle_states.hpp"
 #include "yard/core/adaptive.hpp"
+#include "yard/core/station_rules.hpp"
 
 using namespace yard;
 using core::StationKind;
@@ -28,15 +29,20 @@ StationKind kind_of(const core::Yard& yard, core::StationId station) {
   return yard.station(station).kind;
 }
 
-/// Fills the bays of every station of `kind`, up to `count` vehicles, with vehicles still at
-/// work there (a charge for an hour more); ids from `next_id` on.
+/// Fills the free bays of every station of `kind`, up to `count` vehicles, with vehicles still
+/// at work there (a charge for an hour more) and `remaining` left; ids from `next_id` on.
 void fill(const core::Yard& yard, StationKind kind, int count, core::VehicleId& next_id,
-          std::vector<core::VehicleState>& out) {
+          std::vector<core::VehicleState>& out, core::TaskMask remaining = core::task_bit(StationKind::loading)) {
   for (core::StationId s = 0; s < yard.stations().size() && count > 0; ++s) {
     if (yard.station(s).kind != kind) continue;
-    for (int bay = 0; bay < yard.station(s).capacity && count > 0; ++bay, --count) {
+    for (int bay = 0; bay < yard.station(s).capacity && count > 0; ++bay) {
+      const auto taken = [&](const core::VehicleState& v) {
+        return core::is_inside(v) && v.station == s && v.bay == bay;
+      };
+      if (std::any_of(out.begin(), out.end(), taken)) continue;
       auto v = test::inside(yard, next_id++, s, static_cast<std::int16_t>(bay), kTick - 1);
-      v.remaining = core::task_bit(StationKind::loading);
+      v.remaining = remaining;
+      --count;
       if (kind == StationKind::charging) v.charge_remaining = core::ticks_from_seconds(3600.0);
       out.push_back(v);
     }
@@ -58,7 +64,7 @@ constexpr core::TaskMask kChargeAndLoad =
 
 }  // namespace
 
-TEST_CASE("adaptive: an arrival takes a free bay of the tightest kind ahead of its order, with a parking place kept",
+TEST_CASE("adaptive: an arrival takes a free bay of the tightest kind ahead of its order, parking full or not",
           "[core][adaptive]") {
   const core::Yard yard = test::preset("small");
   std::vector<core::VehicleState> vehicles;
@@ -69,44 +75,90 @@ TEST_CASE("adaptive: an arrival takes a free bay of the tightest kind ahead of i
         core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
     CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::charging);
   }
-  SECTION("no parking place could be kept for it: the arrival keeps to its order") {
+  SECTION("parking is full: the arrival still goes to charging first") {
+    fill(yard, StationKind::parking, 30, next_id, vehicles);
+    fill(yard, StationKind::charging, 12, next_id, vehicles, core::kAllTasks);
+    const auto plan =
+        core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
+    CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::charging);
+  }
+}
+
+TEST_CASE("adaptive: all but one of the bottleneck's bays may hold vehicles ahead of their order without a place kept",
+          "[core][adaptive]") {
+  const core::Yard yard = test::preset("small");  // 14 charging bays, 30 parking bays
+  std::vector<core::VehicleState> vehicles;
+  core::VehicleId next_id = 100;
+  fill(yard, StationKind::charging, 13, next_id, vehicles, core::kAllTasks);
+
+  SECTION("parking full: the last charging bay stays with the vehicles in the task order") {
     fill(yard, StationKind::parking, 30, next_id, vehicles);
     const auto plan =
         core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
     CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::inspection);
   }
-  SECTION("the last free parking place is kept for a vehicle that took charging early") {
+  SECTION("one parking place free: the arrival takes the last charging bay, and that place is kept") {
     fill(yard, StationKind::parking, 29, next_id, vehicles);
-    auto early = test::inside(yard, 2, yard.station_id("charging-a"), 0, kTick - 1);
-    early.remaining = core::kAllTasks;  // charging ahead of inspection and cleaning
-    vehicles.push_back(early);
-    SECTION("so the next arrival keeps to its order") {
-      const auto plan =
-          core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
-      CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::inspection);
+    const auto plan =
+        core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles, {test::arrival(1, kTick)}));
+    CHECK(kind_of(yard, state_of(plan, 1).assignment) == StationKind::charging);
+  }
+  SECTION("the place kept for the fourteenth is left to it") {
+    fill(yard, StationKind::parking, 29, next_id, vehicles);
+    const std::size_t last_bay = vehicles.size();
+    fill(yard, StationKind::charging, 1, next_id, vehicles, core::kAllTasks);
+    // Vehicle 3, done in cleaning while charging is full, would make way for vehicle 4, which
+    // waits for cleaning, if parking had a place that nobody keeps.
+    vehicles.push_back(done_in(yard, 3, "cleaning", 0, kChargeAndLoad, 400));
+    fill(yard, StationKind::cleaning, 9, next_id, vehicles);
+    const core::TaskMask clean_on = static_cast<core::TaskMask>(kChargeAndLoad | core::task_bit(StationKind::cleaning));
+    vehicles.push_back(done_in(yard, 4, "inspection", 0, clean_on, 400));
+    SECTION("a done vehicle does not take it to make way") {
+      const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
+      CHECK(state_of(plan, 3).assignment == core::kNoStation);
     }
-    SECTION("but a vehicle that failed inspection, which needs parking for good, may take it") {
-      auto failed = done_in(yard, 3, "inspection", 0, core::kAllTasks, 0);
+    SECTION("a vehicle that failed inspection, which needs parking for good, does") {
+      auto failed = done_in(yard, 5, "inspection", 1, core::kAllTasks, 0);
       failed.failed_inspection = true;
       vehicles.push_back(failed);
+      const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
+      CHECK(kind_of(yard, state_of(plan, 5).assignment) == StationKind::parking);
+    }
+    SECTION("with one of the fourteen in the task order instead, nothing is kept and the done vehicle makes way") {
+      auto& last = vehicles[last_bay];
+      REQUIRE(kind_of(yard, last.station) == StationKind::charging);
+      last.remaining = core::task_bit(StationKind::loading);
       const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
       CHECK(kind_of(yard, state_of(plan, 3).assignment) == StationKind::parking);
     }
   }
-  SECTION("a vehicle that took charging early, done while inspection is full, goes to its kept place") {
+}
+
+TEST_CASE("adaptive: a vehicle that took charging early and is done while inspection is full", "[core][adaptive]") {
+  const core::Yard yard = test::preset("small");
+  std::vector<core::VehicleState> vehicles;
+  core::VehicleId next_id = 100;
+  fill(yard, StationKind::inspection, 10, next_id, vehicles);
+  fill(yard, StationKind::charging, 13, next_id, vehicles);  // one bay of charging-b stays free
+  // Someone waits for a charging bay, which is what lets a done vehicle make way.
+  vehicles.push_back(done_in(yard, 3, "cleaning", 0, kChargeAndLoad, 400));
+  // The vehicle in bay 0 of charging-a took charging ahead of inspection and cleaning.
+  auto& early = *std::find_if(vehicles.begin(), vehicles.end(), [&](const core::VehicleState& v) {
+    return v.station == yard.station_id("charging-a") && v.bay == 0;
+  });
+  const core::TaskMask left = static_cast<core::TaskMask>(core::kAllTasks & ~core::task_bit(StationKind::charging));
+  early = done_in(yard, 2, "charging-a", 0, left, 0);
+
+  SECTION("goes to a free parking place") {
     fill(yard, StationKind::parking, 29, next_id, vehicles);
-    fill(yard, StationKind::inspection, 10, next_id, vehicles);
-    const core::TaskMask left = static_cast<core::TaskMask>(core::kAllTasks & ~core::task_bit(StationKind::charging));
-    fill(yard, StationKind::charging, 13, next_id, vehicles);  // one bay of charging-b stays free
-    // Someone waits for a charging bay, which is what lets a done vehicle make way.
-    vehicles.push_back(done_in(yard, 3, "cleaning", 0, kChargeAndLoad, 400));
-    // The vehicle in bay 0 of charging-a took charging ahead of inspection and cleaning.
-    auto& early = *std::find_if(vehicles.begin(), vehicles.end(), [&](const core::VehicleState& v) {
-      return v.station == yard.station_id("charging-a") && v.bay == 0;
-    });
-    early = done_in(yard, 2, "charging-a", 0, left, 0);
     const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
     CHECK(kind_of(yard, state_of(plan, 2).assignment) == StationKind::parking);
+  }
+  SECTION("waits in its bay while parking is full") {
+    fill(yard, StationKind::parking, 30, next_id, vehicles);
+    const auto plan = core::plan_adaptive_tick(yard, {}, test::snapshot_at(yard, kTick, vehicles));
+    CHECK(state_of(plan, 2).assignment == core::kNoStation);
+    CHECK(state_of(plan, 2).path.empty());
   }
 }
 

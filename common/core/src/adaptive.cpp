@@ -301,7 +301,7 @@ class AdaptivePlanner {
   bool claim_early(std::size_t i) {
     const auto& v = vehicles_[i];
     if (v.status == VehicleStatus::waiting_outside && !gate_open()) return false;
-    if (places_.free_parking() <= places_.fallbacks()) return false;
+    if (!places_.may_add_holder()) return false;
     const StationId place = places_.nearest_with_room(start_cell_of(v), bottleneck_);
     if (place == kNoStation) return false;
     places_.take_early(place);

@@ -1,12 +1,18 @@
 #include "place_ledger.hpp"
 
+#include <algorithm>
+
 #include "yard/core/assignment.hpp"
 #include "yard/core/station_rules.hpp"
 
 namespace yard::core {
 
 PlaceLedger::PlaceLedger(const Yard& yard, StationKind bottleneck, TaskMask before_bottleneck)
-    : yard_(yard), bottleneck_(bottleneck), before_bottleneck_(before_bottleneck), used_(yard.stations().size(), 0) {}
+    : yard_(yard),
+      bottleneck_(bottleneck),
+      before_bottleneck_(before_bottleneck),
+      holders_without_place_(static_cast<std::uint32_t>(std::max(yard.capacity_of(bottleneck) - 1, 0))),
+      used_(yard.stations().size(), 0) {}
 
 bool PlaceLedger::holds_fallback(const VehicleState& v, bool heading) const {
   if ((v.remaining & before_bottleneck_) == 0) return false;
@@ -29,7 +35,7 @@ std::uint32_t PlaceLedger::free_parking() const {
 
 StationId PlaceLedger::parking_place(const VehicleState& v, int from) const {
   const bool may_take_kept = holds_fallback(v, false) || v.failed_inspection;
-  if (free_parking() <= (may_take_kept ? 0U : fallbacks_)) return kNoStation;
+  if (free_parking() <= (may_take_kept ? 0U : fallbacks())) return kNoStation;
   return nearest_with_room(from, StationKind::parking);
 }
 
@@ -40,16 +46,16 @@ StationId PlaceLedger::nearest_with_room(int from, StationKind kind) const {
 void PlaceLedger::count_claim(const VehicleState& v, StationId place) {
   if (place >= used_.size()) return;
   ++used_[place];
-  if (yard_.station(place).kind == StationKind::parking && holds_fallback(v, false)) --fallbacks_;
+  if (yard_.station(place).kind == StationKind::parking && holds_fallback(v, false)) --holders_;
 }
 
 void PlaceLedger::release_claim(const VehicleState& v, bool early, StationId place) {
   if (place >= used_.size()) return;
   --used_[place];
   if (early) {
-    --fallbacks_;
+    --holders_;
   } else if (yard_.station(place).kind == StationKind::parking && holds_fallback(v, false)) {
-    ++fallbacks_;
+    ++holders_;
   }
 }
 

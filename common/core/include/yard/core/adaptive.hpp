@@ -3,11 +3,13 @@
 /// with rules that keep a yard running at any demand and its bottleneck busy (docs/design.md,
 /// "The adaptive policy", gives the argument):
 ///  - tasks in one order per yard (charging, inspection and cleaning loosest bound first,
-///    loading last), so that vehicles holding bays wait on each other in a circle only through
-///    a vehicle that failed inspection;
+///    loading last), so that a vehicle holding a bay waits only for a later kind, but for the
+///    step below and a vehicle that failed inspection;
 ///  - the one step against the order: a free bay of the tightest kind (the order's third) may
-///    be taken early while a parking place is kept for the vehicle to step back to, so that
-///    the bottleneck starts with the first arrivals; when that kind is charging its bays go to
+///    be taken early, in all its bays but one and beyond that with a parking place kept for the
+///    vehicle to step back to, so that the bottleneck starts with the first arrivals (such a
+///    vehicle may wait in its bay for an earlier kind, and the bay left to the order keeps the
+///    yard moving); when that kind is charging its bays go to
 ///    the vehicles that can still leave in the arrival window, shortest charge first, then
 ///    longest first, and after the window to the charges that let every charge still to
 ///    come end soonest (bay_schedule.hpp);
