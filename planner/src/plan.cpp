@@ -4,7 +4,9 @@
 #include "free_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -257,6 +259,7 @@ class HoldBayYard {
         }
       }
     }
+    move_circles(n);
     // A done vehicle whose next kind is full gives its bay up for parking when someone waits.
     for (auto& stream : streams_) {
       for (std::size_t i = 0; i + 1 < stream.pools.size(); ++i) {
@@ -318,6 +321,53 @@ class HoldBayYard {
     const auto reach = n + static_cast<std::size_t>(p.steps_in);
     schedule(p.arrivals, reach, moving);
     if (p.by_need && moving > 0.0) schedule_ends(p, reach, p.by_need->take(n, moving));
+  }
+
+  /// Rule 6: vehicles done in their bays that wait on each other in a circle of kinds (each
+  /// for the kind the next one holds) change places at once, as many as the circle's
+  /// thinnest wait.
+  void move_circles(std::size_t n) {
+    struct Circle {
+      std::size_t length;
+      std::array<std::size_t, 3> positions;  ///< in the task order
+    };
+    // Loading, last in the order, never fills for good: every circle of the other three kinds.
+    constexpr std::array<Circle, 5> kCircles{
+        {{2, {0, 1, 0}}, {2, {0, 2, 0}}, {2, {1, 2, 0}}, {3, {0, 1, 2}}, {3, {0, 2, 1}}}};
+    const auto& order = streams_[0].route.order;
+    for (const Circle& c : kCircles) {
+      const auto from = [&](std::size_t j) { return order[c.positions[j]]; };
+      const auto to = [&](std::size_t j) { return order[c.positions[(j + 1) % c.length]]; };
+      double moving = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < c.length; ++j) moving = std::min(moving, done_waiting(from(j), to(j)));
+      if (moving <= kNegligible) continue;
+      for (std::size_t j = 0; j < c.length; ++j) move_done(n, from(j), to(j), moving);
+    }
+  }
+
+  /// Vehicles done in bays of `from` whose next kind is `to`, over every stream.
+  double done_waiting(StationKind from, StationKind to) const {
+    double done = 0.0;
+    for (const Stream& stream : streams_) {
+      const std::size_t i = stream.index_of(from);
+      if (i < stream.entry || i + 1 >= stream.pools.size() || stream.route.order[i + 1] != to) continue;
+      done += std::min(stream.pools[i].done, stream.pools[i + 1].ready);
+    }
+    return done;
+  }
+
+  /// Moves `moving` of those vehicles into bays of `to`, from each stream in turn.
+  void move_done(std::size_t n, StationKind from, StationKind to, double moving) {
+    for (Stream& stream : streams_) {
+      const std::size_t i = stream.index_of(from);
+      if (moving <= 0.0 || i < stream.entry || i + 1 >= stream.pools.size() || stream.route.order[i + 1] != to)
+        continue;
+      const double m = std::min({moving, stream.pools[i].done, stream.pools[i + 1].ready});
+      stream.pools[i].done -= m;
+      stream.pools[i + 1].ready -= m;
+      send(n, stream.pools[i + 1], m);
+      moving -= m;
+    }
   }
 
   /// The early streams' vehicles in (or counted for) the bottleneck's bays.

@@ -177,3 +177,20 @@ TEST_CASE("planner: the metered gate holds random arrivals outside before parkin
   CHECK(open.peak_outside == 0.0);
   CHECK(metered.throughput_window < 0.95 * open.throughput_window);
 }
+
+TEST_CASE("planner: under adaptive, vehicles waiting on each other in a circle of kinds change places", "[planner]") {
+  // Two-way, 2 parking bays, bound 15/h by cleaning, at 1.5 times it. Vehicles that took
+  // cleaning early wait in its bays for inspection, inspection's vehicles wait for charging
+  // and charging's for cleaning; rule 6 moves such circles at once. Simulated over seeds
+  // 1-30 (yardsim run ... --policy adaptive) the drain is 11.55 +/- 0.14 vehicles/h; a fluid
+  // whose circles stand still forecasts 5.8.
+  config::GeneratorOptions options;
+  options.seed = 6012;
+  options.one_way = false;
+  options.capacity[static_cast<std::size_t>(core::StationKind::parking)] = 2;
+  const auto f = forecast(config::generate_yard(options, "two-parking-bays"), 112, core::PolicyKind::adaptive);
+  REQUIRE(f.bottleneck == core::StationKind::cleaning);
+  REQUIRE(f.load == Approx(1.5).epsilon(0.01));
+  CHECK(f.throughput_drain > 0.7 * f.bound_per_hour);
+  CHECK(f.throughput_drain <= f.bound_per_hour);
+}
