@@ -3,6 +3,7 @@
 add_library(yard_planner STATIC
   src/fluid_parts.cpp
   src/free_order.cpp
+  src/hold_bay.cpp
   src/plan.cpp
   src/size.cpp
 )
