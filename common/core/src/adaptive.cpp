@@ -263,7 +263,7 @@ class AdaptivePlanner {
       if (!out_on_road) continue;
       places_.take(h.station);
       claim_[i] = h.station;
-      earliest_inside_[i] = *out_on_road + kHandoverTicks - 1;
+      earliest_inside_[i] = *out_on_road + kRoadToInsideTicks;
     }
   }
 

@@ -15,10 +15,15 @@
 
 namespace yard::core {
 
+/// Ticks from a vehicle's first tick on the road to the first tick the one taking its place
+/// may be inside: the station's status shows the place free a tick later, and the vehicle
+/// asking at the gate is inside the tick after that. One tick less leaves the follower at the
+/// gate, its path short of its goal.
+inline constexpr Tick kRoadToInsideTicks = 2;
+
 /// Ticks from the end of a charge to the first tick the next vehicle may be inside the bay:
-/// the occupant is on the road the tick after its charge ends, the station's status shows the
-/// bay free a tick later, and the vehicle asking at the gate is inside the tick after that.
-inline constexpr Tick kHandoverTicks = 3;
+/// the occupant is on the road the tick after its charge ends, then kRoadToInsideTicks.
+inline constexpr Tick kHandoverTicks = 1 + kRoadToInsideTicks;
 
 /// The bay that `occupant` (an index into the tick's vehicles) frees at `station` once its
 /// charge ends at `charge_end` (the tick its TaskCompletion is for).

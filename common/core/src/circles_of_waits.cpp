@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "bay_handovers.hpp"
+
 namespace yard::core {
 
 namespace {
@@ -63,12 +65,6 @@ std::vector<std::size_t> circle_through(std::size_t start, const std::vector<Wai
   return {};
 }
 
-/// Ticks from a vehicle's first on the road to the first that the one taking its place can be
-/// inside: the station counts the place free from the states of the tick after, and a vehicle
-/// asking at its gate then is inside the tick after that. One tick less leaves the follower at
-/// the gate, its path short of its goal, and the whole road re-planned.
-constexpr std::ptrdiff_t kFreeToInside = 2;
-
 bool each_leaves_before_followed(const std::vector<PathPlan>& plans) {
   const auto first_on_road = [](const PathPlan& p) {
     return std::find_if(p.cells.begin(), p.cells.end(), [](int c) { return c >= 0; }) - p.cells.begin();
@@ -78,7 +74,7 @@ bool each_leaves_before_followed(const std::vector<PathPlan>& plans) {
     return std::find_if(road, p.cells.end(), [](int c) { return c < 0; }) - p.cells.begin();
   };
   for (std::size_t i = 0; i < plans.size(); ++i) {
-    if (first_on_road(plans[(i + 1) % plans.size()]) + kFreeToInside > first_inside(plans[i])) return false;
+    if (first_on_road(plans[(i + 1) % plans.size()]) + kRoadToInsideTicks > first_inside(plans[i])) return false;
   }
   return true;
 }
