@@ -178,7 +178,15 @@ EOF
     wait $frame_view || { cat "$dir/frame.err" >&2; exit 1; }
     check frame "$dir/t.jsonl" "$dir/frame.txt" $frame_tick
     check events "$dir/t.jsonl" "$dir/events" 5 $paths
-    check api "$dir/t.jsonl" "$url" $(ticks_of "$end")
+    # A view started before the run holds it from the first Tick it hears. Ticks reach only
+    # live readers, and under DDS Security the view's handshake with the world can end a few
+    # ticks into the run, so the first tick checked is the first the view holds, which must
+    # lie in the run's first tenth.
+    first=$(curl -s "$url/api/state?t=0" | python3 -c 'import json, re, sys
+m = re.search(r"ticks (\d+) to", json.load(sys.stdin).get("error", ""))
+print(m.group(1) if m else 0)')
+    [ "$first" -le $((end / 10)) ] || { echo "the view holds the run only from tick $first of $end" >&2; exit 1; }
+    check api "$dir/t.jsonl" "$url" "$first" $(ticks_of "$end" | cut -d' ' -f2-)
     check newest "$dir/t.jsonl" "$url"
     probe_page "" "$end" "$dir/page.json"
     check drawn "$dir/t.jsonl" "$dir/page.json" "$end"
